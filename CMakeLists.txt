@@ -1,0 +1,42 @@
+cmake_minimum_required(VERSION 3.25)
+project(quern VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(QUERN_WERROR "Treat warnings as errors (on in CI)" OFF)
+option(QUERN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(QUERN_BUILD_TESTS "Build the tests" ON)
+option(QUERN_BUILD_BENCH "Build the benchmarks" ON)
+
+include(cmake/QuernWarnings.cmake)
+
+find_package(PkgConfig REQUIRED)
+# Debian's BulletConfig.cmake is broken and FindBullet only finds the float libraries.
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(assimp REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(Threads REQUIRED)
+
+# Debian's python3 (not a pyenv shim) carries python3-matplotlib and python3-vtk9.
+find_program(QUERN_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT QUERN_PYTHON)
+  find_program(QUERN_PYTHON NAMES python3 REQUIRED)
+endif()
+
+add_subdirectory(engine)
+add_subdirectory(tools)
+
+if(QUERN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,40 @@
+#include "engine/analysis/functional_surface.h"
+
+#include <algorithm>
+
+namespace quern {
+
+namespace {
+// A node faces the antagonist when its normal is within 60 degrees of the antagonist's inward normal.
+constexpr double kFacing = 0.5;
+}  // namespace
+
+std::vector<Vec3> functionalNodes(const Model& model, Jaw jaw, const std::vector<std::string>& regions, double band_m) {
+  std::vector<Vec3> points;
+  const Iso3& X_WL = model.lower_body.X_WB0;
+  for (const ContactPairModel& pair : model.pairs) {
+    if (std::find(regions.begin(), regions.end(), pair.region) == regions.end()) continue;
+    const int own = jaw == Jaw::kUpper ? pair.upper_surface : pair.lower_surface;
+    const int other = jaw == Jaw::kUpper ? pair.lower_surface : pair.upper_surface;
+    const ContactSurface& s = model.surfaces[own].surface;
+    const ContactSurface& o = model.surfaces[other].surface;
+    // Own nodes to the antagonist's frame.
+    const Iso3 X_OS = jaw == Jaw::kUpper ? X_WL.inverse() : X_WL;
+    const Iso3 X_WS = jaw == Jaw::kUpper ? Iso3::Identity() : X_WL;
+    for (std::size_t i = 0; i < s.nodeCount(); ++i) {
+      const double reach = band_m + s.nodeOffset(i) + o.maxOffset();
+      const SurfacePoint sp = o.closestByTree(X_OS * s.node(i), reach);
+      if (!sp.found() || sp.signed_distance - s.nodeOffset(i) - sp.offset_m >= band_m) continue;
+      // Only nodes whose surface faces the antagonist: not the side walls that come near it.
+      const Vec3 a = X_OS.linear() * s.nodeVectorArea(i);
+      if (a.dot(sp.normal) < -kFacing * a.norm()) points.push_back(X_WS * s.node(i));
+    }
+  }
+  return points;
+}
+
+SphereFit fitFunctionalSphere(const Model& model, Jaw jaw, const std::vector<std::string>& regions, double band_m) {
+  return fitSphere(functionalNodes(model, jaw, regions, band_m));
+}
+
+}  // namespace quern

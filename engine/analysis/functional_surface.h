@@ -1,0 +1,22 @@
+// The functional (occluding or articulating) part of a region's surface: the nodes that lie
+// within a band of the antagonist surface at the start, and the sphere through them. The seed
+// (Skirbutis et al. 2015, Fig. 7) fits the goat's occlusal surfaces with a sphere centred below
+// the lower jaw and its articular surfaces with a larger one above the arches, displaced
+// distally; for humans the Monson sphere is centred above the occlusal plane.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "engine/dynamics/model.h"
+#include "engine/geometry/sphere_fit.h"
+
+namespace quern {
+
+// World positions of the nodes of the given regions on `jaw` whose gap to the same region on the
+// other jaw, past the offsets, is under band_m at the initial pose.
+std::vector<Vec3> functionalNodes(const Model& model, Jaw jaw, const std::vector<std::string>& regions, double band_m);
+
+SphereFit fitFunctionalSphere(const Model& model, Jaw jaw, const std::vector<std::string>& regions, double band_m);
+
+}  // namespace quern

@@ -1,0 +1,30 @@
+// What each contact region carries at one instant: the resultant of the contact forces exerted on
+// the upper jaw by the lower jaw (as the seed's Fig. 4 arrows), reduced to its central axis, plus
+// the quantities that do not depend on the choice of origin.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "engine/analysis/wrench_reduction.h"
+#include "engine/dynamics/simulation.h"
+
+namespace quern {
+
+struct RegionResult {
+  std::string region;
+  CentralAxis axis;                     // F, M about the world origin, action point r
+  Vec3 centroid_W = Vec3::Zero();       // normal-force-weighted centroid of the contact points
+  bool has_centroid = false;
+  Vec3 pierce_W = Vec3::Zero();         // where the central axis crosses the upper region surface
+  bool has_pierce = false;
+  int contact_nodes = 0;
+  double area_m2 = 0;                   // mean of the two sides' contact areas in two-way contact
+  double max_penetration_m = 0;
+  double vertical_share_pct = 0;        // F.vertical as a percentage of the sum over regions
+  double F_over_clench = 0;             // |F| / initial clench force (seed Fig. 6)
+};
+
+std::vector<RegionResult> reduceRegions(const Simulation& sim);
+
+}  // namespace quern

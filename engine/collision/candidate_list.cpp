@@ -1,0 +1,49 @@
+#include "engine/collision/candidate_list.h"
+
+#include "engine/core/parallel.h"
+
+#include <algorithm>
+
+namespace quern {
+
+void CandidateList::rebuild(const ContactSurface& slave, const ContactSurface& master,
+                            const Iso3& X_MS, double skin_m) {
+  const int n = static_cast<int>(slave.nodeCount());
+  const double master_offset = master.maxOffset();
+  const Aabb& master_box = master.tree().bounds();
+  // Per-node results first (in parallel), then a serial compaction in node order.
+  std::vector<int> triangle(n, -1);
+  std::vector<double> slack(n, 0.0);
+#pragma omp parallel for schedule(static) if (n > kParallelMinimum)
+  for (int i = 0; i < n; ++i) {
+    const double reach = slave.nodeOffset(i) + master_offset + skin_m;
+    const Vec3 p_M = X_MS * slave.node(i);
+    if (master_box.squaredDistance(p_M) >= reach * reach) continue;
+    const SurfacePoint sp = master.closestByTree(p_M, reach);
+    if (!sp.found()) continue;
+    const double bound = sp.signed_distance - slave.nodeOffset(i) - master_offset;
+    if (bound >= skin_m) continue;
+    triangle[i] = sp.triangle;
+    slack[i] = std::max(0.0, bound);
+  }
+  entries.clear();
+  for (int i = 0; i < n; ++i)
+    if (triangle[i] >= 0) entries.push_back({i, triangle[i], 0.0, 0.0});
+  // Everything in the list is examined on the next evaluation.
+  odometer_m_ = 0;
+  travelled_since_build_m_ = 0;
+  skin_m_ = skin_m;
+  X_MS_previous_ = X_MS;
+  X_MS_build_ = X_MS;
+  built_ = true;
+  ++rebuilds_;
+}
+
+void CandidateList::advance(const ContactSurface& slave, const Iso3& X_MS) {
+  const double moved = motionBound(X_MS, X_MS_previous_, slave.boundCentre(), slave.boundRadius());
+  odometer_m_ += moved;
+  travelled_since_build_m_ = motionBound(X_MS, X_MS_build_, slave.boundCentre(), slave.boundRadius());
+  X_MS_previous_ = X_MS;
+}
+
+}  // namespace quern

@@ -1,0 +1,44 @@
+// All contact passes of a model at one pose: candidate gathering, exact node-to-facet queries,
+// penalty and friction forces, and their sum as a wrench on the lower jaw. The Simulation drives
+// it once per step; the benchmarks drive it along a prescribed path.
+#pragma once
+
+#include <vector>
+
+#include "engine/dynamics/model.h"
+
+namespace quern {
+
+struct JawKinematics {
+  Iso3 X_WL = Iso3::Identity();   // lower jaw body frame (centre of mass) in world
+  Vec3 v_com_W = Vec3::Zero();
+  Vec3 w_W = Vec3::Zero();
+};
+
+class ContactKernel {
+ public:
+  explicit ContactKernel(const Model& model);
+
+  // Rebuilds the candidate lists of the passes whose skin the jaw has moved through.
+  void gatherCandidates(const JawKinematics& jaw);
+  // Evaluates every due candidate at the pose given to gatherCandidates.
+  void computeContactForces();
+
+  const Vec3& force_W() const { return force_W_; }     // on the lower jaw
+  const Vec3& torque_W() const { return torque_W_; }   // about its centre of mass
+  // [pair][pass]
+  const std::vector<std::vector<ContactPassState>>& passStates() const { return passes_; }
+  int candidateRebuilds() const;
+  std::size_t candidateCount() const;
+  std::size_t activeCount() const;
+
+ private:
+  const Model& model_;
+  JawKinematics jaw_;
+  std::vector<std::vector<ContactPassState>> passes_;
+  std::vector<std::vector<RelativeMotion>> motion_;
+  Vec3 force_W_ = Vec3::Zero();
+  Vec3 torque_W_ = Vec3::Zero();
+};
+
+}  // namespace quern

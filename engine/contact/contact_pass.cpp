@@ -1,0 +1,78 @@
+#include "engine/contact/contact_pass.h"
+
+#include "engine/core/parallel.h"
+
+#include <algorithm>
+
+namespace quern {
+
+void gatherCandidates(const ContactSurface& slave, const ContactSurface& master,
+                      const Iso3& X_MS, double skin_m, ContactPassState& state) {
+  CandidateList& list = state.candidates;
+  if (list.built()) list.advance(slave, X_MS);
+  if (list.built() && !list.stale()) return;
+
+  const std::vector<CandidateList::Entry> old_entries = list.entries;
+  const std::vector<FrictionAnchor> old_anchors = state.anchors;
+  list.rebuild(slave, master, X_MS, skin_m);
+  // Carry friction anchors over: both lists are sorted by node index.
+  state.anchors.assign(list.entries.size(), FrictionAnchor{});
+  std::size_t j = 0;
+  for (std::size_t i = 0; i < list.entries.size(); ++i) {
+    while (j < old_entries.size() && old_entries[j].node < list.entries[i].node) ++j;
+    if (j < old_entries.size() && old_entries[j].node == list.entries[i].node)
+      state.anchors[i] = old_anchors[j];
+  }
+  state.results.assign(list.entries.size(), NodeContact{});
+}
+
+void computeContactForces(const ContactSurface& slave, const ContactSurface& master,
+                          const ContactPassModel& pass, const ContactLaw& law,
+                          const RelativeMotion& motion, const Iso3& X_WM, ContactPassState& state) {
+  CandidateList& list = state.candidates;
+  const int n = static_cast<int>(list.entries.size());
+  const double master_max_offset = master.maxOffset();
+  int fallbacks = 0;
+#pragma omp parallel for schedule(static) reduction(+ : fallbacks) if (n > kParallelMinimum)
+  for (int i = 0; i < n; ++i) {
+    CandidateList::Entry& e = list.entries[i];
+    NodeContact& out = state.results[i];
+    if (!list.due(e)) {
+      out.active = false;
+      continue;
+    }
+    const Vec3 p_M = motion.X_MS * slave.node(e.node);
+    SurfacePoint sp = master.closestByWalk(p_M, e.triangle);
+    if (!sp.found()) {
+      ++fallbacks;
+      sp = master.closestByTree(p_M, std::numeric_limits<double>::infinity());
+    }
+    e.triangle = sp.triangle;
+    const double slave_offset = slave.nodeOffset(e.node);
+    const double gap = sp.signed_distance - slave_offset - sp.offset_m;
+    list.markChecked(e, std::max(0.0, sp.signed_distance - slave_offset - master_max_offset));
+    if (gap >= 0.0) {
+      out = NodeContact{};
+      state.anchors[i].valid = false;
+      continue;
+    }
+    // The node's patch projected on the contact direction (into the master, -n).
+    const double area = std::max(0.0, -(motion.X_MS.linear() * slave.nodeVectorArea(e.node)).dot(sp.normal));
+    const double k = nodeStiffness(law.penalty, area, pass.pressure_share);
+    const Vec3 v_rel = motion.velocityAt(p_M);
+    const double f_n = normalForce(k, law.penalty.damping_s, -gap, v_rel.dot(sp.normal));
+    const Vec3 f_t = frictionForce(law.friction, k, f_n, p_M, sp.normal, state.anchors[i]);
+    out.active = true;
+    out.penetration_m = -gap;
+    out.normal_force_N = f_n;
+    out.stiffness_N_per_m = k;
+    out.area_m2 = area;
+    out.sticking = state.anchors[i].valid && f_t.norm() < law.friction.mu * f_n;
+    out.f_W = X_WM.linear() * (f_n * sp.normal + f_t);
+    out.p_W = X_WM * p_M;
+    out.n_W = X_WM.linear() * sp.normal;
+  }
+  state.walk_fallbacks += fallbacks;
+}
+
+}  // namespace quern

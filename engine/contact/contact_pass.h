@@ -1,0 +1,58 @@
+// One pass of node-to-surface contact: the nodes of a slave surface against the facets of a
+// master surface on the other jaw. Two-way contact runs two passes with the roles swapped.
+#pragma once
+
+#include <vector>
+
+#include "engine/collision/candidate_list.h"
+#include "engine/collision/contact_surface.h"
+#include "engine/core/jaw.h"
+#include "engine/contact/friction.h"
+#include "engine/contact/penalty.h"
+
+namespace quern {
+
+struct ContactLaw {
+  PenaltySettings penalty;
+  FrictionSettings friction;
+};
+
+struct ContactPassModel {
+  int slave_surface = -1;
+  int master_surface = -1;
+  Jaw slave_jaw = Jaw::kLower;
+  int region = -1;
+  double pressure_share = 1.0;  // 1/2 per pass in two-way contact under a pressure law
+};
+
+// What one candidate node does this step.
+struct NodeContact {
+  bool active = false;
+  double penetration_m = 0;
+  double normal_force_N = 0;
+  double stiffness_N_per_m = 0;
+  double area_m2 = 0;        // area the node presents along the contact normal
+  Vec3 f_W = Vec3::Zero();   // total force on the slave node, world frame
+  Vec3 p_W = Vec3::Zero();   // slave node position, world frame
+  Vec3 n_W = Vec3::Zero();   // master outward normal, world frame
+  bool sticking = false;
+};
+
+struct ContactPassState {
+  CandidateList candidates;
+  std::vector<FrictionAnchor> anchors;  // parallel to candidates.entries
+  std::vector<NodeContact> results;     // parallel to candidates.entries
+  int walk_fallbacks = 0;               // walks that did not settle and used the BVH
+};
+
+// Rebuilds the candidate list if the motion since its build reached the skin (keeping the
+// friction anchors of nodes that stay listed).
+void gatherCandidates(const ContactSurface& slave, const ContactSurface& master,
+                      const Iso3& X_MS, double skin_m, ContactPassState& state);
+
+// Evaluates every due candidate at the current relative motion. X_WM maps master to world.
+void computeContactForces(const ContactSurface& slave, const ContactSurface& master,
+                          const ContactPassModel& pass, const ContactLaw& law,
+                          const RelativeMotion& motion, const Iso3& X_WM, ContactPassState& state);
+
+}  // namespace quern

@@ -1,0 +1,41 @@
+// Normal penalty law for node-to-surface contact with thickness offsets.
+//
+// A slave node at signed distance d from the master surface, with thickness offsets t_s (its own)
+// and t_m (the master's, at the closest point), has the gap g = d - t_s - t_m and the penetration
+// delta = max(0, -g). The offsets are the shell thickness of LS-DYNA's contact (the seed's
+// cartilage: 0.7 mm on each joint surface, so joint contact starts at 1.4 mm separation).
+//
+// Normal force on the node, along the master's outward normal n:
+//   f_n = max(0, k_i delta - c_i v_n),   c_i = beta k_i,
+// where v_n = v_rel . n is the separating speed and beta (s) the stiffness-proportional damping.
+// k_i is either per node (the seed: 60000 N/m at each contacting node) or, for a pressure law,
+// k_i = kappa A_i with kappa in N/m^3 and A_i the node's share of the surface area projected on
+// the contact normal (see ContactSurface::nodeVectorArea), so that the patch pressure is
+// p = kappa delta whatever the mesh density. The max(0, .) keeps damping from
+// pulling the surfaces together.
+#pragma once
+
+namespace quern {
+
+enum class StiffnessLaw { kPerNode, kPressure };
+
+struct PenaltySettings {
+  StiffnessLaw law = StiffnessLaw::kPerNode;
+  double stiffness_N_per_m = 60000.0;     // per contacting node (seed value)
+  double pressure_N_per_m3 = 0.0;         // kappa, for StiffnessLaw::kPressure
+  double damping_s = 0.0;                 // beta, stiffness-proportional normal damping
+};
+
+// Stiffness of one node; `share` is 1/2 per pass when both surfaces' nodes are checked against
+// each other under a pressure law (each pass then carries half the patch pressure).
+inline double nodeStiffness(const PenaltySettings& s, double node_area_m2, double share) {
+  return s.law == StiffnessLaw::kPerNode ? s.stiffness_N_per_m : s.pressure_N_per_m3 * node_area_m2 * share;
+}
+
+inline double normalForce(double stiffness_N_per_m, double damping_s, double penetration_m,
+                          double separating_speed_m_per_s) {
+  const double f = stiffness_N_per_m * (penetration_m - damping_s * separating_speed_m_per_s);
+  return f > 0.0 ? f : 0.0;
+}
+
+}  // namespace quern

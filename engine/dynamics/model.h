@@ -1,0 +1,92 @@
+// The compiled model: everything a run needs that does not change during the run (MuJoCo's
+// mjModel). Built from a scenario by io/model_builder, or directly by tests. The changing state
+// lives in Simulation.
+//
+// Frames: W is the world, fixed to the upper jaw, with the scenario's axes (the seed's x
+// antero-posterior, y vertical = clench direction, z lateral, +z the right). L is the lower jaw's
+// body frame: its centre of mass and principal axes (what Bullet needs). Upper surfaces are held
+// in W, lower surfaces in L.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "engine/collision/contact_surface.h"
+#include "engine/contact/contact_pass.h"
+#include "engine/dynamics/clench_spring.h"
+#include "engine/dynamics/load_law.h"
+#include "engine/dynamics/rigid_body.h"
+
+namespace quern {
+
+struct SurfaceModel {
+  std::string region;
+  Jaw jaw;
+  ContactSurface surface;             // in W (upper) or L (lower)
+  std::vector<std::string> parts;     // the parts it was assembled from
+};
+
+struct ContactPairModel {
+  std::string region;
+  int upper_surface = -1;
+  int lower_surface = -1;
+  ContactLaw law;
+  std::vector<ContactPassModel> passes;  // two-way: lower nodes on upper facets and the reverse
+};
+
+// A force at a node fixed to the lower jaw, one law per world axis (the seed's control node NC).
+struct PointLoad {
+  std::string node;
+  Vec3 p_LN = Vec3::Zero();
+  std::array<LoadLaw, 3> force_N;
+  Vec3 at(double t_s) const { return Vec3(force_N[0].at(t_s), force_N[1].at(t_s), force_N[2].at(t_s)); }
+};
+
+struct NamedNode {
+  std::string name;
+  Vec3 p_LN = Vec3::Zero();
+};
+
+struct IntegratorSettings {
+  double dt_s = 5e-5;
+  double duration_s = 0.4;
+  double output_interval_s = 2e-3;
+  double mass_damping_per_s = 0.0;    // alpha: F = -alpha m v, T = -alpha I w
+  Vec3 gravity_W = Vec3::Zero();      // the seed's model has none
+  double skin_m = 1e-4;               // candidate-list skin (0.1 mm: about 3 x the penetrations)
+  long stepCount() const { return std::lround(duration_s / dt_s); }
+  long stepsPerOutput() const { return std::max(1L, std::lround(output_interval_s / dt_s)); }
+};
+
+struct Phase {
+  std::string name;
+  double end_s = 0;
+};
+
+struct Model {
+  std::string name;
+  RigidBodySettings lower_body;
+  Iso3 X_LW0 = Iso3::Identity();       // inverse of lower_body.X_WB0
+  std::vector<SurfaceModel> surfaces;
+  std::vector<ContactPairModel> pairs;  // one per reported region
+  std::vector<ClenchSpring> springs;
+  std::vector<PointLoad> loads;
+  std::vector<NamedNode> nodes;         // auxiliary nodes on the lower jaw (NC, NR, NL, ...)
+  IntegratorSettings integrator;
+  std::vector<Phase> phases;
+  Vec3 vertical_W = Vec3::UnitY();      // the direction of the "vertical" shares (clench axis)
+
+  double initialClenchForce_N() const {
+    Vec3 f = Vec3::Zero();
+    for (const ClenchSpring& s : springs) f += s.initialForce_N() * s.axis_W;
+    return f.norm();
+  }
+  const NamedNode* findNode(const std::string& node_name) const {
+    for (const NamedNode& n : nodes)
+      if (n.name == node_name) return &n;
+    return nullptr;
+  }
+};
+
+}  // namespace quern

@@ -1,0 +1,47 @@
+// The lower jaw as a Bullet rigid body. Bullet integrates (semi-implicit Euler in
+// btDiscreteDynamicsWorld); every force is ours and reaches Bullet as one wrench per step.
+//
+// Bullet traps handled here (../shared/notes/contact-kernel-findings.md):
+// - forces are applied and cleared in a pre-tick internal callback, once per substep;
+// - stepSimulation(dt, 0) takes exactly one step of dt;
+// - the body never sleeps (DISABLE_DEACTIVATION);
+// - its shape is a btEmptyShape in no collision group, so Bullet computes no contact of its own;
+// - its frame is the centre of mass with principal axes (Bullet's inertia is diagonal);
+// - world gravity is zero: gravity, when a scenario has it, is one of our applied forces.
+#pragma once
+
+#include <memory>
+
+#include "engine/core/types.h"
+
+namespace quern {
+
+struct RigidBodySettings {
+  double mass_kg = 1.0;
+  Vec3 principal_inertia_kg_m2 = Vec3::Ones();  // about the centre of mass, body axes
+  Iso3 X_WB0 = Iso3::Identity();                 // initial pose: centre of mass, principal axes
+};
+
+class RigidBody {
+ public:
+  explicit RigidBody(const RigidBodySettings& settings);
+  ~RigidBody();
+  RigidBody(const RigidBody&) = delete;
+  RigidBody& operator=(const RigidBody&) = delete;
+
+  Iso3 pose() const;          // X_WB
+  Vec3 linearVelocity() const;   // of the centre of mass, world
+  Vec3 angularVelocity() const;  // world
+  void setVelocity(const Vec3& v_W, const Vec3& w_W);
+  Mat3 inertiaWorld() const;
+  double mass() const;
+
+  // Advances by dt under the wrench (force at the centre of mass, torque about it; world).
+  void step(double dt_s, const Vec3& force_W, const Vec3& torque_W);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace quern

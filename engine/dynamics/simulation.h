@@ -1,0 +1,79 @@
+// The changing state of a run (MuJoCo's mjData) and the step that advances it.
+//
+// One step, in order (docs/architecture.md has a section per stage):
+//   gatherCandidates()      rebuild the contact candidate lists if the jaw moved by the skin
+//   computeContactForces()  exact node-to-facet penalty contact with offsets and friction
+//   applySprings()          pre-strained clench springs
+//   applyLoads()            control-node force laws, gravity, mass-proportional damping
+//   record()                hand the consistent state at t_n to the observer (output steps only)
+//   integrate()             Bullet advances the lower jaw by dt under the summed wrench
+#pragma once
+
+#include <vector>
+
+#include "engine/contact/contact_kernel.h"
+#include "engine/dynamics/model.h"
+
+namespace quern {
+
+class Simulation;
+
+class StepObserver {
+ public:
+  virtual ~StepObserver() = default;
+  virtual void observe(const Simulation& sim) = 0;
+};
+
+struct AppliedForces {
+  Vec3 contact_F_W = Vec3::Zero();    // on the lower jaw
+  Vec3 contact_T_W = Vec3::Zero();    // about its centre of mass
+  std::vector<Vec3> spring_F_W;       // per spring, on the lower jaw
+  std::vector<Vec3> load_F_W;         // per point load
+  Vec3 total_F_W = Vec3::Zero();
+  Vec3 total_T_W = Vec3::Zero();
+};
+
+class Simulation {
+ public:
+  explicit Simulation(const Model& model, StepObserver* observer = nullptr);
+
+  void step();
+  // Evaluates the forces at the current state and records it without advancing (the last output).
+  void finish();
+  void setVelocity(const Vec3& v_W, const Vec3& w_W) { body_.setVelocity(v_W, w_W); }
+
+  const Model& model() const { return model_; }
+  long stepIndex() const { return step_; }
+  double time_s() const { return static_cast<double>(step_) * model_.integrator.dt_s; }
+  bool done() const { return step_ >= model_.integrator.stepCount(); }
+  Iso3 X_WL() const { return body_.pose(); }
+  Vec3 linearVelocity_W() const { return body_.linearVelocity(); }
+  Vec3 angularVelocity_W() const { return body_.angularVelocity(); }
+  Mat3 inertia_W() const { return body_.inertiaWorld(); }
+  const AppliedForces& forces() const { return forces_; }
+  // [pair][pass]
+  const std::vector<std::vector<ContactPassState>>& passStates() const { return contact_.passStates(); }
+
+  double kineticEnergy_J() const;
+  double springEnergy_J() const;
+  // Penalty potential sum k delta^2 / 2 over active nodes (the frictionless, undamped part).
+  double contactEnergy_J() const;
+  int candidateRebuilds() const { return contact_.candidateRebuilds(); }
+
+ private:
+  void gatherCandidates();
+  void computeContactForces();
+  void applySprings();
+  void applyLoads();
+  void record();
+  void integrate();
+
+  const Model& model_;
+  RigidBody body_;
+  StepObserver* observer_;
+  ContactKernel contact_;
+  AppliedForces forces_;
+  long step_ = 0;
+};
+
+}  // namespace quern

@@ -1,0 +1,31 @@
+// A part: one mesh of a jaw, in a named region, in the world frame at the start of a run.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "engine/core/jaw.h"
+#include "engine/geometry/tri_mesh.h"
+
+namespace quern {
+
+struct Part {
+  std::string name;     // e.g. "lower_LDA"
+  Jaw jaw = Jaw::kLower;
+  std::string region;   // LDA, RDA, LJ, RJ, ...
+  TriMesh mesh_W;       // metres, world frame
+  bool closed = true;   // a closed solid (checked); false for a one-sided open patch
+};
+
+// A named point a geometry source knows about (e.g. a joint-head centre), world frame, metres.
+struct Landmark {
+  std::string name;
+  Vec3 p_W = Vec3::Zero();
+};
+
+struct PartSet {
+  std::vector<Part> parts;
+  std::vector<Landmark> landmarks;
+};
+
+}  // namespace quern

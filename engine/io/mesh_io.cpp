@@ -1,0 +1,73 @@
+#include "engine/io/mesh_io.h"
+
+#include <assimp/Exporter.hpp>
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <filesystem>
+
+#include "engine/core/error.h"
+#include "engine/core/tolerances.h"
+
+namespace quern::io {
+
+TriMesh loadMesh(const std::string& path, double unit_m) {
+  if (!std::filesystem::exists(path)) throw InputError(path, "", -1, "mesh file not found");
+  Assimp::Importer importer;
+  // JoinIdenticalVertices: STL stores three separate vertices per triangle.
+  const aiScene* scene = importer.ReadFile(
+      path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_DropNormals);
+  if (!scene || !scene->mRootNode) throw InputError(path, "", -1, std::string("cannot read mesh: ") + importer.GetErrorString());
+  TriMesh mesh;
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh* am = scene->mMeshes[m];
+    const int base = static_cast<int>(mesh.vertices.size());
+    for (unsigned v = 0; v < am->mNumVertices; ++v)
+      mesh.vertices.emplace_back(Vec3(am->mVertices[v].x, am->mVertices[v].y, am->mVertices[v].z) * unit_m);
+    for (unsigned f = 0; f < am->mNumFaces; ++f) {
+      const aiFace& face = am->mFaces[f];
+      if (face.mNumIndices != 3) continue;  // points and lines
+      mesh.triangles.emplace_back(base + static_cast<int>(face.mIndices[0]), base + static_cast<int>(face.mIndices[1]),
+                                  base + static_cast<int>(face.mIndices[2]));
+    }
+  }
+  if (mesh.triangles.empty()) throw InputError(path, "", -1, "the file holds no triangles");
+  // Meshes split into groups repeat their seam vertices; join them (1 um in any sane unit).
+  weldVertices(mesh, tol::kWeld_m);
+  return mesh;
+}
+
+void saveMesh(const std::string& path, const TriMesh& mesh, double unit_m) {
+  aiScene scene;
+  scene.mRootNode = new aiNode();
+  scene.mMaterials = new aiMaterial*[1]{new aiMaterial()};
+  scene.mNumMaterials = 1;
+  scene.mMeshes = new aiMesh*[1]{new aiMesh()};
+  scene.mNumMeshes = 1;
+  scene.mRootNode->mMeshes = new unsigned[1]{0};
+  scene.mRootNode->mNumMeshes = 1;
+  aiMesh* am = scene.mMeshes[0];
+  am->mPrimitiveTypes = aiPrimitiveType_TRIANGLE;
+  am->mNumVertices = static_cast<unsigned>(mesh.vertexCount());
+  am->mVertices = new aiVector3D[am->mNumVertices];
+  for (unsigned i = 0; i < am->mNumVertices; ++i) {
+    const Vec3 p = mesh.vertices[i] / unit_m;
+    am->mVertices[i] = aiVector3D(static_cast<ai_real>(p.x()), static_cast<ai_real>(p.y()), static_cast<ai_real>(p.z()));
+  }
+  am->mNumFaces = static_cast<unsigned>(mesh.triangleCount());
+  am->mFaces = new aiFace[am->mNumFaces];
+  for (unsigned f = 0; f < am->mNumFaces; ++f) {
+    am->mFaces[f].mNumIndices = 3;
+    am->mFaces[f].mIndices = new unsigned[3];
+    for (int k = 0; k < 3; ++k) am->mFaces[f].mIndices[k] = static_cast<unsigned>(mesh.triangles[f][k]);
+  }
+  const std::string ext = std::filesystem::path(path).extension().string();
+  const std::string format = ext == ".stl" ? "stlb" : ext == ".ply" ? "plyb" : ext == ".obj" ? "obj" : "";
+  if (format.empty()) throw InputError(path, "", -1, "unsupported mesh extension (use .stl, .obj or .ply)");
+  Assimp::Exporter exporter;
+  if (exporter.Export(&scene, format, path) != AI_SUCCESS)
+    throw InputError(path, "", -1, std::string("cannot write mesh: ") + exporter.GetErrorString());
+}
+
+}  // namespace quern::io

@@ -1,0 +1,19 @@
+// Reading and writing triangle meshes in any format assimp handles (STL, OBJ, PLY, OFF, ...).
+// Files carry no reliable unit (STL has none), so the caller states it: unit_m is the length of
+// one file unit in metres (1e-3 for millimetres).
+#pragma once
+
+#include <string>
+
+#include "engine/geometry/tri_mesh.h"
+
+namespace quern::io {
+
+// Loads every mesh in the file as one surface, triangulated, identical vertices joined.
+// Throws InputError naming the file when it cannot be read or holds no triangles.
+TriMesh loadMesh(const std::string& path, double unit_m);
+
+// Writes the mesh; the format follows the extension (.stl binary, .obj, .ply).
+void saveMesh(const std::string& path, const TriMesh& mesh, double unit_m);
+
+}  // namespace quern::io

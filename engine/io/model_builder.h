@@ -1,0 +1,34 @@
+// Compiles a Scenario into a Model: gathers the parts (generated or read from mesh files), checks
+// them, applies the scenario's edits, computes the lower jaw's mass properties and body frame,
+// assembles one contact surface per jaw and region, places the auxiliary nodes, springs and
+// loads, and chooses the time step.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "engine/dynamics/model.h"
+#include "engine/dynamics/stable_time_step.h"
+#include "engine/geometry/mass_properties.h"
+#include "engine/geometry/part.h"
+#include "engine/io/scenario.h"
+
+namespace quern::io {
+
+// A geometry generator known by name to scenarios (`geometry: {generator: goat_jaw, ...}`).
+using GeneratorFunction = std::function<PartSet(const GeneratorSettings&)>;
+void registerGenerator(const std::string& name, GeneratorFunction generator);
+bool hasGenerator(const std::string& name);
+
+struct BuiltModel {
+  Model model;
+  PartSet parts;                      // world frame at the start, after edits
+  MassProperties lower_mass;          // world frame
+  StableStep initial_stable_step;     // from every node within the skin at the start
+  std::vector<std::string> warnings;
+};
+
+BuiltModel buildModel(const Scenario& scenario);
+
+}  // namespace quern::io

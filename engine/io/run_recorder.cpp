@@ -1,0 +1,233 @@
+#include "engine/io/run_recorder.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "engine/core/error.h"
+#include "engine/io/scenario_json.h"
+
+namespace quern::io {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kMm = 1e3;  // metres to millimetres at the I/O boundary
+
+nlohmann::json mmJson(const Vec3& v) { return {v.x() * kMm, v.y() * kMm, v.z() * kMm}; }
+nlohmann::json vecJson(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+
+const char* kindName(ResultantKind k) {
+  return k == ResultantKind::kForce ? "force" : k == ResultantKind::kCouple ? "couple" : "none";
+}
+
+// The node whose motion pose.csv follows: the first loaded node, else the first auxiliary node.
+Vec3 controlNode_L(const Model& model) {
+  if (!model.loads.empty()) return model.loads.front().p_LN;
+  if (!model.nodes.empty()) return model.nodes.front().p_LN;
+  return Vec3::Zero();
+}
+
+nlohmann::json regionJson(const RegionResult& r) {
+  nlohmann::json j = {{"resultant", kindName(r.axis.kind)},
+                      {"vertical_share_pct", r.vertical_share_pct},
+                      {"F_over_clench", r.F_over_clench},
+                      {"F_N", vecJson(r.axis.F)},
+                      {"M_Nm", vecJson(r.axis.M_O)},
+                      {"contact_nodes", r.contact_nodes},
+                      {"area_mm2", r.area_m2 * 1e6},
+                      {"max_pen_mm", r.max_penetration_m * kMm}};
+  if (r.axis.kind == ResultantKind::kForce) j["action_point_mm"] = mmJson(r.axis.r);
+  if (r.has_centroid) j["centroid_mm"] = mmJson(r.centroid_W);
+  if (r.has_pierce) j["pierce_mm"] = mmJson(r.pierce_W);
+  return j;
+}
+
+}  // namespace
+
+RunRecorder::RunRecorder(const BuiltModel& built, const Scenario& scenario, const std::string& out_dir, Progress progress)
+    : built_(built), scenario_(scenario), dir_(out_dir), progress_(std::move(progress)) {
+  std::error_code ec;
+  fs::create_directories(fs::path(dir_) / "contacts", ec);
+  if (ec) throw InputError(dir_, "--out", -1, "cannot create the output folder: " + ec.message());
+  const Model& model = built.model;
+  resultants_ = std::make_unique<CsvWriter>(
+      (fs::path(dir_) / "resultants.csv").string(),
+      std::vector<std::string>{"time_s", "t_dimless", "region", "resultant", "Fx_N", "Fy_N", "Fz_N", "Mx_Nm", "My_Nm", "Mz_Nm",
+                               "ax_mm", "ay_mm", "az_mm", "cx_mm", "cy_mm", "cz_mm", "px_mm", "py_mm", "pz_mm", "Mcx_Nm",
+                               "Mcy_Nm", "Mcz_Nm", "contact_nodes", "area_mm2", "max_pen_mm", "vertical_share_pct", "F_over_clench"});
+  std::vector<std::string> pose_columns{"time_s", "t_dimless", "NCx_mm", "NCy_mm", "NCz_mm", "dNCx_mm", "dNCy_mm", "dNCz_mm",
+                                        "qw", "qx", "qy", "qz", "rx_deg", "ry_deg", "rz_deg"};
+  for (const ClenchSpring& s : model.springs)
+    for (const char* a : {"x", "y", "z"}) pose_columns.push_back("spring_" + s.name + "_F" + a + "_N");
+  for (const PointLoad& l : model.loads)
+    for (const char* a : {"x", "y", "z"}) pose_columns.push_back("load_" + l.node + "_F" + a + "_N");
+  for (const char* a : {"x", "y", "z"}) pose_columns.push_back(std::string("contact_F") + a + "_N");
+  pose_columns.push_back("kinetic_J");
+  pose_ = std::make_unique<CsvWriter>((fs::path(dir_) / "pose.csv").string(), pose_columns);
+
+  const long outputs = model.integrator.stepCount() / model.integrator.stepsPerOutput() + 1;
+  const int frames = scenario.output.vtk_frames;
+  outputs_per_frame_ = frames > 0 ? std::max(1L, outputs / frames) : 0;
+  for (const Phase& p : model.phases) phases_.push_back({p.name, p.end_s, -1, {}});
+  p_W_control0_ = model.lower_body.X_WB0 * controlNode_L(model);
+  warnings_ = built.warnings;
+}
+
+void RunRecorder::observe(const Simulation& sim) {
+  const std::vector<RegionResult> regions = reduceRegions(sim);
+  writeResultants(sim, regions);
+  writePose(sim);
+  if (outputs_per_frame_ > 0 && (outputs_seen_ % outputs_per_frame_ == 0 || sim.done())) writeVtkFrame(sim);
+  ++outputs_seen_;
+
+  const double t = sim.time_s();
+  // Half a step of slack: output times are whole multiples of dt.
+  const double slack = 0.5 * sim.model().integrator.dt_s;
+  for (PhaseSnapshot& p : phases_)
+    if (t <= p.end_s + slack) {
+      p.t_s = t;
+      p.regions = regions;
+    }
+
+  // The critical step with the contacts active now; warn once if dt exceeds it.
+  const StableStep stable = estimateStableStep(sim);
+  min_critical_dt_s_ = std::min(min_critical_dt_s_, stable.critical_dt_s);
+  max_active_nodes_ = std::max(max_active_nodes_, stable.springs);
+  const double dt = sim.model().integrator.dt_s;
+  if (!warned_unstable_ && dt > stable.critical_dt_s) {
+    warned_unstable_ = true;
+    warnings_.push_back("at t = " + formatNumber(t) + " s the time step " + formatNumber(dt) +
+                        " s exceeds the critical step " + formatNumber(stable.critical_dt_s) + " s of the active contacts");
+  }
+  if (progress_) progress_(t, sim.model().integrator.duration_s);
+}
+
+void RunRecorder::writeResultants(const Simulation& sim, const std::vector<RegionResult>& regions) {
+  const double t = sim.time_s();
+  const double T = sim.model().integrator.duration_s;
+  for (const RegionResult& r : regions) {
+    CsvWriter& w = *resultants_;
+    const bool force = r.axis.kind == ResultantKind::kForce;
+    w.add(t).add(t / T).add(r.region).add(std::string(kindName(r.axis.kind)));
+    for (int k = 0; k < 3; ++k) w.add(r.axis.F[k]);
+    for (int k = 0; k < 3; ++k) w.add(r.axis.M_O[k]);
+    for (int k = 0; k < 3; ++k) w.add(force ? std::optional<double>(r.axis.r[k] * kMm) : std::nullopt);
+    for (int k = 0; k < 3; ++k) w.add(r.has_centroid ? std::optional<double>(r.centroid_W[k] * kMm) : std::nullopt);
+    for (int k = 0; k < 3; ++k) w.add(r.has_pierce ? std::optional<double>(r.pierce_W[k] * kMm) : std::nullopt);
+    for (int k = 0; k < 3; ++k) w.add(r.axis.M_c[k]);
+    w.add(r.contact_nodes).add(r.area_m2 * 1e6).add(r.max_penetration_m * kMm).add(r.vertical_share_pct).add(r.F_over_clench);
+    w.endRow();
+  }
+  resultants_->flush();
+}
+
+void RunRecorder::writePose(const Simulation& sim) {
+  const Model& model = sim.model();
+  const Iso3 X_WL = sim.X_WL();
+  const Vec3 p = X_WL * controlNode_L(model);
+  const Quat q(Mat3(X_WL.linear() * model.lower_body.X_WB0.linear().transpose()));
+  const Eigen::AngleAxisd aa(q);
+  const Vec3 rotvec_deg = aa.axis() * aa.angle() * 180.0 / 3.14159265358979323846;
+  CsvWriter& w = *pose_;
+  w.add(sim.time_s()).add(sim.time_s() / model.integrator.duration_s);
+  for (int k = 0; k < 3; ++k) w.add(p[k] * kMm);
+  for (int k = 0; k < 3; ++k) w.add((p - p_W_control0_)[k] * kMm);
+  w.add(q.w()).add(q.x()).add(q.y()).add(q.z());
+  for (int k = 0; k < 3; ++k) w.add(rotvec_deg[k]);
+  for (const Vec3& f : sim.forces().spring_F_W)
+    for (int k = 0; k < 3; ++k) w.add(f[k]);
+  for (const Vec3& f : sim.forces().load_F_W)
+    for (int k = 0; k < 3; ++k) w.add(f[k]);
+  for (int k = 0; k < 3; ++k) w.add(sim.forces().contact_F_W[k]);
+  w.add(sim.kineticEnergy_J());
+  w.endRow();
+  pose_->flush();
+}
+
+void RunRecorder::writeVtkFrame(const Simulation& sim) {
+  const Model& model = sim.model();
+  const Iso3 X_WL = sim.X_WL();
+  std::vector<VtkPiece> pieces(model.surfaces.size());
+  for (std::size_t s = 0; s < model.surfaces.size(); ++s) {
+    const SurfaceModel& sm = model.surfaces[s];
+    VtkPiece& piece = pieces[s];
+    piece.mesh = &sm.surface.mesh();
+    piece.X_W = sm.jaw == Jaw::kLower ? X_WL : Iso3::Identity();
+    piece.jaw = sm.jaw == Jaw::kLower ? 1 : 0;
+    piece.pressure_MPa.assign(sm.surface.nodeCount(), 0.0);
+    piece.force_N.assign(sm.surface.nodeCount(), Vec3::Zero());
+    for (std::size_t i = 0; i < model.pairs.size(); ++i)
+      if (model.pairs[i].upper_surface == static_cast<int>(s) || model.pairs[i].lower_surface == static_cast<int>(s))
+        piece.region_id = static_cast<int>(i);
+  }
+  for (std::size_t i = 0; i < model.pairs.size(); ++i)
+    for (std::size_t k = 0; k < model.pairs[i].passes.size(); ++k) {
+      const ContactPassModel& pass = model.pairs[i].passes[k];
+      const ContactPassState& state = sim.passStates()[i][k];
+      VtkPiece& piece = pieces[pass.slave_surface];
+      for (std::size_t e = 0; e < state.results.size(); ++e) {
+        const NodeContact& c = state.results[e];
+        if (!c.active) continue;
+        const int node = state.candidates.entries[e].node;
+        piece.force_N[node] = c.f_W;
+        piece.pressure_MPa[node] = c.area_m2 > 0 ? c.normal_force_N / c.area_m2 * 1e-6 : 0.0;
+      }
+    }
+  char name[32];
+  std::snprintf(name, sizeof name, "frame_%05zu.vtp", frames_.size());
+  writeVtp((fs::path(dir_) / "contacts" / name).string(), pieces, 1e-3);
+  frames_.push_back({sim.time_s(), name});
+  writePvd((fs::path(dir_) / "contacts" / "contacts.pvd").string(), frames_);
+}
+
+void RunRecorder::writeSummary(const Simulation& sim, const RunStats& stats) {
+  const Model& model = sim.model();
+  nlohmann::json j;
+  j["scenario"] = toJson(scenario_);
+  nlohmann::json& m = j["model"];
+  std::size_t nodes = 0, triangles = 0;
+  for (const SurfaceModel& s : model.surfaces) {
+    m["surfaces"].push_back({{"region", s.region}, {"jaw", jawName(s.jaw)}, {"parts", s.parts},
+                             {"nodes", s.surface.nodeCount()}, {"triangles", s.surface.mesh().triangleCount()},
+                             {"area_mm2", surfaceArea(s.surface.mesh()) * 1e6}});
+    nodes += s.surface.nodeCount();
+    triangles += s.surface.mesh().triangleCount();
+  }
+  m["nodes"] = nodes;
+  m["triangles"] = triangles;
+  for (const ContactPairModel& p : model.pairs) m["regions"].push_back(p.region);
+  m["lower_jaw"] = {{"mass_kg", model.lower_body.mass_kg},
+                    {"centre_of_mass_mm", mmJson(model.lower_body.X_WB0.translation())},
+                    {"principal_inertia_kg_mm2", vecJson(model.lower_body.principal_inertia_kg_m2 * 1e6)}};
+  for (const NamedNode& n : model.nodes) m["nodes_mm"][n.name] = mmJson(model.lower_body.X_WB0 * n.p_LN);
+  nlohmann::json& c = j["clench"];
+  for (const ClenchSpring& s : model.springs)
+    c["springs"].push_back({{"node", s.name}, {"stiffness_N_per_m", s.stiffness_N_per_m}, {"prestrain_mm", s.prestrain_m * kMm},
+                            {"initial_force_N", s.initialForce_N()}});
+  c["total_N"] = model.initialClenchForce_N();
+  j["time_step"] = {{"dt_s", model.integrator.dt_s},
+                    {"initial_critical_dt_s", built_.initial_stable_step.critical_dt_s},
+                    {"min_running_critical_dt_s", std::isfinite(min_critical_dt_s_) ? nlohmann::json(min_critical_dt_s_) : nlohmann::json(nullptr)},
+                    {"max_active_springs", max_active_nodes_},
+                    {"steps", stats.steps},
+                    {"output_interval_s", model.integrator.output_interval_s}};
+  j["run"] = {{"wall_s", stats.wall_s},
+              {"simulated_s", sim.time_s()},
+              {"sim_per_wall", stats.wall_s > 0 ? sim.time_s() / stats.wall_s : 0.0},
+              {"threads", stats.threads},
+              {"candidate_rebuilds", sim.candidateRebuilds()}};
+  j["warnings"] = warnings_;
+  for (const PhaseSnapshot& p : phases_) {
+    nlohmann::json pj = {{"name", p.name}, {"end_s", p.end_s}, {"end_t_dimless", p.end_s / model.integrator.duration_s},
+                         {"snapshot_s", p.t_s}};
+    for (const RegionResult& r : p.regions) pj["regions"][r.region] = regionJson(r);
+    j["phases"].push_back(pj);
+  }
+  std::ofstream out(fs::path(dir_) / "summary.json");
+  if (!out) throw InputError(dir_ + "/summary.json", "", -1, "cannot write this file");
+  out << j.dump(2) << '\n';
+}
+
+}  // namespace quern::io

@@ -1,0 +1,66 @@
+// Writes a run's results as it goes: resultants.csv and pose.csv rows at every output step
+// (flushed, so an interrupted run keeps what it wrote), VTK frames, phase snapshots, and at the
+// end summary.json and the .pvd index.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "engine/analysis/region_report.h"
+#include "engine/io/csv_writer.h"
+#include "engine/io/model_builder.h"
+#include "engine/io/vtk_writer.h"
+
+namespace quern::io {
+
+struct PhaseSnapshot {
+  std::string name;
+  double end_s = 0;
+  double t_s = -1;                      // time of the snapshot (the last output at or before end_s)
+  std::vector<RegionResult> regions;
+  bool reached() const { return t_s >= 0; }
+};
+
+struct RunStats {
+  double wall_s = 0;
+  long steps = 0;
+  int threads = 1;
+};
+
+class RunRecorder : public StepObserver {
+ public:
+  using Progress = std::function<void(double t_s, double duration_s)>;
+  RunRecorder(const BuiltModel& built, const Scenario& scenario, const std::string& out_dir, Progress progress = {});
+
+  void observe(const Simulation& sim) override;
+  void writeSummary(const Simulation& sim, const RunStats& stats);
+
+  const std::vector<PhaseSnapshot>& phases() const { return phases_; }
+  const std::vector<std::string>& warnings() const { return warnings_; }
+
+ private:
+  void writeResultants(const Simulation& sim, const std::vector<RegionResult>& regions);
+  void writePose(const Simulation& sim);
+  void writeVtkFrame(const Simulation& sim);
+
+  const BuiltModel& built_;
+  const Scenario& scenario_;
+  std::string dir_;
+  Progress progress_;
+  std::unique_ptr<CsvWriter> resultants_;
+  std::unique_ptr<CsvWriter> pose_;
+  std::vector<PvdEntry> frames_;
+  long outputs_seen_ = 0;
+  long outputs_per_frame_ = 1;
+  std::vector<PhaseSnapshot> phases_;
+  std::vector<std::string> warnings_;
+  bool warned_unstable_ = false;
+  double min_critical_dt_s_ = std::numeric_limits<double>::infinity();
+  std::size_t max_active_nodes_ = 0;
+  Vec3 p_W_control0_ = Vec3::Zero();
+};
+
+}  // namespace quern::io

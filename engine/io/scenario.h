@@ -1,0 +1,160 @@
+// A scenario: the study a user writes in YAML (scenarios/*.yaml), read into settings with every
+// default resolved. io/model_builder compiles it into a Model.
+//
+// A scenario may name a `base:` scenario and change only what differs: its keys override the
+// base's (a list replaces the base's list), and its `edits:` (geometric changes such as moving a
+// region) are applied after the base's. Paths are relative to the file that names them, and
+// `${VAR:-default}` expands from the environment.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/contact/contact_pass.h"
+#include "engine/core/jaw.h"
+#include "engine/core/types.h"
+#include "engine/dynamics/load_law.h"
+
+namespace quern::io {
+
+struct PartSettings {
+  std::string name;
+  Jaw jaw = Jaw::kLower;
+  std::string region;
+  std::string mesh_path;     // resolved
+  double unit_m = 1e-3;      // length of one file unit
+  bool closed = true;        // require a closed solid
+};
+
+struct GeneratorSettings {
+  std::string name;          // registered generator, e.g. "goat_jaw"
+  std::string recipe_path;   // resolved
+  YAML::Node overrides;      // recipe keys given inline in the scenario
+  std::string overrides_file;
+};
+
+struct MassSettings {
+  bool from_meshes = true;
+  double density_kg_per_m3 = 1900.0;
+  double mass_kg = 0;
+  Vec3 p_Wcom = Vec3::Zero();
+  Mat3 inertia_kg_m2 = Mat3::Zero();   // about the centre of mass, world axes
+};
+
+struct RegionSettings {
+  std::string name;
+  double offset_upper_m = 0;
+  double offset_lower_m = 0;
+};
+
+enum class ContactMode { kTwoWay, kLowerNodes, kUpperNodes };
+
+// A time given in seconds or as a fraction of the duration (t_dimless), resolved at build so that
+// a derived scenario that changes the duration keeps its phases in proportion.
+struct TimeValue {
+  double value = 0;
+  bool dimless = false;
+  double seconds(double duration_s) const { return dimless ? value * duration_s : value; }
+};
+
+struct LawSettings {
+  LoadLaw::Kind kind = LoadLaw::Kind::kZero;
+  TimeValue start, t0, t1;
+  double value_N = 0, from_N = 0, to_N = 0;
+  double amplitude_N = 0, frequency_Hz = 0, phase_rad = 0, offset_N = 0;
+  std::vector<double> table_t;
+  bool table_dimless = false;
+  std::vector<double> table_F_N;
+  LoadLaw resolve(double duration_s) const;
+};
+
+struct PairSettings {
+  std::string region;
+  ContactLaw law;                 // resolved from the scenario's contact defaults and overrides
+  ContactMode mode = ContactMode::kTwoWay;
+  YAML::Node overrides;           // the pair's own keys, applied over the defaults
+  std::string file;
+};
+
+struct NodeSettings {
+  std::string name;
+  std::string landmark;      // either a landmark name ...
+  std::optional<Vec3> p_W;   // ... or a point
+};
+
+struct SpringSettings {
+  std::string node;
+  double stiffness_N_per_m = 50000.0;
+  double prestrain_m = 0.013;
+};
+
+struct LoadSettings {
+  std::string node;
+  std::array<LawSettings, 3> force;
+};
+
+struct EditSettings {
+  enum class Kind { kMove };
+  Kind kind = Kind::kMove;
+  Jaw jaw = Jaw::kLower;
+  std::string region;
+  Vec3 translation_m = Vec3::Zero();
+  Vec3 rotation_axis = Vec3::UnitZ();
+  double rotation_rad = 0;
+  Vec3 rotation_centre_m = Vec3::Zero();
+  std::string file;          // where it was written, for messages
+  int line = -1;
+};
+
+struct TimeSettings {
+  double duration_s = 0.4;
+  std::optional<double> dt_s;         // empty: automatic (a fraction of the critical step)
+  double dt_safety = 0.5;             // automatic dt = safety x critical
+  double output_interval_s = 2e-3;
+  double mass_damping_per_s = 0;
+  Vec3 gravity_m_per_s2 = Vec3::Zero();
+};
+
+struct PhaseSettings {
+  std::string name;
+  TimeValue end;
+};
+
+struct OutputSettings {
+  int vtk_frames = 40;       // VTK frames over the run (0: none)
+};
+
+struct Scenario {
+  std::string file;          // the scenario file (absolute)
+  std::string name;
+  std::string description;
+  std::vector<std::string> bases;   // the chain of base files, nearest first
+  std::optional<GeneratorSettings> generator;
+  std::vector<PartSettings> parts;
+  MassSettings mass;
+  std::vector<RegionSettings> regions;     // offsets
+  ContactLaw default_law;
+  ContactMode default_mode = ContactMode::kTwoWay;
+  double skin_m = 1e-4;
+  std::vector<PairSettings> pairs;
+  Vec3 clench_axis_W = Vec3::UnitY();
+  std::vector<NodeSettings> nodes;
+  std::vector<SpringSettings> springs;
+  std::vector<LoadSettings> loads;
+  std::vector<EditSettings> edits;
+  TimeSettings time;
+  std::vector<PhaseSettings> phases;
+  OutputSettings output;
+};
+
+// Reads a scenario file (following its base chain). Throws InputError naming file, key and line.
+Scenario loadScenario(const std::string& path);
+
+// "${VAR:-default}" and "${VAR}" expanded from the environment; relative paths joined to dir.
+std::string resolvePath(const std::string& text, const std::string& relative_to_dir);
+
+}  // namespace quern::io

@@ -1,0 +1,37 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Tier-1 unit tests and tier-2 closed-form benchmarks: one executable per test file, mirroring
+# the source tree (engine/contact/penalty.cpp <-> tests/contact/penalty_test.cpp).
+function(quern_add_test source)
+  get_filename_component(name ${source} NAME_WE)
+  get_filename_component(dir ${source} DIRECTORY)
+  string(REPLACE "/" "_" prefix "${dir}")
+  set(target "${prefix}_${name}")
+  add_executable(${target} ${source})
+  target_link_libraries(${target} PRIVATE quern_engine quern_generators GTest::gtest GTest::gmock GTest::gtest_main
+                        quern_warnings quern_sanitize yaml-cpp nlohmann_json::nlohmann_json)
+  target_compile_definitions(${target} PRIVATE QUERN_SHARED_DIR="${QUERN_SHARED_DIR}"
+                             QUERN_PYTHON="${QUERN_PYTHON}" QUERN_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${prefix}")
+endfunction()
+
+set(QUERN_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared folder with notes, anatomy and seeds")
+
+file(GLOB_RECURSE QUERN_TEST_SOURCES CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} *_test.cpp)
+list(FILTER QUERN_TEST_SOURCES EXCLUDE REGEX "^bench/")
+foreach(source ${QUERN_TEST_SOURCES})
+  quern_add_test(${source})
+endforeach()
+
+# Plotting tool (tools/plot/quern_plot.py): draws the seed's Figs 4-6 from a synthetic run folder
+# and checks the PNGs and the error handling. Needs Debian's python3 with python3-matplotlib
+# (QUERN_PYTHON, found in the top-level CMakeLists.txt).
+add_test(NAME tools_plot
+         COMMAND ${QUERN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/plot_test.py
+                 ${PROJECT_SOURCE_DIR}/tools/plot/quern_plot.py)
+set_tests_properties(tools_plot PROPERTIES LABELS "tools" TIMEOUT 120)
+
+if(QUERN_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,115 @@
+// Unit tests of engine/io/mesh_io: save and load round trips through STL, OBJ and PLY, units,
+// vertex joining, and the errors.
+#include "engine/io/mesh_io.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <fstream>
+
+#include "engine/geometry/mesh_topology.h"
+#include "engine/geometry/primitives.h"
+#include "tests/support/expect_error.h"
+#include "tests/support/matchers.h"
+#include "tests/support/temp_dir.h"
+
+namespace quern::io {
+namespace {
+
+using quern::testing::IsRelNear;
+using quern::testing::TempDir;
+
+// Assimp stores coordinates as float: 2^-24 relative of the file value. A 25 mm box written in
+// mm loses at most 25 x 6e-8 mm = 1.5e-9 m per coordinate: 1e-8 m covers three of them.
+constexpr double kFloat_m = 1e-8;
+
+// A box with coordinates that are not binary fractions, in metres, off the origin.
+TriMesh testBox() { return makeBox(Vec3(-0.0123, 0.0041, 0.0007), Vec3(0.0129, 0.0173, 0.0251), Eigen::Vector3i(3, 2, 4)); }
+
+double nearestVertex(const TriMesh& mesh, const Vec3& p) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const Vec3& v : mesh.vertices) best = std::min(best, (v - p).norm());
+  return best;
+}
+
+class MeshRoundTrip : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(MeshRoundTrip, SaveThenLoadGivesTheSameClosedSolid) {
+  TempDir dir;
+  const TriMesh box = testBox();
+  const std::string path = dir.file("box" + GetParam());
+  saveMesh(path, box, 1e-3);
+  const TriMesh loaded = loadMesh(path, 1e-3);
+  EXPECT_EQ(loaded.vertexCount(), box.vertexCount());
+  EXPECT_EQ(loaded.triangleCount(), box.triangleCount());
+  // Same vertices (in any order), same orientation, closed.
+  for (const Vec3& v : loaded.vertices) EXPECT_LE(nearestVertex(box, v), kFloat_m);
+  for (const Vec3& v : box.vertices) EXPECT_LE(nearestVertex(loaded, v), kFloat_m);
+  const MeshDiagnosis d = diagnose(loaded);
+  EXPECT_TRUE(d.closedSolid()) << d.problems();
+  // Volume: each coordinate within kFloat_m, so relative 3 kFloat / 12 mm.
+  EXPECT_THAT(d.signed_volume_m3, IsRelNear(diagnose(box).signed_volume_m3, 3 * kFloat_m / 0.012));
+}
+
+INSTANTIATE_TEST_SUITE_P(Formats, MeshRoundTrip, ::testing::Values(".stl", ".obj", ".ply"),
+                         [](const auto& param_info) { return param_info.param.substr(1); });
+
+TEST(MeshIo, FileUnitScalesCoordinates) {
+  TempDir dir;
+  const TriMesh box = testBox();
+  const std::string path = dir.file("box.stl");
+  saveMesh(path, box, 1e-3);  // written in mm
+  const TriMesh as_m = loadMesh(path, 1.0);  // misread as metres: 1000 times larger
+  EXPECT_THAT(boundingBox(as_m).max.x(), IsRelNear(1e3 * boundingBox(box).max.x(), 1e-6));
+  const TriMesh as_um = loadMesh(dir.file("box.stl"), 1e-6);
+  EXPECT_THAT(boundingBox(as_um).max.x(), IsRelNear(1e-3 * boundingBox(box).max.x(), 1e-6));
+}
+
+TEST(MeshIo, StlTriangleSoupIsJoinedIntoAClosedSolid) {
+  // An ASCII STL written by hand: a tetrahedron, every facet with its own copy of the corners.
+  TempDir dir;
+  const Vec3 p[4] = {Vec3(0, 0, 0), Vec3(10, 0, 0), Vec3(0, 10, 0), Vec3(0, 0, 10)};
+  const int faces[4][3] = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  std::ofstream out(dir.file("tet.stl"));
+  out << "solid tet\n";
+  for (const auto& f : faces) {
+    out << " facet normal 0 0 0\n  outer loop\n";
+    for (int k : f) out << "   vertex " << p[k].x() << " " << p[k].y() << " " << p[k].z() << "\n";
+    out << "  endloop\n endfacet\n";
+  }
+  out << "endsolid tet\n";
+  out.close();
+  const TriMesh tet = loadMesh(dir.file("tet.stl"), 1e-3);
+  EXPECT_EQ(tet.vertexCount(), 4u);
+  EXPECT_EQ(tet.triangleCount(), 4u);
+  const MeshDiagnosis d = diagnose(tet);
+  EXPECT_TRUE(d.closedSolid()) << d.problems();
+  EXPECT_THAT(d.signed_volume_m3, IsRelNear(1e-6 / 6.0, 1e-12));  // (10 mm)^3 / 6
+}
+
+TEST(MeshIo, MissingFileNamesTheFile) {
+  const std::string path = "/nonexistent/quern/jaw.stl";
+  const InputError e = quern::testing::expectInputError([&] { loadMesh(path, 1e-3); });
+  EXPECT_EQ(e.file(), path);
+  EXPECT_THAT(e.what(), ::testing::HasSubstr(path));
+  EXPECT_THAT(e.what(), ::testing::HasSubstr("not found"));
+}
+
+TEST(MeshIo, UnreadableFileNamesTheFile) {
+  TempDir dir;
+  const std::string path = dir.write("garbage.stl", "this is not a mesh\n");
+  const InputError e = quern::testing::expectInputError([&] { loadMesh(path, 1e-3); });
+  EXPECT_EQ(e.file(), path);
+}
+
+TEST(MeshIo, UnsupportedExtensionOnSave) {
+  TempDir dir;
+  const std::string path = dir.file("box.xyz");
+  const InputError e = quern::testing::expectInputError([&] { saveMesh(path, testBox(), 1e-3); });
+  EXPECT_EQ(e.file(), path);
+  EXPECT_THAT(e.what(), ::testing::HasSubstr("unsupported"));
+}
+
+}  // namespace
+}  // namespace quern::io

@@ -1,0 +1,96 @@
+#include <cstdio>
+
+#include "engine/analysis/functional_surface.h"
+#include "engine/geometry/mesh_topology.h"
+#include "engine/io/model_builder.h"
+#include "tools/quern/commands.h"
+
+namespace quern::cli {
+
+namespace {
+
+constexpr double kMm = 1e3;
+// Nodes within this gap of the antagonist (past the offsets) form the functional surface.
+constexpr double kFunctionalBand_m = 2e-3;
+
+void printSphere(const char* label, const SphereFit& f) {
+  if (!f.valid) {
+    std::printf("  %-26s (too few nodes)\n", label);
+    return;
+  }
+  std::printf("  %-26s centre (%8.2f, %8.2f, %8.2f) mm  radius %8.2f mm  rms %.3f mm  (%zu nodes)\n", label,
+              f.centre.x() * kMm, f.centre.y() * kMm, f.centre.z() * kMm, f.radius_m * kMm, f.rms_residual_m * kMm, f.points);
+}
+
+}  // namespace
+
+int infoCommand(const std::string& path) {
+  const io::Scenario scenario = io::loadScenario(path);
+  const io::BuiltModel built = io::buildModel(scenario);
+  const Model& model = built.model;
+  std::printf("Scenario %s (%s)\n", scenario.name.c_str(), scenario.file.c_str());
+  for (const std::string& b : scenario.bases) std::printf("  derived from %s\n", b.c_str());
+
+  std::printf("\nParts\n  %-14s %-6s %-8s %9s %10s %8s %12s\n", "name", "jaw", "region", "nodes", "triangles", "closed", "volume_mm3");
+  std::size_t nodes = 0, triangles = 0;
+  for (const Part& p : built.parts.parts) {
+    const MeshDiagnosis d = diagnose(p.mesh_W);
+    std::printf("  %-14s %-6s %-8s %9zu %10zu %8s %12.1f\n", p.name.c_str(), jawName(p.jaw), p.region.c_str(),
+                p.mesh_W.vertexCount(), p.mesh_W.triangleCount(), d.closedSolid() ? "yes" : "no", d.signed_volume_m3 * 1e9);
+    nodes += p.mesh_W.vertexCount();
+    triangles += p.mesh_W.triangleCount();
+  }
+  std::printf("  total: %zu nodes, %zu triangles\n", nodes, triangles);
+
+  std::printf("\nContact regions\n");
+  for (const ContactPairModel& pair : model.pairs) {
+    const ContactSurface& up = model.surfaces[pair.upper_surface].surface;
+    const ContactSurface& lo = model.surfaces[pair.lower_surface].surface;
+    std::printf("  %-6s upper %7zu nodes (offset %.2f mm)  lower %7zu nodes (offset %.2f mm)  %s  k %.0f N/m  mu %.3f\n",
+                pair.region.c_str(), up.nodeCount(), up.maxOffset() * kMm, lo.nodeCount(), lo.maxOffset() * kMm,
+                pair.passes.size() == 2 ? "two-way" : "one-way", pair.law.penalty.stiffness_N_per_m, pair.law.friction.mu);
+  }
+
+  std::printf("\nLower jaw\n  mass %.4f kg  centre of mass (%.2f, %.2f, %.2f) mm  principal inertia (%.2f, %.2f, %.2f) kg mm^2\n",
+              model.lower_body.mass_kg, model.lower_body.X_WB0.translation().x() * kMm,
+              model.lower_body.X_WB0.translation().y() * kMm, model.lower_body.X_WB0.translation().z() * kMm,
+              model.lower_body.principal_inertia_kg_m2.x() * 1e6, model.lower_body.principal_inertia_kg_m2.y() * 1e6,
+              model.lower_body.principal_inertia_kg_m2.z() * 1e6);
+  std::printf("\nAuxiliary nodes (world, at the start)\n");
+  for (const NamedNode& n : model.nodes) {
+    const Vec3 p = model.lower_body.X_WB0 * n.p_LN * kMm;
+    std::printf("  %-6s (%8.2f, %8.2f, %8.2f) mm\n", n.name.c_str(), p.x(), p.y(), p.z());
+  }
+  std::printf("\nClench springs\n");
+  for (const ClenchSpring& s : model.springs)
+    std::printf("  %-6s k %.0f N/m  pre-strain %.2f mm  force %.1f N\n", s.name.c_str(), s.stiffness_N_per_m,
+                s.prestrain_m * kMm, s.initialForce_N());
+  std::printf("  total clench force %.1f N\n", model.initialClenchForce_N());
+
+  std::printf("\nTime step\n  critical (all nodes within the %.3f mm skin active) %.3g s; used %.3g s; %ld steps\n",
+              model.integrator.skin_m * kMm, built.initial_stable_step.critical_dt_s, model.integrator.dt_s,
+              model.integrator.stepCount());
+
+  std::printf("\nSphere fits through the functional surfaces (nodes within %.1f mm of the antagonist)\n", kFunctionalBand_m * kMm);
+  for (const ContactPairModel& pair : model.pairs)
+    for (Jaw jaw : {Jaw::kLower, Jaw::kUpper}) {
+      const std::string label = pair.region + " " + jawName(jaw);
+      printSphere(label.c_str(), fitFunctionalSphere(model, jaw, {pair.region}, kFunctionalBand_m));
+    }
+  auto present = [&](std::initializer_list<const char*> names) {
+    std::vector<std::string> out;
+    for (const char* n : names)
+      for (const ContactPairModel& p : model.pairs)
+        if (p.region == n) out.push_back(n);
+    return out;
+  };
+  const auto arches = present({"LDA", "RDA"});
+  const auto joints = present({"LJ", "RJ"});
+  if (arches.size() == 2) printSphere("occlusal (LDA+RDA lower)", fitFunctionalSphere(model, Jaw::kLower, arches, kFunctionalBand_m));
+  if (joints.size() == 2) printSphere("articular (LJ+RJ lower)", fitFunctionalSphere(model, Jaw::kLower, joints, kFunctionalBand_m));
+
+  for (const std::string& w : built.warnings) std::printf("\nwarning: %s\n", w.c_str());
+  return 0;
+}
+
+}  // namespace quern::cli

@@ -1,0 +1,54 @@
+// quern: run, inspect and plot mastication contact studies.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+
+#include "engine/core/error.h"
+#include "tools/generators/registry.h"
+#include "tools/quern/commands.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"Quern: rigid-jaw penalty-contact mechanics of mastication"};
+  app.require_subcommand(1);
+
+  quern::cli::RunOptions run;
+  CLI::App* run_cmd = app.add_subcommand("run", "Run a scenario and write resultants, pose, VTK and summary");
+  run_cmd->add_option("scenario", run.scenario, "Scenario YAML file")->required();
+  run_cmd->add_option("--out,-o", run.out_dir, "Output folder")->required();
+  run_cmd->add_option("--threads,-j", run.threads, "Threads for the contact kernel (0: all cores)")->check(CLI::NonNegativeNumber);
+  run_cmd->add_flag("--quiet,-q", run.quiet, "No progress bar");
+
+  std::string info_scenario;
+  CLI::App* info_cmd = app.add_subcommand("info", "Describe a scenario's model: parts, regions, nodes, mass, dt, sphere fits");
+  info_cmd->add_option("scenario", info_scenario, "Scenario YAML file")->required();
+
+  quern::cli::PlotOptions plot;
+  CLI::App* plot_cmd = app.add_subcommand("plot", "Draw the seed's Figs 4, 5 and 6 from a run folder as PNG");
+  plot_cmd->add_option("run_dir", plot.run_dir, "Run folder")->required();
+  plot_cmd->add_option("--out,-o", plot.out_dir, "Folder for the PNG files (default: the run folder)");
+  plot_cmd->add_option("--times", plot.times, "Comma-separated dimensionless times at which to print shares");
+
+  quern::cli::GenerateOptions gen;
+  CLI::App* gen_cmd = app.add_subcommand("generate", "Write a generated jaw's parts as mesh files");
+  gen_cmd->add_option("generator", gen.generator, "Generator name (goat_jaw)")->required();
+  gen_cmd->add_option("--recipe", gen.recipe, "Recipe YAML (default: the generator's in assets/)");
+  gen_cmd->add_option("--edge-mm", gen.edge_mm, "Mesh spacing in mm (default: the recipe's)")->check(CLI::PositiveNumber);
+  gen_cmd->add_option("--out,-o", gen.out_dir, "Output folder")->required();
+  gen_cmd->add_option("--format", gen.format, "stl, obj or ply")->check(CLI::IsMember({"stl", "obj", "ply"}));
+
+  CLI11_PARSE(app, argc, argv);
+  quern::generators::registerProjectGenerators();
+  try {
+    if (*run_cmd) return quern::cli::runCommand(run);
+    if (*info_cmd) return quern::cli::infoCommand(info_scenario);
+    if (*plot_cmd) return quern::cli::plotCommand(plot);
+    if (*gen_cmd) return quern::cli::generateCommand(gen);
+  } catch (const quern::InputError& e) {
+    std::fprintf(stderr, "quern: error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "quern: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,38 @@
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+#include "engine/core/error.h"
+#include "tools/quern/commands.h"
+
+namespace quern::cli {
+
+int plotCommand(const PlotOptions& options) {
+  namespace fs = std::filesystem;
+  const char* python_env = std::getenv("QUERN_PYTHON");
+  const std::string python = python_env && *python_env ? python_env : QUERN_PYTHON;
+  const std::string script = (fs::path(QUERN_SOURCE_DIR) / "tools" / "plot" / "quern_plot.py").string();
+  if (!fs::exists(script)) throw InputError(script, "", -1, "the plotting script is missing");
+  std::vector<std::string> args{python, script, options.run_dir};
+  if (!options.out_dir.empty()) args.insert(args.end(), {"--out", options.out_dir});
+  if (!options.times.empty()) args.insert(args.end(), {"--times", options.times});
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  // The script's exit status is ours; it prints its own errors.
+  const pid_t pid = fork();
+  if (pid == 0) {
+    execv(python.c_str(), argv.data());
+    std::perror(("quern: cannot start " + python).c_str());
+    _exit(127);
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 1;
+}
+
+}  // namespace quern::cli

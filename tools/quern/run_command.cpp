@@ -1,0 +1,56 @@
+#include <omp.h>
+
+#include <chrono>
+#include <cstdio>
+
+#include "engine/io/model_builder.h"
+#include "engine/io/run_recorder.h"
+#include "tools/quern/commands.h"
+#include "tools/quern/progress_bar.h"
+
+namespace quern::cli {
+
+namespace {
+
+void printShares(const std::vector<io::PhaseSnapshot>& phases) {
+  if (phases.empty()) return;
+  std::printf("\nVertical share of the contact load per region (%% of the total vertical contact force)\n");
+  std::printf("%-16s %8s", "phase", "t_s");
+  for (const RegionResult& r : phases.front().regions) std::printf(" %8s", r.region.c_str());
+  std::printf("\n");
+  for (const io::PhaseSnapshot& p : phases) {
+    if (!p.reached()) continue;
+    std::printf("%-16s %8.4f", p.name.c_str(), p.t_s);
+    for (const RegionResult& r : p.regions) std::printf(" %8.1f", r.vertical_share_pct);
+    std::printf("\n");
+  }
+}
+
+}  // namespace
+
+int runCommand(const RunOptions& options) {
+  const io::Scenario scenario = io::loadScenario(options.scenario);
+  if (options.threads > 0) omp_set_num_threads(options.threads);
+  const io::BuiltModel built = io::buildModel(scenario);
+  for (const std::string& w : built.warnings) std::fprintf(stderr, "quern: warning: %s\n", w.c_str());
+
+  ProgressBar bar(!options.quiet);
+  io::RunRecorder recorder(built, scenario, options.out_dir, [&](double t, double T) { bar.update(t, T); });
+  Simulation sim(built.model, &recorder);
+  const auto start = std::chrono::steady_clock::now();
+  while (!sim.done()) sim.step();
+  sim.finish();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  recorder.writeSummary(sim, {wall, sim.stepIndex(), omp_get_max_threads()});
+
+  for (std::size_t i = built.warnings.size(); i < recorder.warnings().size(); ++i)
+    std::fprintf(stderr, "quern: warning: %s\n", recorder.warnings()[i].c_str());
+  std::printf("%s: %ld steps of %.3g s in %.1f s wall (%.3g simulated s per wall s); clench force %.1f N\n",
+              scenario.name.c_str(), sim.stepIndex(), built.model.integrator.dt_s, wall, sim.time_s() / wall,
+              built.model.initialClenchForce_N());
+  printShares(recorder.phases());
+  std::printf("\nResults in %s\n", options.out_dir.c_str());
+  return 0;
+}
+
+}  // namespace quern::cli
