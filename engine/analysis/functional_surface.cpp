@@ -1,6 +1,7 @@
 #include "engine/analysis/functional_surface.h"
 
 #include <algorithm>
+#include <limits>
 
 namespace quern {
 
@@ -23,7 +24,11 @@ std::vector<Vec3> functionalNodes(const Model& model, Jaw jaw, const std::vector
     const Iso3 X_WS = jaw == Jaw::kUpper ? Iso3::Identity() : X_WL;
     for (std::size_t i = 0; i < s.nodeCount(); ++i) {
       const double reach = band_m + s.nodeOffset(i) + o.maxOffset();
-      const SurfacePoint sp = o.closestByTree(X_OS * s.node(i), reach);
+      const Vec3 p_O = X_OS * s.node(i);
+      SurfacePoint sp = o.closestByTree(p_O, reach);
+      // Deeper inside the antagonist than the reach: the gap is negative, under any band.
+      if (!sp.found() && o.tree().bounds().squaredDistance(p_O) == 0.0)
+        sp = o.closestByTree(p_O, std::numeric_limits<double>::infinity());
       if (!sp.found() || sp.signed_distance - s.nodeOffset(i) - sp.offset_m >= band_m) continue;
       // Only nodes whose surface faces the antagonist: not the side walls that come near it.
       const Vec3 a = X_OS.linear() * s.nodeVectorArea(i);

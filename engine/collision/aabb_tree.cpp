@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <numeric>
 
+#include "engine/core/tolerances.h"
+
 namespace quern {
 
 AabbTree::AabbTree(const TriMesh& mesh, int leaf_size) {
@@ -22,6 +24,8 @@ AabbTree::AabbTree(const TriMesh& mesh, int leaf_size) {
   std::vector<std::array<Vec3, 3>> ordered(n);
   for (int i = 0; i < n; ++i) ordered[i] = corners_[order_[i]];
   corners_ = std::move(ordered);
+  prepared_.resize(n);
+  for (int i = 0; i < n; ++i) prepared_[i] = PreparedTriangle(corners_[i][0], corners_[i][1], corners_[i][2]);
 }
 
 void AabbTree::build(int node, int begin, int end, const std::vector<Vec3>& centroids,
@@ -64,8 +68,7 @@ AabbTree::Hit AabbTree::closest(const Vec3& p, double max_distance) const {
     if (node.box.squaredDistance(p) >= best.distance_sq) continue;
     if (node.count > 0) {
       for (int i = node.first; i < node.first + node.count; ++i) {
-        const auto& c = corners_[i];
-        const ClosestOnTriangle q = closestPointOnTriangle(p, c[0], c[1], c[2]);
+        const ClosestOnTriangle q = prepared_[i].closest(p);
         const double d2 = (q.point - p).squaredNorm();
         if (d2 < best.distance_sq) {
           best.distance_sq = d2;
@@ -145,6 +148,13 @@ std::vector<AabbTree::LineHit> AabbTree::intersectLine(const Vec3& p0, const Vec
     }
   }
   std::sort(hits.begin(), hits.end(), [](const LineHit& a, const LineHit& b) { return a.s < b.s; });
+  // A line through an edge or a vertex hits every triangle sharing it at the same point: that is
+  // one crossing. Hits closer than the coincidence length along the line are merged.
+  const double merge_s = tol::kCoincident_m / d.norm();
+  std::size_t kept = 0;
+  for (const LineHit& h : hits)
+    if (kept == 0 || h.s - hits[kept - 1].s > merge_s) hits[kept++] = h;
+  hits.resize(kept);
   return hits;
 }
 

@@ -51,6 +51,7 @@ class AabbTree {
   std::vector<Node> nodes_;
   std::vector<int> order_;                        // triangle ids in leaf order
   std::vector<std::array<Vec3, 3>> corners_;      // corners in leaf order, for locality
+  std::vector<PreparedTriangle> prepared_;        // the same triangles prepared for closest-point queries
 };
 
 }  // namespace quern

@@ -3,6 +3,7 @@
 #include "engine/core/parallel.h"
 
 #include <algorithm>
+#include <limits>
 
 namespace quern {
 
@@ -13,23 +14,25 @@ void CandidateList::rebuild(const ContactSurface& slave, const ContactSurface& m
   const Aabb& master_box = master.tree().bounds();
   // Per-node results first (in parallel), then a serial compaction in node order.
   std::vector<int> triangle(n, -1);
-  std::vector<double> slack(n, 0.0);
 #pragma omp parallel for schedule(static) if (n > kParallelMinimum)
   for (int i = 0; i < n; ++i) {
     const double reach = slave.nodeOffset(i) + master_offset + skin_m;
     const Vec3 p_M = X_MS * slave.node(i);
     if (master_box.squaredDistance(p_M) >= reach * reach) continue;
-    const SurfacePoint sp = master.closestByTree(p_M, reach);
+    SurfacePoint sp = master.closestByTree(p_M, reach);
+    // A node deeper inside the master than `reach` has no triangle within reach, yet its gap is
+    // far below the skin: inside the master's box, search on without the cut-off.
+    if (!sp.found() && master_box.squaredDistance(p_M) == 0.0)
+      sp = master.closestByTree(p_M, std::numeric_limits<double>::infinity());
     if (!sp.found()) continue;
     const double bound = sp.signed_distance - slave.nodeOffset(i) - master_offset;
     if (bound >= skin_m) continue;
     triangle[i] = sp.triangle;
-    slack[i] = std::max(0.0, bound);
   }
+  // Every entry starts due (zero slack): the next evaluation examines the whole list.
   entries.clear();
   for (int i = 0; i < n; ++i)
-    if (triangle[i] >= 0) entries.push_back({i, triangle[i], 0.0, 0.0});
-  // Everything in the list is examined on the next evaluation.
+    if (triangle[i] >= 0) entries.push_back({i, triangle[i], 0.0, 0.0, NeighbourhoodBound{}});
   odometer_m_ = 0;
   travelled_since_build_m_ = 0;
   skin_m_ = skin_m;

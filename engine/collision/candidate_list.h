@@ -24,6 +24,7 @@ class CandidateList {
     int triangle;          // closest master triangle at the last examination
     double checked_at_m;   // odometer reading at the last examination
     double slack_m;        // lower bound of the gap at the last examination, >= 0
+    NeighbourhoodBound bound;  // how long `triangle` stays the best of its neighbourhood
   };
 
   // Builds the list from scratch at pose X_MS. Entries stay sorted by node index.
@@ -39,6 +40,7 @@ class CandidateList {
     e.slack_m = slack_m;
   }
   double odometer() const { return odometer_m_; }
+
   int rebuildCount() const { return rebuilds_; }
 
   std::vector<Entry> entries;

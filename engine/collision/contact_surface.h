@@ -9,6 +9,7 @@
 // one-sided: its front is the side its triangles face.
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,30 @@ struct SurfacePoint {
   double offset_m = 0;          // the surface's thickness offset at the closest point
   bool found() const { return triangle >= 0; }
 };
+
+// How long the triangle t a walk ended on stays the closest of its neighbourhood, so that later
+// queries after small motions need not search the neighbourhood again. For a neighbour n, with
+// distances d_t <= d_n and unit gradients u_t, u_n at the query point: after the point moves by at
+// most s,
+//   d_n - d_t >= margin - 2 s                                   (each distance is 1-Lipschitz)
+//   d_n - d_t >= margin - spread s - 2 s^2 / (d_t - s)          (u is 2/d-Lipschitz for convex sets)
+// with margin = d_n - d_t and spread = |u_n - u_t|, so n cannot be closer while either bound is
+// positive (allowedTravel). Neighbours within kNear of d_t (ties at a shared edge or vertex, and
+// near-ties) keep their own allowances and are re-tested when theirs runs out; the others share
+// one. Travel is read off the candidate list's odometer. While every allowance holds the walk
+// would stop at t at once, so evaluating t alone gives the walk's answer exactly.
+struct NeighbourhoodBound {
+  static constexpr int kNearCapacity = 8;
+  static constexpr double kNear_m = 2e-6;   // speed only: any value keeps the search exact
+  bool valid = false;
+  double far_until_m = 0;                   // odometer reading up to which no far neighbour can be closer
+  int near_count = 0;
+  std::array<int, kNearCapacity> near{};
+  std::array<double, kNearCapacity> near_until_m{};
+};
+
+// The travel up to which one of the two bounds above stays positive.
+double allowedTravel(double margin_m, double spread, double distance_m);
 
 class ContactSurface {
  public:
@@ -54,15 +79,29 @@ class ContactSurface {
   // Closest point by descent from triangle `start` over triangle neighbourhoods. Exact whenever
   // the true closest triangle is reached by steps that each reduce the distance; the contact
   // candidates restart it from the BVH result after every list rebuild.
-  SurfacePoint closestByWalk(const Vec3& p_B, int start, int max_steps = 64) const;
+  // With `bound`, also records how long the result stays the best of its neighbourhood, as
+  // odometer readings from `odometer_m` on.
+  SurfacePoint closestByWalk(const Vec3& p_B, int start, int max_steps = 64, NeighbourhoodBound* bound = nullptr,
+                             double odometer_m = 0) const;
+  // The closest point on one triangle, with its signed distance.
+  SurfacePoint closestOnTriangle(const Vec3& p_B, int triangle) const;
+  // Triangle `start` under a valid bound at odometer reading `odometer_m`: re-tests the near
+  // neighbours whose allowance ran out. Sets *must_walk (and returns the closer neighbour) when
+  // one of them is closer, or when the far allowance ran out.
+  SurfacePoint closestUnderBound(const Vec3& p_B, int start, NeighbourhoodBound& bound, double odometer_m,
+                                 bool* must_walk) const;
 
  private:
   SurfacePoint finish(const Vec3& p, int triangle, const ClosestOnTriangle& q) const;
+  NeighbourhoodBound bound(const Vec3& p, const ClosestOnTriangle& best, double d_t, const Vec3* points,
+                           const int* ids, int tested, int capacity, double odometer_m) const;
 
   TriMesh mesh_;
+  std::vector<PreparedTriangle> prepared_;   // each triangle prepared for the searches
   std::vector<double> node_area_m2_;
   std::vector<Vec3> node_vector_area_m2_;
   std::vector<double> node_offset_m_;
+  std::vector<std::array<double, 3>> corner_offset_m_;  // node_offset_m_ at each triangle's corners
   double max_offset_m_ = 0;
   std::vector<Vec3> face_normal_;
   std::vector<std::array<Vec3, 3>> edge_normal_;  // edge k of triangle t joins corners k, k+1

@@ -40,7 +40,7 @@ void ContactKernel::gatherCandidates(const JawKinematics& jaw) {
 void ContactKernel::computeContactForces() {
   const Vec3& p_com_W = jaw_.X_WL.translation();
   force_W_.setZero();
-  torque_W_.setZero();
+  Vec3 moment_W = Vec3::Zero();  // about the world origin
   for (std::size_t i = 0; i < model_.pairs.size(); ++i) {
     const ContactPairModel& pair = model_.pairs[i];
     for (std::size_t k = 0; k < pair.passes.size(); ++k) {
@@ -49,16 +49,15 @@ void ContactKernel::computeContactForces() {
       ContactPassState& state = passes_[i][k];
       quern::computeContactForces(model_.surfaces[pass.slave_surface].surface, model_.surfaces[pass.master_surface].surface,
                                   pass, pair.law, motion_[i][k], X_WM, state);
-      // Serial sum in candidate order: the same bits whatever the thread count.
+      // Chunk sums in chunk order: the same bits whatever the thread count.
       const double sign = pass.slave_jaw == Jaw::kLower ? 1.0 : -1.0;
-      for (const NodeContact& c : state.results) {
-        if (!c.active) continue;
-        const Vec3 f = sign * c.f_W;
-        force_W_ += f;
-        torque_W_ += (c.p_W - p_com_W).cross(f);
+      for (std::size_t c = 0; c < state.chunk_force_W.size(); ++c) {
+        force_W_ += sign * state.chunk_force_W[c];
+        moment_W += sign * state.chunk_moment_W[c];
       }
     }
   }
+  torque_W_ = moment_W - p_com_W.cross(force_W_);
 }
 
 int ContactKernel::candidateRebuilds() const {

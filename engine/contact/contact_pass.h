@@ -42,7 +42,12 @@ struct ContactPassState {
   CandidateList candidates;
   std::vector<FrictionAnchor> anchors;  // parallel to candidates.entries
   std::vector<NodeContact> results;     // parallel to candidates.entries
+  // Sums over each fixed chunk of kParallelChunk entries (force on the slave nodes and its moment
+  // about the world origin), added up in chunk order: the same bits for any thread count.
+  std::vector<Vec3> chunk_force_W, chunk_moment_W;
   int walk_fallbacks = 0;               // walks that did not settle and used the BVH
+  long walks = 0;                       // neighbourhood searches
+  long shortcuts = 0;                   // evaluations of the last triangle alone (RingMargin)
 };
 
 // Rebuilds the candidate list if the motion since its build reached the skin (keeping the

@@ -10,6 +10,8 @@
 // velocity-regularised law), and slides as soon as tan(theta) > mu.
 #pragma once
 
+#include <cmath>
+
 #include "engine/core/types.h"
 
 namespace quern {
@@ -25,29 +27,35 @@ struct FrictionAnchor {
   bool valid = false;
 };
 
-// Returns the tangential force on the node (in M) and updates the anchor.
-inline Vec3 frictionForce(const FrictionSettings& s, double normal_stiffness_N_per_m, double f_n,
-                          const Vec3& p_M, const Vec3& n_M, FrictionAnchor& anchor) {
+struct FrictionForce {
+  Vec3 f_M = Vec3::Zero();  // tangential force on the node, master frame
+  bool sticking = false;
+};
+
+// The tangential force on the node; updates the anchor.
+inline FrictionForce frictionForce(const FrictionSettings& s, double normal_stiffness_N_per_m, double f_n,
+                                   const Vec3& p_M, const Vec3& n_M, FrictionAnchor& anchor) {
   if (s.mu <= 0.0 || f_n <= 0.0) {
     anchor.valid = false;
-    return Vec3::Zero();
+    return {};
   }
   if (!anchor.valid) {
     anchor.a_M = p_M;
     anchor.valid = true;
-    return Vec3::Zero();
+    return {Vec3::Zero(), true};
   }
   const double k_t = s.stick_stiffness_ratio * normal_stiffness_N_per_m;
   Vec3 u = p_M - anchor.a_M;
   u -= u.dot(n_M) * n_M;
-  Vec3 f_t = -k_t * u;
+  FrictionForce r{-k_t * u, true};
   const double cap = s.mu * f_n;
-  const double mag = f_t.norm();
-  if (mag > cap) {
-    f_t *= cap / mag;
-    anchor.a_M = p_M + f_t / k_t;  // spring now exactly at the cap
+  const double mag2 = r.f_M.squaredNorm();
+  if (mag2 > cap * cap) {
+    r.f_M *= cap / std::sqrt(mag2);
+    r.sticking = false;
+    anchor.a_M = p_M + r.f_M / k_t;  // spring now exactly at the cap
   }
-  return f_t;
+  return r;
 }
 
 }  // namespace quern

@@ -1,7 +1,10 @@
 #include "engine/geometry/sphere_fit.h"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
+
+#include "engine/core/tolerances.h"
 
 namespace quern {
 
@@ -13,6 +16,15 @@ SphereFit fitSphere(const std::vector<Vec3>& points) {
   Vec3 mean = Vec3::Zero();
   for (const Vec3& p : points) mean += p;
   mean /= static_cast<double>(points.size());
+  // A planar, collinear or coincident set lies on infinitely many spheres (or none): no fit.
+  // Its direction of least spread is the plane's normal; planar means every point is within the
+  // reference length of that plane.
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  for (const Vec3& p : points) scatter += (p - mean) * (p - mean).transpose();
+  const Vec3 normal = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter).eigenvectors().col(0);
+  double out_of_plane = 0.0;
+  for (const Vec3& p : points) out_of_plane = std::max(out_of_plane, std::abs((p - mean).dot(normal)));
+  if (out_of_plane <= tol::kLength_m) return fit;
 
   Eigen::MatrixXd A(points.size(), 4);
   Eigen::VectorXd b(points.size());

@@ -1,5 +1,6 @@
 #include "engine/io/csv_writer.h"
 
+#include <cmath>
 #include <cstdio>
 
 #include "engine/core/error.h"
@@ -9,6 +10,7 @@ namespace quern::io {
 std::string formatNumber(double v) {
   char buffer[32];
   // 10 significant digits: far below the physics' resolution, and stable across runs.
+  if (std::isnan(v)) return "nan";  // one spelling whatever the sign bit
   std::snprintf(buffer, sizeof buffer, "%.10g", v == 0.0 ? 0.0 : v);
   return buffer;
 }
@@ -44,7 +46,14 @@ CsvWriter& CsvWriter::add(long v) {
 
 CsvWriter& CsvWriter::add(const std::string& v) {
   separator();
-  out_ << v;
+  // RFC 4180: a field with a comma, quote or line break is quoted, its quotes doubled.
+  if (v.find_first_of(",\"\n\r") == std::string::npos) {
+    out_ << v;
+    return *this;
+  }
+  out_ << '"';
+  for (char c : v) out_ << (c == '"' ? "\"\"" : std::string(1, c));
+  out_ << '"';
   return *this;
 }
 

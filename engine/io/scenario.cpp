@@ -21,6 +21,9 @@ std::string resolvePath(const std::string& text, const std::string& dir) {
     const std::smatch& m = *it;
     out += text.substr(last, static_cast<std::size_t>(m.position()) - last);
     const char* env = std::getenv(m[1].str().c_str());
+    if ((!env || !*env) && !m[2].matched)
+      throw InputError("the environment variable " + m[1].str() + " is not set and '" + text +
+                       "' gives no default (write ${" + m[1].str() + ":-default})");
     out += (env && *env) ? std::string(env) : m[3].str();
     last = static_cast<std::size_t>(m.position() + m.length());
   }
@@ -49,6 +52,16 @@ LoadLaw LawSettings::resolve(double duration_s) const {
 }
 
 namespace {
+
+// A path field: expanded and resolved, with any error reported at the field.
+std::string readPath(YamlMap& m, const std::string& key, const std::string& dir) {
+  const std::string text = m.requiredString(key);
+  try {
+    return resolvePath(text, dir);
+  } catch (const InputError& e) {
+    throw m.error(key, e.what());
+  }
+}
 
 Jaw readJaw(YamlMap& m, const std::string& key, const std::string& default_value) {
   return m.choice(key, {"upper", "lower"}, default_value) == "upper" ? Jaw::kUpper : Jaw::kLower;
@@ -137,7 +150,7 @@ void applyFile(YamlMap& root, Scenario& s, const std::string& dir) {
   if (auto g = root.map("geometry")) {
     GeneratorSettings gen;
     gen.name = g->requiredString("generator");
-    gen.recipe_path = resolvePath(g->requiredString("recipe"), dir);
+    gen.recipe_path = readPath(*g, "recipe", dir);
     if (auto o = g->node("recipe_overrides")) {
       gen.overrides = *o;
       gen.overrides_file = s.file;
@@ -156,7 +169,7 @@ void applyFile(YamlMap& root, Scenario& s, const std::string& dir) {
       part.name = p.requiredString("name");
       part.jaw = readJaw(p, "jaw", "lower");
       part.region = p.requiredString("region");
-      part.mesh_path = resolvePath(p.requiredString("mesh"), dir);
+      part.mesh_path = readPath(p, "mesh", dir);
       const std::string unit = p.choice("unit", {"m", "cm", "mm", "um"}, "mm");
       part.unit_m = unit == "m" ? 1.0 : unit == "cm" ? 1e-2 : unit == "mm" ? 1e-3 : 1e-6;
       part.closed = p.boolean("closed", true);
@@ -347,7 +360,13 @@ Scenario loadChain(const std::string& path, std::vector<std::string>& visiting) 
   Scenario s;
   YamlMap root(doc, file);
   if (auto base = root.string("base")) {
-    s = loadChain(resolvePath(*base, dir), visiting);
+    std::string base_path;
+    try {
+      base_path = resolvePath(*base, dir);
+    } catch (const InputError& e) {
+      throw root.error("base", e.what());
+    }
+    s = loadChain(base_path, visiting);
     s.bases.insert(s.bases.begin(), s.file);
   }
   s.file = file;

@@ -61,6 +61,9 @@ nlohmann::json toJson(const Scenario& s) {
   if (!s.mass.from_meshes) {
     j["lower_jaw"]["mass_kg"] = s.mass.mass_kg;
     j["lower_jaw"]["centre_of_mass_mm"] = mm(s.mass.p_Wcom);
+    // In the reader's order [Ixx, Iyy, Izz, Ixy, Iyz, Izx].
+    const Mat3& I = s.mass.inertia_kg_m2;
+    j["lower_jaw"]["inertia_kg_m2"] = {I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(1, 2), I(2, 0)};
   }
   for (const RegionSettings& r : s.regions)
     j["regions"][r.name] = {{"offset_upper_mm", r.offset_upper_m * 1e3}, {"offset_lower_mm", r.offset_lower_m * 1e3}};
@@ -84,9 +87,13 @@ nlohmann::json toJson(const Scenario& s) {
     j["edits"].push_back({{"move", {{"jaw", jawName(e.jaw)}, {"region", e.region}, {"translate_mm", mm(e.translation_m)},
                                     {"rotate_deg", e.rotation_rad * 180.0 / 3.14159265358979323846}, {"axis", vec(e.rotation_axis)},
                                     {"about_mm", mm(e.rotation_centre_m)}}}});
-  j["time"] = {{"duration_s", s.time.duration_s}, {"dt", s.time.dt_s ? nlohmann::json(*s.time.dt_s) : nlohmann::json("auto")},
-               {"dt_safety", s.time.dt_safety}, {"output_interval_s", s.time.output_interval_s},
+  j["time"] = {{"duration_s", s.time.duration_s}, {"dt_safety", s.time.dt_safety}, {"output_interval_s", s.time.output_interval_s},
                {"mass_damping_per_s", s.time.mass_damping_per_s}, {"gravity_m_per_s2", vec(s.time.gravity_m_per_s2)}};
+  // As a scenario writes it: the step with its unit, or the word auto under the bare key.
+  if (s.time.dt_s)
+    j["time"]["dt_s"] = *s.time.dt_s;
+  else
+    j["time"]["dt"] = "auto";
   for (const PhaseSettings& p : s.phases) j["phases"].push_back({{"name", p.name}, {"end", timeJson(p.end)}});
   j["output"] = {{"vtk_frames", s.output.vtk_frames}};
   return j;

@@ -75,7 +75,9 @@ class YamlMap {
   const YAML::Node& raw() const { return node_; }
 
  private:
-  std::string dotted(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  std::string dotted(const std::string& key) const {
+    return key.empty() ? path_ : path_.empty() ? key : path_ + "." + key;
+  }
   int lineOf(const std::string& key) const;
   double toDouble(const YAML::Node& n, const std::string& key) const;
   void checkRange(double v_si, double factor, const Range& r, const std::string& key) const;

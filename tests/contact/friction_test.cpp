@@ -32,7 +32,7 @@ FrictionSettings settings(double mu, double ratio = 1.0) {
 TEST(Friction, FirstContactSetsTheAnchorWithZeroForce) {
   FrictionAnchor anchor;
   const Vec3 p(1e-3, 2e-3, 3e-3);
-  const Vec3 f = frictionForce(settings(0.3), kK_N_per_m, 1.0, p, Vec3::UnitY(), anchor);
+  const Vec3 f = frictionForce(settings(0.3), kK_N_per_m, 1.0, p, Vec3::UnitY(), anchor).f_M;
   EXPECT_EQ(f, Vec3::Zero());
   EXPECT_TRUE(anchor.valid);
   EXPECT_EQ(anchor.a_M, p);
@@ -40,10 +40,10 @@ TEST(Friction, FirstContactSetsTheAnchorWithZeroForce) {
 
 TEST(Friction, NoFrictionOrNoNormalForceReleasesTheAnchor) {
   FrictionAnchor anchor{Vec3(1, 2, 3), true};
-  EXPECT_EQ(frictionForce(settings(0.0), kK_N_per_m, 1.0, Vec3::Zero(), Vec3::UnitY(), anchor), Vec3::Zero());
+  EXPECT_EQ(frictionForce(settings(0.0), kK_N_per_m, 1.0, Vec3::Zero(), Vec3::UnitY(), anchor).f_M, Vec3::Zero());
   EXPECT_FALSE(anchor.valid);
   anchor.valid = true;
-  EXPECT_EQ(frictionForce(settings(0.3), kK_N_per_m, 0.0, Vec3::Zero(), Vec3::UnitY(), anchor), Vec3::Zero());
+  EXPECT_EQ(frictionForce(settings(0.3), kK_N_per_m, 0.0, Vec3::Zero(), Vec3::UnitY(), anchor).f_M, Vec3::Zero());
   EXPECT_FALSE(anchor.valid);
 }
 
@@ -56,7 +56,7 @@ TEST(Friction, StickBelowTheCapIsALinearSpring) {
     FrictionAnchor anchor;
     frictionForce(settings(0.3, ratio), kK_N_per_m, 1.2, a, n, anchor);
     const Vec3 u(3e-6, 0.0, -1e-6);  // 3.2 um
-    const Vec3 f = frictionForce(settings(0.3, ratio), kK_N_per_m, 1.2, a + u, n, anchor);
+    const Vec3 f = frictionForce(settings(0.3, ratio), kK_N_per_m, 1.2, a + u, n, anchor).f_M;
     EXPECT_THAT(f, IsNearVec(Vec3(-ratio * kK_N_per_m * u), kForceFp_N));
     EXPECT_LT(f.norm(), 0.3 * 1.2);
     EXPECT_EQ(anchor.a_M, a);  // sticking: the anchor stays
@@ -76,7 +76,7 @@ TEST(Friction, SlipIsCappedAtExactlyMuTimesNormalForce) {
     t = (t - t.dot(n) * n).normalized();
     const double limit = mu * f_n / kK_N_per_m;
     const Vec3 p = a + rng.uniform(2, 20) * limit * t;
-    const Vec3 f = frictionForce(settings(mu), kK_N_per_m, f_n, p, n, anchor);
+    const Vec3 f = frictionForce(settings(mu), kK_N_per_m, f_n, p, n, anchor).f_M;
     EXPECT_THAT(f.norm(), IsRelNear(mu * f_n, kRelFp)) << trial;
     EXPECT_THAT(f, IsNearVec(Vec3(-mu * f_n * t), kForceFp_N)) << trial;  // opposes the slip
     // Return mapping: the anchor now sits at the cap, a = p + f / k_t ...
@@ -84,11 +84,11 @@ TEST(Friction, SlipIsCappedAtExactlyMuTimesNormalForce) {
     EXPECT_NEAR((p - anchor.a_M).norm(), limit, kPositionFp_m);
     // ... so the next evaluation at the same position gives the same capped force, and sticks.
     const Vec3 anchor_after = anchor.a_M;
-    const Vec3 again = frictionForce(settings(mu), kK_N_per_m, f_n, p, n, anchor);
+    const Vec3 again = frictionForce(settings(mu), kK_N_per_m, f_n, p, n, anchor).f_M;
     EXPECT_THAT(again, IsNearVec(f, kForceFp_N)) << trial;
     EXPECT_THAT(anchor.a_M, IsNearVec(anchor_after, kPositionFp_m));
     // Moving back toward the anchor by half the limit unloads the spring: stick at half the cap.
-    const Vec3 back = frictionForce(settings(mu), kK_N_per_m, f_n, p - 0.5 * limit * t, n, anchor);
+    const Vec3 back = frictionForce(settings(mu), kK_N_per_m, f_n, p - 0.5 * limit * t, n, anchor).f_M;
     EXPECT_THAT(back.norm(), IsRelNear(0.5 * mu * f_n, 1e-9));
   }
 }
@@ -105,7 +105,7 @@ TEST(Friction, ForceIsTangential) {
     frictionForce(settings(mu), kK_N_per_m, f_n, a, n, anchor);
     const double scale = (trial % 2 ? 1e-6 : 1e-4);  // stick or slip
     const Vec3 u = scale * rng.unitVector();
-    const Vec3 f = frictionForce(settings(mu), kK_N_per_m, f_n, a + u, n, anchor);
+    const Vec3 f = frictionForce(settings(mu), kK_N_per_m, f_n, a + u, n, anchor).f_M;
     EXPECT_NEAR(f.dot(n), 0.0, 1e-12 * std::max(f.norm(), 1e-3)) << trial;
     const Vec3 u_t = u - u.dot(n) * n;
     if (kK_N_per_m * u_t.norm() <= mu * f_n) {
@@ -122,8 +122,8 @@ TEST(Friction, NormalForceDropBelowTheSpringMakesItSlip) {
   FrictionAnchor anchor;
   frictionForce(settings(0.5), kK_N_per_m, 1.0, a, n, anchor);
   const Vec3 p(5e-6, 0, 0);  // k u = 0.3 N < 0.5 N
-  EXPECT_THAT(frictionForce(settings(0.5), kK_N_per_m, 1.0, p, n, anchor).x(), IsRelNear(-0.3, kRelFp));
-  const Vec3 f = frictionForce(settings(0.5), kK_N_per_m, 0.3, p, n, anchor);
+  EXPECT_THAT(frictionForce(settings(0.5), kK_N_per_m, 1.0, p, n, anchor).f_M.x(), IsRelNear(-0.3, kRelFp));
+  const Vec3 f = frictionForce(settings(0.5), kK_N_per_m, 0.3, p, n, anchor).f_M;
   EXPECT_THAT(f.x(), IsRelNear(-0.15, kRelFp));
   EXPECT_NEAR(anchor.a_M.x(), 5e-6 - 0.15 / kK_N_per_m, kPositionFp_m);
 }

@@ -304,6 +304,15 @@ TEST(Scenario, DtAutoRestoresTheAutomaticStep) {
   EXPECT_FALSE(plain.time.dt_s.has_value());
 }
 
+TEST(Scenario, BareDtMustBeAuto) {
+  // A number needs its unit (dt_s, dt_ms, dt_us); the bare key only takes the word auto.
+  TempDir dir;
+  const InputError e = expectInputError([&] { loadScenario(dir.write("s.yaml", "name: x\ntime:\n  dt: 1e-5\n")); });
+  EXPECT_EQ(e.key(), "time.dt");
+  EXPECT_EQ(e.line(), 3);
+  EXPECT_THAT(e.what(), HasSubstr("dt_s"));
+}
+
 TEST(Scenario, StepLongerThanTheDurationIsAnError) {
   TempDir dir;
   EXPECT_THAT(expectInputError([&] { loadScenario(dir.write("s.yaml", "time: {duration_s: 0.01, dt_s: 0.02}\n")); }).what(),

@@ -207,9 +207,12 @@ GeneratedJaw generateGoatJaw(const GoatJawRecipe& r) {
 
   // Right-side joints: lower articular patch on the joint sphere, upper one joint_gap nearer
   // its centre (concentric, so the gap along every sphere normal is exactly joint_gap).
-  auto jointSpec = [&](double length, double width, double x_centre) {
+  // The glenoid's grid is staggered by half a cell against the condyle's: two scanned surfaces
+  // never share a grid, and aligned grids would put every node exactly over a vertex of the other
+  // surface (a degenerate case for the closest-point search, and unlike any real mesh).
+  auto jointSpec = [&](double length, double width, double x_centre, double stagger) {
     HeightFieldSolidSpec s;
-    s.origin_xz = Eigen::Vector2d(x_centre - 0.5 * length, half_b - 0.5 * width);
+    s.origin_xz = Eigen::Vector2d(x_centre - 0.5 * length + stagger, half_b - 0.5 * width + stagger);
     s.edge_u_xz = Eigen::Vector2d(length, 0.0);
     s.edge_v_xz = Eigen::Vector2d(0.0, width);
     s.cells_u = std::max(2, static_cast<int>(std::lround(length / h)));
@@ -218,14 +221,14 @@ GeneratedJaw generateGoatJaw(const GoatJawRecipe& r) {
     return s;
   };
   const double R_glenoid = R_j - r.joint_gap_m;
-  HeightFieldSolidSpec condyle = jointSpec(r.condyle_length_m, r.condyle_width_m, 0.0);
+  HeightFieldSolidSpec condyle = jointSpec(r.condyle_length_m, r.condyle_width_m, 0.0, 0.0);
   condyle.facing = HeightFieldSolidSpec::Facing::kUp;
   condyle.surface_y = [&](double x, double z) { return capY(c_joint, R_j, -1.0, x, z); };
   condyle.back_y = [&](double x, double z) {
     return capY(c_joint, R_j, -1.0, x, z) - r.joint_block_depth_m;
   };
   HeightFieldSolidSpec glenoid =
-      jointSpec(r.glenoid_length_m, r.glenoid_width_m, r.glenoid_offset_x_m);
+      jointSpec(r.glenoid_length_m, r.glenoid_width_m, r.glenoid_offset_x_m, 0.5 * h);
   glenoid.facing = HeightFieldSolidSpec::Facing::kDown;
   glenoid.surface_y = [&](double x, double z) { return capY(c_joint, R_glenoid, -1.0, x, z); };
   glenoid.back_y = [&](double x, double z) {

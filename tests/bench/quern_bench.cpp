@@ -1,0 +1,227 @@
+// Speed of the contact kernel at the seed model's size (Skirbutis et al. 2015: ~280,000 nodes,
+// ~550,000 triangles), measured beside the same per-node query done with Bullet's own
+// btBvhTriangleMeshShape::processAllTriangles on the same meshes, in one run so the ratio holds
+// on a shared machine.
+//
+// Both benchmarks drive the goat model (scenarios/goat_grinding.yaml at edge 0.2 mm) through the
+// same prescribed motion: the lower jaw lifted 15 um into clench and swaying laterally (0.2 mm
+// amplitude, up to 20 mm/s), one step of 10 us per iteration over one full sway. The kernel's candidate lists rebuild as the
+// motion requires. The Bullet benchmark queries, every step, the same candidate nodes (those the
+// kernel keeps within the skin), with an AABB of each node's contact reach, and computes the
+// exact closest point on the triangles Bullet returns.
+#include <benchmark/benchmark.h>
+#include <btBulletCollisionCommon.h>
+#include <omp.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "engine/contact/contact_kernel.h"
+#include "engine/io/model_builder.h"
+#include "tools/generators/registry.h"
+
+namespace quern {
+namespace {
+
+constexpr double kSeedEdge_mm = 0.2;
+constexpr double kLift_m = 15e-6;          // into clench: penetrations of the order of the seed's
+constexpr double kSwayAmplitude_m = 0.2e-3;
+constexpr double kSwaySpeed_m_per_s = 0.02;
+constexpr double kStep_s = 1e-5;
+// One full sway: 2 pi A / v_max = 62.8 ms, 6283 steps.
+const long kStepsPerSway = std::lround(2.0 * 3.14159265358979323846 * kSwayAmplitude_m / kSwaySpeed_m_per_s / kStep_s);
+// Bullet takes about a second per step: it samples the same sway at 20 evenly spaced poses.
+constexpr long kBulletSamples = 20;
+
+struct SeedModel {
+  io::BuiltModel built;
+  std::size_t nodes = 0, triangles = 0;
+};
+
+const SeedModel& seedModel() {
+  static const SeedModel model = [] {
+    generators::registerProjectGenerators();
+    io::Scenario s = io::loadScenario((std::filesystem::path(QUERN_SOURCE_DIR) / "scenarios" / "goat_grinding.yaml").string());
+    YAML::Node overrides;
+    overrides["edge_mm"] = kSeedEdge_mm;
+    s.generator->overrides = overrides;
+    SeedModel m{io::buildModel(s)};
+    for (const SurfaceModel& sm : m.built.model.surfaces) {
+      m.nodes += sm.surface.nodeCount();
+      m.triangles += sm.surface.mesh().triangleCount();
+    }
+    return m;
+  }();
+  return model;
+}
+
+// The prescribed pose at step n: lifted into contact, swaying along z.
+JawKinematics poseAt(const Model& model, long n) {
+  const double omega = kSwaySpeed_m_per_s / kSwayAmplitude_m;
+  const double t = static_cast<double>(n) * kStep_s;
+  JawKinematics k;
+  k.X_WL = model.lower_body.X_WB0;
+  k.X_WL.translation() += Vec3(0, kLift_m, kSwayAmplitude_m * std::sin(omega * t));
+  k.v_com_W = Vec3(0, 0, kSwaySpeed_m_per_s * std::cos(omega * t));
+  return k;
+}
+
+void reportModel(benchmark::State& state, const SeedModel& m) {
+  state.counters["nodes"] = static_cast<double>(m.nodes);
+  state.counters["triangles"] = static_cast<double>(m.triangles);
+  state.counters["threads"] = omp_get_max_threads();
+}
+
+void BM_ContactStep_SeedSize(benchmark::State& state) {
+  const SeedModel& m = seedModel();
+  const Model& model = m.built.model;
+  ContactKernel kernel(model);
+  long n = 0;
+  kernel.gatherCandidates(poseAt(model, n));
+  kernel.computeContactForces();
+  const int rebuilds0 = kernel.candidateRebuilds();
+  double active = 0, candidates = 0, counted = 0;
+  constexpr long kCountEvery = 64;  // counting walks every entry: sample it, outside the timing
+  for (auto _ : state) {
+    ++n;
+    kernel.gatherCandidates(poseAt(model, n));
+    kernel.computeContactForces();
+    benchmark::DoNotOptimize(kernel.force_W());
+    if (n % kCountEvery == 0) {
+      state.PauseTiming();
+      active += static_cast<double>(kernel.activeCount());
+      candidates += static_cast<double>(kernel.candidateCount());
+      ++counted;
+      state.ResumeTiming();
+    }
+  }
+  reportModel(state, m);
+  const double steps = static_cast<double>(state.iterations());
+  state.counters["active_nodes"] = active / counted;
+  state.counters["candidates"] = candidates / counted;
+  state.counters["rebuilds_per_1000_steps"] = 1000.0 * (kernel.candidateRebuilds() - rebuilds0) / steps;
+  long walks = 0, shortcuts = 0;
+  for (const auto& pair : kernel.passStates())
+    for (const ContactPassState& pass : pair) walks += pass.walks, shortcuts += pass.shortcuts;
+  state.counters["walk_fraction"] = static_cast<double>(walks) / static_cast<double>(walks + shortcuts);
+}
+
+// Bullet's mesh shape over one master surface, in the surface's own frame.
+class BulletSurface {
+ public:
+  BulletSurface(const ContactSurface& s, bool quantized) : surface_(s) {
+    const TriMesh& mesh = s.mesh();
+    vertices_.reserve(3 * mesh.vertexCount());
+    for (const Vec3& v : mesh.vertices) vertices_.insert(vertices_.end(), {v.x(), v.y(), v.z()});
+    indices_.reserve(3 * mesh.triangleCount());
+    for (const Tri& t : mesh.triangles) indices_.insert(indices_.end(), {t[0], t[1], t[2]});
+    btIndexedMesh part;
+    part.m_numTriangles = static_cast<int>(mesh.triangleCount());
+    part.m_triangleIndexBase = reinterpret_cast<const unsigned char*>(indices_.data());
+    part.m_triangleIndexStride = 3 * sizeof(int);
+    part.m_numVertices = static_cast<int>(mesh.vertexCount());
+    part.m_vertexBase = reinterpret_cast<const unsigned char*>(vertices_.data());
+    part.m_vertexStride = 3 * sizeof(double);
+    part.m_indexType = PHY_INTEGER;
+    part.m_vertexType = PHY_DOUBLE;
+    array_.addIndexedMesh(part, PHY_INTEGER);
+    shape_ = std::make_unique<btBvhTriangleMeshShape>(&array_, quantized, true);
+  }
+
+  // The exact closest point among the triangles Bullet reports within the box p +- reach.
+  struct Closest : btTriangleCallback {
+    Vec3 p;
+    double best_d2 = std::numeric_limits<double>::infinity();
+    int triangle = -1;
+    long tested = 0;
+    void processTriangle(btVector3* t, int, int index) override {
+      ++tested;
+      const ClosestOnTriangle q = closestPointOnTriangle(p, Vec3(t[0].x(), t[0].y(), t[0].z()),
+                                                         Vec3(t[1].x(), t[1].y(), t[1].z()), Vec3(t[2].x(), t[2].y(), t[2].z()));
+      const double d2 = (q.point - p).squaredNorm();
+      if (d2 < best_d2) best_d2 = d2, triangle = index;
+    }
+  };
+  Closest query(const Vec3& p_M, double reach) const {
+    Closest c;
+    c.p = p_M;
+    const btVector3 lo(p_M.x() - reach, p_M.y() - reach, p_M.z() - reach);
+    const btVector3 hi(p_M.x() + reach, p_M.y() + reach, p_M.z() + reach);
+    shape_->processAllTriangles(&c, lo, hi);
+    return c;
+  }
+  const ContactSurface& surface() const { return surface_; }
+
+ private:
+  const ContactSurface& surface_;
+  std::vector<double> vertices_;
+  std::vector<int> indices_;
+  btTriangleIndexVertexArray array_;
+  std::unique_ptr<btBvhTriangleMeshShape> shape_;
+};
+
+void bulletPerNodeQuery(benchmark::State& state, bool quantized) {
+  const long stride = kStepsPerSway / kBulletSamples;
+  const SeedModel& m = seedModel();
+  const Model& model = m.built.model;
+  std::vector<std::unique_ptr<BulletSurface>> shapes;
+  for (const SurfaceModel& sm : model.surfaces) shapes.push_back(std::make_unique<BulletSurface>(sm.surface, quantized));
+  // The kernel supplies the candidate nodes (the same set the contact step examines).
+  ContactKernel kernel(model);
+  long n = 0;
+  double tested = 0, queries = 0, active = 0;
+  for (auto _ : state) {
+    n += stride;
+    const JawKinematics jaw = poseAt(model, n);
+    state.PauseTiming();
+    kernel.gatherCandidates(jaw);
+    state.ResumeTiming();
+    const Iso3 X_LW = jaw.X_WL.inverse();
+    for (std::size_t i = 0; i < model.pairs.size(); ++i)
+      for (std::size_t k = 0; k < model.pairs[i].passes.size(); ++k) {
+        const ContactPassModel& pass = model.pairs[i].passes[k];
+        const ContactSurface& slave = model.surfaces[pass.slave_surface].surface;
+        const BulletSurface& master = *shapes[pass.master_surface];
+        const Iso3 X_MS = pass.slave_jaw == Jaw::kLower ? jaw.X_WL : X_LW;
+        const auto& entries = kernel.passStates()[i][k].candidates.entries;
+        const int count = static_cast<int>(entries.size());
+        long tested_here = 0;
+        int active_here = 0;
+#pragma omp parallel for schedule(static) reduction(+ : tested_here, active_here)
+        for (int e = 0; e < count; ++e) {
+          const int node = entries[e].node;
+          const Vec3 p_M = X_MS * slave.node(node);
+          const double reach = slave.nodeOffset(node) + master.surface().maxOffset() + model.integrator.skin_m;
+          const BulletSurface::Closest c = master.query(p_M, reach);
+          tested_here += c.tested;
+          if (c.triangle < 0) continue;
+          const double gap = std::sqrt(c.best_d2) - slave.nodeOffset(node) - master.surface().maxOffset();
+          active_here += gap < 0;
+        }
+        tested += static_cast<double>(tested_here);
+        queries += count;
+        active += active_here;
+      }
+    benchmark::DoNotOptimize(active);
+  }
+  reportModel(state, m);
+  const double steps = static_cast<double>(state.iterations());
+  state.counters["queries"] = queries / steps;
+  state.counters["triangles_per_query"] = queries > 0 ? tested / queries : 0;
+  state.counters["active_nodes"] = active / steps;
+}
+
+void BM_BulletPerNodeQuery_SeedSize(benchmark::State& state) { bulletPerNodeQuery(state, true); }
+void BM_BulletPerNodeQuery_SeedSize_NonQuantized(benchmark::State& state) { bulletPerNodeQuery(state, false); }
+
+// Fixed iteration counts: every run measures the same path, rebuilds included.
+BENCHMARK(BM_ContactStep_SeedSize)->Unit(benchmark::kMillisecond)->Iterations(kStepsPerSway);
+BENCHMARK(BM_BulletPerNodeQuery_SeedSize)->Unit(benchmark::kMillisecond)->Iterations(kBulletSamples);
+BENCHMARK(BM_BulletPerNodeQuery_SeedSize_NonQuantized)->Unit(benchmark::kMillisecond)->Iterations(kBulletSamples);
+
+}  // namespace
+}  // namespace quern
+
+BENCHMARK_MAIN();
