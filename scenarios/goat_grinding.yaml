@@ -43,7 +43,8 @@ clench:
   # Resolution: 50000 N/m is the stiffness of the spring set; each of the three springs has a
   # third of it, 16667 N/m, and the 13 mm pre-strain gives 3 x 216.7 = 650 N in total, within
   # 1.4 % of the seed's 659 N. The shares and the dimensionless forces do not depend on this
-  # scale (tests/scenarios/goat_study_test.cpp checks it against the 1950 N reading).
+  # scale: with every force tripled (tests/scenarios/data/goat_clench_1950N.yaml) they move
+  # by under 1 percentage point (tests/scenarios/goat_study_test.cpp).
   springs:
     - {node: NC, stiffness_N_per_m: 16667, prestrain_mm: 13}
     - {node: NR, stiffness_N_per_m: 16667, prestrain_mm: 13}

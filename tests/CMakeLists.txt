@@ -23,6 +23,8 @@ list(FILTER QUERN_TEST_SOURCES EXCLUDE REGEX "^bench/")
 foreach(source ${QUERN_TEST_SOURCES})
   quern_add_test(${source})
 endforeach()
+# The command-line tests run the quern binary.
+add_dependencies(tools_quern_cli_test quern)
 
 # Plotting tool (tools/plot/quern_plot.py): draws the seed's Figs 4-6 from a synthetic run folder
 # and checks the PNGs and the error handling. Needs Debian's python3 with python3-matplotlib

@@ -55,6 +55,8 @@ struct IntegratorSettings {
   double mass_damping_per_s = 0.0;    // alpha: F = -alpha m v, T = -alpha I w
   Vec3 gravity_W = Vec3::Zero();      // the seed's model has none
   double skin_m = 1e-4;               // candidate-list skin (0.1 mm: about 3 x the penetrations)
+  // A jaw faster than this is a blown-up run, not mastication (jaw speeds stay under 0.5 m/s).
+  double max_speed_m_per_s = 10.0;
   long stepCount() const { return std::lround(duration_s / dt_s); }
   long stepsPerOutput() const { return std::max(1L, std::lround(output_interval_s / dt_s)); }
 };

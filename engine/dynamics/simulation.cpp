@@ -1,5 +1,7 @@
 #include "engine/dynamics/simulation.h"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -78,10 +80,16 @@ void Simulation::record() {
 void Simulation::integrate() {
   body_.step(model_.integrator.dt_s, forces_.total_F_W, forces_.total_T_W);
   ++step_;
-  if (!body_.linearVelocity().allFinite() || !body_.angularVelocity().allFinite())
-    throw std::runtime_error("the lower jaw's motion became non-finite at t = " + std::to_string(time_s()) +
-                             " s: the time step is too long for the contact stiffness (compare time.dt_s with the critical "
-                             "step that 'quern info' reports)");
+  // The fastest point of the jaw's parts, bounded by the centre's speed plus |w| times their reach.
+  double reach = 0;
+  for (const SurfaceModel& s : model_.surfaces)
+    if (s.jaw == Jaw::kLower) reach = std::max(reach, s.surface.boundCentre().norm() + s.surface.boundRadius());
+  const double speed = body_.linearVelocity().norm() + body_.angularVelocity().norm() * reach;
+  if (!std::isfinite(speed) || speed > model_.integrator.max_speed_m_per_s)
+    throw std::runtime_error("the run became unstable at t = " + std::to_string(time_s()) + " s (the lower jaw moves at " +
+                             std::to_string(speed) + " m/s, beyond " + std::to_string(model_.integrator.max_speed_m_per_s) +
+                             " m/s): the time step is too long for the contact stiffness; compare time.dt_s with the "
+                             "critical step that 'quern info' reports");
 }
 
 double Simulation::kineticEnergy_J() const {

@@ -182,7 +182,7 @@ void RunRecorder::writeVtkFrame(const Simulation& sim) {
   writePvd((fs::path(dir_) / "contacts" / "contacts.pvd").string(), frames_);
 }
 
-void RunRecorder::writeSummary(const Simulation& sim, const RunStats& stats) {
+void RunRecorder::writeSummary(const Simulation& sim, const RunStats& stats, const std::string& failure) {
   const Model& model = sim.model();
   nlohmann::json j;
   j["scenario"] = toJson(scenario_);
@@ -219,6 +219,8 @@ void RunRecorder::writeSummary(const Simulation& sim, const RunStats& stats) {
               {"threads", stats.threads},
               {"candidate_rebuilds", sim.candidateRebuilds()}};
   j["warnings"] = warnings_;
+  j["completed"] = failure.empty();
+  if (!failure.empty()) j["failure"] = failure;
   for (const PhaseSnapshot& p : phases_) {
     nlohmann::json pj = {{"name", p.name}, {"end_s", p.end_s}, {"end_t_dimless", p.end_s / model.integrator.duration_s},
                          {"snapshot_s", p.t_s}};

@@ -36,7 +36,8 @@ class RunRecorder : public StepObserver {
   RunRecorder(const BuiltModel& built, const Scenario& scenario, const std::string& out_dir, Progress progress = {});
 
   void observe(const Simulation& sim) override;
-  void writeSummary(const Simulation& sim, const RunStats& stats);
+  // `failure`: why the run stopped early, if it did (the summary then records it).
+  void writeSummary(const Simulation& sim, const RunStats& stats, const std::string& failure = "");
 
   const std::vector<PhaseSnapshot>& phases() const { return phases_; }
   const std::vector<std::string>& warnings() const { return warnings_; }

@@ -38,15 +38,21 @@ int runCommand(const RunOptions& options) {
   io::RunRecorder recorder(built, scenario, options.out_dir, [&](double t, double T) { bar.update(t, T); });
   Simulation sim(built.model, &recorder);
   const auto start = std::chrono::steady_clock::now();
-  while (!sim.done()) sim.step();
-  sim.finish();
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  recorder.writeSummary(sim, {wall, sim.stepIndex(), omp_get_max_threads()});
+  auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  try {
+    while (!sim.done()) sim.step();
+    sim.finish();
+  } catch (const std::exception& e) {
+    // What was written stays; the summary says how far the run got and why it stopped.
+    recorder.writeSummary(sim, {wall(), sim.stepIndex(), omp_get_max_threads()}, e.what());
+    throw;
+  }
+  recorder.writeSummary(sim, {wall(), sim.stepIndex(), omp_get_max_threads()});
 
   for (std::size_t i = built.warnings.size(); i < recorder.warnings().size(); ++i)
     std::fprintf(stderr, "quern: warning: %s\n", recorder.warnings()[i].c_str());
   std::printf("%s: %ld steps of %.3g s in %.1f s wall (%.3g simulated s per wall s); clench force %.1f N\n",
-              scenario.name.c_str(), sim.stepIndex(), built.model.integrator.dt_s, wall, sim.time_s() / wall,
+              scenario.name.c_str(), sim.stepIndex(), built.model.integrator.dt_s, wall(), sim.time_s() / wall(),
               built.model.initialClenchForce_N());
   printShares(recorder.phases());
   std::printf("\nResults in %s\n", options.out_dir.c_str());

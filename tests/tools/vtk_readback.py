@@ -1,0 +1,61 @@
+"""Reads a run's contacts/ folder back with VTK's own reader (Debian python3-vtk9); the .pvd
+index is plain XML (ParaView's format), parsed as such.
+
+Usage: vtk_readback.py RUN_DIR. Exit 0 when the .pvd lists readable .vtp frames whose pieces
+carry the documented point data with sensible values; prints one line per failure otherwise.
+"""
+import sys
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import vtk
+from vtk.util.numpy_support import vtk_to_numpy
+
+
+def main(run_dir: Path) -> int:
+    failures = []
+    pvd = run_dir / "contacts" / "contacts.pvd"
+    datasets = ET.parse(pvd).getroot().find("Collection").findall("DataSet")
+    if len(datasets) < 2:
+        failures.append(f"{pvd}: {len(datasets)} frames listed, expected several")
+    total_force_frames = 0
+    for ds in datasets:
+        vtp = pvd.parent / ds.get("file")
+        r = vtk.vtkXMLPolyDataReader()
+        r.SetFileName(str(vtp))
+        r.Update()
+        if r.GetErrorCode() != 0:
+            failures.append(f"{vtp}: VTK cannot read it")
+            continue
+        pieces = r.GetNumberOfPieces()
+        if pieces != 8:
+            failures.append(f"{vtp}: {pieces} pieces, expected 8 (4 regions x 2 jaws)")
+        poly = r.GetOutput()
+        if poly.GetNumberOfPoints() == 0 or poly.GetNumberOfPolys() == 0:
+            failures.append(f"{vtp}: no points or triangles")
+        pd = poly.GetPointData()
+        for name, comps in (("pressure_MPa", 1), ("force_N", 3), ("region_id", 1), ("jaw", 1)):
+            a = pd.GetArray(name)
+            if a is None or a.GetNumberOfComponents() != comps:
+                failures.append(f"{vtp}: point array {name} missing or not {comps} components")
+        if poly.GetCellData().GetArray("region_id") is None:
+            failures.append(f"{vtp}: cell array region_id missing")
+        if pd.GetArray("pressure_MPa") is not None:
+            p = vtk_to_numpy(pd.GetArray("pressure_MPa"))
+            if (p < 0).any():
+                failures.append(f"{vtp}: negative contact pressure")
+            if p.max() > 0:
+                total_force_frames += 1
+        if pd.GetArray("region_id") is not None:
+            ids = set(vtk_to_numpy(pd.GetArray("region_id")).tolist())
+            if not ids <= {0, 1, 2, 3}:
+                failures.append(f"{vtp}: region ids {sorted(ids)}")
+    if total_force_frames == 0:
+        failures.append(f"{pvd}: no frame shows any contact pressure")
+    for f in failures:
+        print(f, file=sys.stderr)
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(Path(sys.argv[1])))
