@@ -13,7 +13,13 @@ function(quern_add_test source)
                         quern_warnings quern_sanitize yaml-cpp nlohmann_json::nlohmann_json)
   target_compile_definitions(${target} PRIVATE QUERN_SHARED_DIR="${QUERN_SHARED_DIR}"
                              QUERN_PYTHON="${QUERN_PYTHON}" QUERN_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${prefix}")
+  if(prefix STREQUAL "scenarios")
+    # One process for the whole file: its tests share expensive runs set up once per suite.
+    add_test(NAME ${target} COMMAND ${target})
+    set_tests_properties(${target} PROPERTIES LABELS "${prefix}" TIMEOUT 1500)
+  else()
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${prefix}")
+  endif()
 endfunction()
 
 set(QUERN_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared folder with notes, anatomy and seeds")

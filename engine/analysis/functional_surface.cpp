@@ -1,5 +1,7 @@
 #include "engine/analysis/functional_surface.h"
 
+#include <fnmatch.h>
+
 #include <algorithm>
 #include <limits>
 
@@ -10,11 +12,15 @@ namespace {
 constexpr double kFacing = 0.5;
 }  // namespace
 
-std::vector<Vec3> functionalNodes(const Model& model, Jaw jaw, const std::vector<std::string>& regions, double band_m) {
+std::vector<Vec3> functionalNodes(const Model& model, Jaw jaw, const std::vector<std::string>& labels, double band_m,
+                                  const std::string& only_pair) {
+  std::vector<char> wanted(model.labels.size(), 0);
+  for (std::size_t l = 0; l < model.labels.size(); ++l)
+    for (const std::string& p : labels) wanted[l] |= fnmatch(p.c_str(), model.labels[l].c_str(), 0) == 0;
   std::vector<Vec3> points;
   const Iso3& X_WL = model.lower_body.X_WB0;
   for (const ContactPairModel& pair : model.pairs) {
-    if (std::find(regions.begin(), regions.end(), pair.region) == regions.end()) continue;
+    if (!only_pair.empty() && pair.name != only_pair) continue;
     const int own = jaw == Jaw::kUpper ? pair.upper_surface : pair.lower_surface;
     const int other = jaw == Jaw::kUpper ? pair.lower_surface : pair.upper_surface;
     const ContactSurface& s = model.surfaces[own].surface;
@@ -23,6 +29,7 @@ std::vector<Vec3> functionalNodes(const Model& model, Jaw jaw, const std::vector
     const Iso3 X_OS = jaw == Jaw::kUpper ? X_WL.inverse() : X_WL;
     const Iso3 X_WS = jaw == Jaw::kUpper ? Iso3::Identity() : X_WL;
     for (std::size_t i = 0; i < s.nodeCount(); ++i) {
+      if (!wanted[labelOfAtom(s.nodeLabel(i))]) continue;
       const double reach = band_m + s.nodeOffset(i) + o.maxOffset();
       const Vec3 p_O = X_OS * s.node(i);
       SurfacePoint sp = o.closestByTree(p_O, reach);
@@ -38,8 +45,9 @@ std::vector<Vec3> functionalNodes(const Model& model, Jaw jaw, const std::vector
   return points;
 }
 
-SphereFit fitFunctionalSphere(const Model& model, Jaw jaw, const std::vector<std::string>& regions, double band_m) {
-  return fitSphere(functionalNodes(model, jaw, regions, band_m));
+SphereFit fitFunctionalSphere(const Model& model, Jaw jaw, const std::vector<std::string>& labels, double band_m,
+                              const std::string& pair) {
+  return fitSphere(functionalNodes(model, jaw, labels, band_m, pair));
 }
 
 }  // namespace quern

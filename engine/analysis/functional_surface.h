@@ -13,10 +13,14 @@
 
 namespace quern {
 
-// World positions of the nodes of the given regions on `jaw` whose gap to the same region on the
-// other jaw, past the offsets, is under band_m at the initial pose.
-std::vector<Vec3> functionalNodes(const Model& model, Jaw jaw, const std::vector<std::string>& regions, double band_m);
+// World positions of the nodes on `jaw` labelled by one of `labels` (glob patterns) whose gap to
+// the antagonist surface of their contact pair, past the offsets, is under band_m at the initial
+// pose, and which face it.
+// With `pair`, only that contact pair's surfaces count.
+std::vector<Vec3> functionalNodes(const Model& model, Jaw jaw, const std::vector<std::string>& labels, double band_m,
+                                  const std::string& pair = "");
 
-SphereFit fitFunctionalSphere(const Model& model, Jaw jaw, const std::vector<std::string>& regions, double band_m);
+SphereFit fitFunctionalSphere(const Model& model, Jaw jaw, const std::vector<std::string>& labels, double band_m,
+                              const std::string& pair = "");
 
 }  // namespace quern

@@ -6,60 +6,89 @@
 
 namespace quern {
 
+namespace {
+
+struct Accumulator {
+  Vec3 F = Vec3::Zero(), M = Vec3::Zero(), weighted = Vec3::Zero();
+  double weight = 0, area = 0;
+};
+
+// Where the central axis (through r along u) crosses the region's own triangles, nearest the
+// centroid: on the upper jaw (the seed's reference surface) when the region has upper atoms,
+// else on the lower jaw (moved with it).
+bool pierce(const Model& model, const RegionModel& region, const Iso3& X_WL, const Vec3& r, const Vec3& u,
+            const Vec3& centroid, Vec3& out) {
+  bool has_upper = false;
+  for (std::size_t a = 0; a < region.has_atom.size(); ++a) has_upper |= region.has_atom[a] && jawOfAtom(static_cast<int>(a)) == Jaw::kUpper;
+  const Jaw jaw = has_upper ? Jaw::kUpper : Jaw::kLower;
+  double best = std::numeric_limits<double>::infinity();
+  for (const SurfaceModel& sm : model.surfaces) {
+    if (sm.jaw != jaw) continue;
+    const Iso3 X_WS = sm.jaw == Jaw::kLower ? X_WL : Iso3::Identity();
+    const Iso3 X_SW = X_WS.inverse();
+    const Vec3 r_S = X_SW * r, u_S = X_SW.linear() * u;
+    for (const AabbTree::LineHit& h : sm.surface.tree().intersectLine(r_S, u_S)) {
+      if (!region.contains(sm.surface.triangleLabel(h.triangle))) continue;
+      const Vec3 p = X_WS * Vec3(r_S + h.s * u_S);
+      const double d = (p - centroid).squaredNorm();
+      if (d < best) best = d, out = p;
+    }
+  }
+  return std::isfinite(best);
+}
+
+}  // namespace
+
 std::vector<RegionResult> reduceRegions(const Simulation& sim) {
   const Model& model = sim.model();
   const double clench = model.initialClenchForce_N();
-  std::vector<RegionResult> out(model.pairs.size());
+  std::vector<RegionResult> out(model.regions.size());
+  std::vector<Accumulator> acc(model.regions.size());
   double vertical_total = 0;
   for (std::size_t i = 0; i < model.pairs.size(); ++i) {
     const ContactPairModel& pair = model.pairs[i];
-    RegionResult& r = out[i];
-    r.region = pair.region;
-    Vec3 F = Vec3::Zero(), M = Vec3::Zero(), weighted = Vec3::Zero();
-    double weight = 0, area_sum = 0;
+    // In two-way contact each side reports the patch: count half of each side's area.
+    const double area_share = pair.passes.empty() ? 0.0 : 1.0 / static_cast<double>(pair.passes.size());
     for (std::size_t k = 0; k < pair.passes.size(); ++k) {
       const ContactPassModel& pass = pair.passes[k];
       const ContactPassState& state = sim.passStates()[i][k];
       // Force on the upper jaw: the reaction when the slave node is on the lower jaw.
       const double sign = pass.slave_jaw == Jaw::kUpper ? 1.0 : -1.0;
-      for (std::size_t e = 0; e < state.results.size(); ++e) {
-        const NodeContact& c = state.results[e];
+      for (const NodeContact& c : state.results) {
         if (!c.active) continue;
         const Vec3 f = sign * c.f_W;
-        F += f;
-        M += c.p_W.cross(f);
-        weighted += c.normal_force_N * c.p_W;
-        weight += c.normal_force_N;
-        area_sum += c.area_m2;
-        r.max_penetration_m = std::max(r.max_penetration_m, c.penetration_m);
-        ++r.contact_nodes;
-      }
-    }
-    r.area_m2 = pair.passes.empty() ? 0.0 : area_sum / static_cast<double>(pair.passes.size());
-    r.axis = reduceToCentralAxis(F, M, std::max(1.0, clench));
-    if (weight > 0) {
-      r.centroid_W = weighted / weight;
-      r.has_centroid = true;
-    }
-    if (r.axis.kind == ResultantKind::kForce && r.has_centroid) {
-      const AabbTree& tree = model.surfaces[pair.upper_surface].surface.tree();
-      double best = std::numeric_limits<double>::infinity();
-      const Vec3 dir = r.axis.F.normalized();
-      for (const AabbTree::LineHit& h : tree.intersectLine(r.axis.r, dir)) {
-        const Vec3 p = r.axis.r + h.s * dir;
-        const double d = (p - r.centroid_W).squaredNorm();
-        if (d < best) {
-          best = d;
-          r.pierce_W = p;
-          r.has_pierce = true;
+        vertical_total += f.dot(model.vertical_W);
+        for (std::size_t r = 0; r < model.regions.size(); ++r) {
+          const RegionModel& region = model.regions[r];
+          if (!region.contains(c.slave_atom) && !region.contains(c.master_atom)) continue;
+          Accumulator& a = acc[r];
+          a.F += f;
+          a.M += c.p_W.cross(f);
+          a.weighted += c.normal_force_N * c.p_W;
+          a.weight += c.normal_force_N;
+          a.area += area_share * c.area_m2;
+          out[r].max_penetration_m = std::max(out[r].max_penetration_m, c.penetration_m);
+          ++out[r].contact_nodes;
         }
       }
     }
-    vertical_total += F.dot(model.vertical_W);
-    r.F_over_clench = clench > 0 ? F.norm() / clench : 0.0;
   }
-  for (RegionResult& r : out)
-    r.vertical_share_pct = vertical_total != 0 ? 100.0 * r.axis.F.dot(model.vertical_W) / vertical_total : 0.0;
+  const Iso3 X_WL = sim.X_WL();
+  for (std::size_t r = 0; r < model.regions.size(); ++r) {
+    RegionResult& res = out[r];
+    const Accumulator& a = acc[r];
+    res.region = model.regions[r].name;
+    res.area_m2 = a.area;
+    res.axis = reduceToCentralAxis(a.F, a.M, std::max(1.0, clench));
+    if (a.weight > 0) {
+      res.centroid_W = a.weighted / a.weight;
+      res.has_centroid = true;
+    }
+    if (res.axis.kind == ResultantKind::kForce && res.has_centroid)
+      res.has_pierce = pierce(model, model.regions[r], X_WL, res.axis.r, res.axis.F.normalized(), res.centroid_W, res.pierce_W);
+    res.F_over_clench = clench > 0 ? a.F.norm() / clench : 0.0;
+    res.vertical_share_pct = vertical_total != 0 ? 100.0 * a.F.dot(model.vertical_W) / vertical_total : 0.0;
+  }
   return out;
 }
 

@@ -1,6 +1,7 @@
-// What each contact region carries at one instant: the resultant of the contact forces exerted on
-// the upper jaw by the lower jaw (as the seed's Fig. 4 arrows), reduced to its central axis, plus
-// the quantities that do not depend on the choice of origin.
+// What each reported region carries at one instant: the resultant of the contact forces exerted
+// on the upper jaw by the lower jaw over the region (as the seed's Fig. 4 arrows), reduced to its
+// central axis, plus the quantities that do not depend on the choice of origin. A contact counts
+// for a region when either of its sides carries one of the region's atoms (dynamics/model.h).
 #pragma once
 
 #include <string>
@@ -21,7 +22,7 @@ struct RegionResult {
   int contact_nodes = 0;
   double area_m2 = 0;                   // mean of the two sides' contact areas in two-way contact
   double max_penetration_m = 0;
-  double vertical_share_pct = 0;        // F.vertical as a percentage of the sum over regions
+  double vertical_share_pct = 0;        // F.vertical as a percentage of the total vertical contact force
   double F_over_clench = 0;             // |F| / initial clench force (seed Fig. 6)
 };
 

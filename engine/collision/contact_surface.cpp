@@ -11,8 +11,14 @@
 namespace quern {
 
 
-ContactSurface::ContactSurface(TriMesh mesh_B, std::vector<double> vertex_offset_m)
-    : mesh_(std::move(mesh_B)), node_offset_m_(std::move(vertex_offset_m)) {
+ContactSurface::ContactSurface(TriMesh mesh_B, std::vector<double> vertex_offset_m, std::vector<int> node_label,
+                               std::vector<int> triangle_label)
+    : mesh_(std::move(mesh_B)),
+      node_offset_m_(std::move(vertex_offset_m)),
+      node_label_(std::move(node_label)),
+      triangle_label_(std::move(triangle_label)) {
+  node_label_.resize(mesh_.vertexCount(), 0);
+  triangle_label_.resize(mesh_.triangleCount(), 0);
   node_offset_m_.resize(mesh_.vertexCount(), 0.0);
   max_offset_m_ = node_offset_m_.empty() ? 0.0 : *std::max_element(node_offset_m_.begin(), node_offset_m_.end());
   node_area_m2_ = vertexAreas(mesh_);
@@ -47,6 +53,20 @@ ContactSurface::ContactSurface(TriMesh mesh_B, std::vector<double> vertex_offset
   for (std::size_t t = 0; t < nt; ++t)
     for (int k = 0; k < 3; ++k)
       edge_normal_[t][k] = edge_sum[key(mesh_.triangles[t][k], mesh_.triangles[t][(k + 1) % 3])].normalized();
+  // Boundary edges (used by one triangle) make the surface open.
+  std::unordered_map<std::uint64_t, int> edge_uses;
+  edge_uses.reserve(nt * 2);
+  for (std::size_t t = 0; t < nt; ++t)
+    for (int k = 0; k < 3; ++k) ++edge_uses[key(mesh_.triangles[t][k], mesh_.triangles[t][(k + 1) % 3])];
+  boundary_edge_.assign(3 * nt, 0);
+  boundary_vertex_.assign(mesh_.vertexCount(), 0);
+  for (std::size_t t = 0; t < nt; ++t)
+    for (int k = 0; k < 3; ++k)
+      if (edge_uses[key(mesh_.triangles[t][k], mesh_.triangles[t][(k + 1) % 3])] == 1) {
+        boundary_edge_[3 * t + k] = 1;
+        boundary_vertex_[mesh_.triangles[t][k]] = boundary_vertex_[mesh_.triangles[t][(k + 1) % 3]] = 1;
+        open_ = true;
+      }
 
   // Vertex pseudo-normals, weighted by the incident angle.
   vertex_normal_.assign(mesh_.vertexCount(), Vec3::Zero());
@@ -84,12 +104,12 @@ SurfacePoint ContactSurface::finish(const Vec3& p, int t, const ClosestOnTriangl
   const Tri& tri = mesh_.triangles[t];
   Vec3 pseudo;
   switch (q.feature) {
-    case TriangleFeature::kEdge01: pseudo = edge_normal_[t][0]; break;
-    case TriangleFeature::kEdge12: pseudo = edge_normal_[t][1]; break;
-    case TriangleFeature::kEdge20: pseudo = edge_normal_[t][2]; break;
-    case TriangleFeature::kVertex0: pseudo = vertex_normal_[tri[0]]; break;
-    case TriangleFeature::kVertex1: pseudo = vertex_normal_[tri[1]]; break;
-    default: pseudo = vertex_normal_[tri[2]]; break;
+    case TriangleFeature::kEdge01: pseudo = edge_normal_[t][0], sp.on_boundary = boundary_edge_[3 * t]; break;
+    case TriangleFeature::kEdge12: pseudo = edge_normal_[t][1], sp.on_boundary = boundary_edge_[3 * t + 1]; break;
+    case TriangleFeature::kEdge20: pseudo = edge_normal_[t][2], sp.on_boundary = boundary_edge_[3 * t + 2]; break;
+    case TriangleFeature::kVertex0: pseudo = vertex_normal_[tri[0]], sp.on_boundary = boundary_vertex_[tri[0]]; break;
+    case TriangleFeature::kVertex1: pseudo = vertex_normal_[tri[1]], sp.on_boundary = boundary_vertex_[tri[1]]; break;
+    default: pseudo = vertex_normal_[tri[2]], sp.on_boundary = boundary_vertex_[tri[2]]; break;
   }
   const double len = d.norm();
   const double sign = d.dot(pseudo) >= 0.0 ? 1.0 : -1.0;

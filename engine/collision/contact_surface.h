@@ -25,6 +25,7 @@ struct SurfacePoint {
   Vec3 normal = Vec3::Zero();   // outward unit direction of the distance gradient at p
   double signed_distance = 0;   // > 0 outside / in front, < 0 inside / behind
   double offset_m = 0;          // the surface's thickness offset at the closest point
+  bool on_boundary = false;     // the closest point is on an open surface's boundary edge or vertex
   bool found() const { return triangle >= 0; }
 };
 
@@ -55,7 +56,18 @@ double allowedTravel(double margin_m, double spread, double distance_m);
 class ContactSurface {
  public:
   // mesh_B: vertices in the body frame B. vertex_offset_m: one thickness offset per vertex.
-  ContactSurface(TriMesh mesh_B, std::vector<double> vertex_offset_m);
+  // Labels (atom ids) per node and per triangle default to 0.
+  ContactSurface(TriMesh mesh_B, std::vector<double> vertex_offset_m, std::vector<int> node_label = {},
+                 std::vector<int> triangle_label = {});
+
+  int nodeLabel(std::size_t i) const { return node_label_[i]; }
+  int triangleLabel(std::size_t t) const { return triangle_label_[t]; }
+  // An open patch is one-sided: contact only in front of it (where its triangles face), not past
+  // its boundary, and not deeper behind it than max_depth (beyond that a node is on the far side
+  // of the bone, not in contact).
+  bool open() const { return open_; }
+  double maxDepth() const { return max_depth_m_; }
+  void setOneSidedDepth(double max_depth_m) { max_depth_m_ = max_depth_m; }
 
   const TriMesh& mesh() const { return mesh_; }
   std::size_t nodeCount() const { return mesh_.vertexCount(); }
@@ -102,6 +114,12 @@ class ContactSurface {
   std::vector<Vec3> node_vector_area_m2_;
   std::vector<double> node_offset_m_;
   std::vector<std::array<double, 3>> corner_offset_m_;  // node_offset_m_ at each triangle's corners
+  std::vector<int> node_label_;
+  std::vector<int> triangle_label_;
+  std::vector<char> boundary_edge_;    // 3 per triangle: edge k (corners k, k+1) has one triangle
+  std::vector<char> boundary_vertex_;
+  bool open_ = false;
+  double max_depth_m_ = std::numeric_limits<double>::infinity();
   double max_offset_m_ = 0;
   std::vector<Vec3> face_normal_;
   std::vector<std::array<Vec3, 3>> edge_normal_;  // edge k of triangle t joins corners k, k+1

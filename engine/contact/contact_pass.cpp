@@ -68,7 +68,7 @@ void computeContactForces(const ContactSurface& slave, const ContactSurface& mas
       }
       e.triangle = sp.triangle;
       const double slave_offset = slave.nodeOffset(e.node);
-      const double gap = sp.signed_distance - slave_offset - sp.offset_m;
+      const double gap = contactGap(slave, e.node, master, sp);
       list.markChecked(e, std::max(0.0, sp.signed_distance - slave_offset - master_max_offset));
       if (gap >= 0.0) {
         out = NodeContact{};
@@ -89,6 +89,8 @@ void computeContactForces(const ContactSurface& slave, const ContactSurface& mas
       out.stiffness_N_per_m = k;
       out.area_m2 = area;
       out.sticking = friction.sticking;
+      out.slave_atom = slave.nodeLabel(e.node);
+      out.master_atom = master.triangleLabel(sp.triangle);
       out.f_W = X_WM.linear() * (f_n * sp.normal + friction.f_M);
       out.p_W = X_WM * p_M;
       out.n_W = X_WM.linear() * sp.normal;

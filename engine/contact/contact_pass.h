@@ -36,6 +36,8 @@ struct NodeContact {
   Vec3 p_W = Vec3::Zero();   // slave node position, world frame
   Vec3 n_W = Vec3::Zero();   // master outward normal, world frame
   bool sticking = false;
+  int slave_atom = -1;       // labels of the two sides in contact (atom ids)
+  int master_atom = -1;
 };
 
 struct ContactPassState {
@@ -49,6 +51,15 @@ struct ContactPassState {
   long walks = 0;                       // neighbourhood searches
   long shortcuts = 0;                   // evaluations of the last triangle alone (RingMargin)
 };
+
+// The gap past both offsets between a slave node and its closest point on the master (negative:
+// penetration). An open (one-sided) master touches only over its faces and interior edges, and
+// only down to its layer depth: elsewhere the gap is infinite.
+inline double contactGap(const ContactSurface& slave, int node, const ContactSurface& master, const SurfacePoint& sp) {
+  const double gap = sp.signed_distance - slave.nodeOffset(node) - sp.offset_m;
+  if (master.open() && (sp.on_boundary || -gap > master.maxDepth())) return std::numeric_limits<double>::infinity();
+  return gap;
+}
 
 // Rebuilds the candidate list if the motion since its build reached the skin (keeping the
 // friction anchors of nodes that stay listed).

@@ -20,15 +20,30 @@
 
 namespace quern {
 
+// One side of a contact pair: the union of a jaw's parts that the pair takes.
 struct SurfaceModel {
-  std::string region;
+  std::string pair;                   // the contact pair it belongs to
   Jaw jaw;
-  ContactSurface surface;             // in W (upper) or L (lower)
+  ContactSurface surface;             // in W (upper) or L (lower); node and triangle labels are atom ids
   std::vector<std::string> parts;     // the parts it was assembled from
 };
 
+// Parts carry labels (a tooth, an arch, a joint). A label on a jaw is an atom, id 2 label + jaw.
+// A reported region is a set of atoms: a contact between a slave node and a master triangle
+// belongs to every region holding either side's atom (the goat's LDA region holds both jaws'
+// LDA atoms; a human tooth region T36 holds only the lower tooth).
+struct RegionModel {
+  std::string name;
+  std::vector<char> has_atom;         // indexed by atom id
+  bool contains(int atom) const { return atom >= 0 && atom < static_cast<int>(has_atom.size()) && has_atom[atom]; }
+};
+
+inline int atomId(int label, Jaw jaw) { return 2 * label + static_cast<int>(jaw); }
+inline int labelOfAtom(int atom) { return atom / 2; }
+inline Jaw jawOfAtom(int atom) { return atom % 2 == 0 ? Jaw::kUpper : Jaw::kLower; }
+
 struct ContactPairModel {
-  std::string region;
+  std::string name;
   int upper_surface = -1;
   int lower_surface = -1;
   ContactLaw law;
@@ -71,7 +86,9 @@ struct Model {
   RigidBodySettings lower_body;
   Iso3 X_LW0 = Iso3::Identity();       // inverse of lower_body.X_WB0
   std::vector<SurfaceModel> surfaces;
-  std::vector<ContactPairModel> pairs;  // one per reported region
+  std::vector<ContactPairModel> pairs;  // which surfaces touch which
+  std::vector<std::string> labels;      // part labels; atoms are labels on a jaw
+  std::vector<RegionModel> regions;     // what is reported
   std::vector<ClenchSpring> springs;
   std::vector<PointLoad> loads;
   std::vector<NamedNode> nodes;         // auxiliary nodes on the lower jaw (NC, NR, NL, ...)

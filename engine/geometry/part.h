@@ -1,6 +1,7 @@
 // A part: one mesh of a jaw, in a named region, in the world frame at the start of a run.
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,7 @@ struct Part {
   std::string region;   // LDA, RDA, LJ, RJ, ...
   TriMesh mesh_W;       // metres, world frame
   bool closed = true;   // a closed solid (checked); false for a one-sided open patch
+  double max_depth_m = std::numeric_limits<double>::infinity();  // open patch: layer depth behind it
 };
 
 // A named point a geometry source knows about (e.g. a joint-head centre), world frame, metres.

@@ -1,5 +1,7 @@
 #include "engine/io/model_builder.h"
 
+#include <fnmatch.h>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -7,7 +9,9 @@
 
 #include "engine/core/error.h"
 #include "engine/geometry/mesh_topology.h"
+#include "engine/analysis/initial_penetration.h"
 #include "engine/io/mesh_io.h"
+#include "engine/io/part_selection.h"
 
 namespace quern::io {
 
@@ -34,20 +38,31 @@ PartSet gatherParts(const Scenario& s, std::vector<std::string>& warnings) {
     set = it->second(*s.generator);
   }
   for (const PartSettings& ps : s.parts) {
-    Part part;
-    part.name = ps.name;
-    part.jaw = ps.jaw;
-    part.region = ps.region;
-    part.closed = ps.closed;
-    part.mesh_W = loadMesh(ps.mesh_path, ps.unit_m);
-    const MeshDiagnosis d = diagnose(part.mesh_W);
-    if (part.closed && !d.closedSolid())
-      throw InputError(ps.mesh_path, "parts." + ps.name + ".mesh", -1,
-                       "needs a closed, outward-facing solid: " + d.problems() + " (declare 'closed: false' for a one-sided patch)");
-    const double size = boundingBox(part.mesh_W).extent().norm();
+    const TriMesh mesh = loadMesh(ps.mesh_path, ps.unit_m);
+    const double size = boundingBox(mesh).extent().norm();
     if (size < kSmallestPlausiblePart_m || size > kLargestPlausiblePart_m)
       warnings.push_back("part '" + ps.name + "' is " + std::to_string(size * 1e3) + " mm across: is its unit right?");
-    set.parts.push_back(std::move(part));
+    std::vector<Part> parts;
+    if (ps.select.any() || ps.region == "fdi") {
+      parts = selectParts(mesh, ps);
+    } else {
+      Part part;
+      part.name = ps.name;
+      part.jaw = ps.jaw;
+      part.region = ps.region;
+      part.closed = ps.closed;
+      part.mesh_W = mesh;
+      if (ps.flip) flipOrientation(part.mesh_W);
+      if (!ps.closed) part.max_depth_m = ps.max_depth_m;
+      parts.push_back(std::move(part));
+    }
+    for (Part& part : parts) {
+      const MeshDiagnosis d = diagnose(part.mesh_W);
+      if (part.closed && !d.closedSolid())
+        throw InputError(ps.mesh_path, "parts." + part.name + ".mesh", -1,
+                         "needs a closed, outward-facing solid: " + d.problems() + " (declare 'closed: false' for a one-sided patch)");
+      set.parts.push_back(std::move(part));
+    }
   }
   for (const Part& p : set.parts) {
     const MeshDiagnosis d = diagnose(p.mesh_W);
@@ -121,53 +136,104 @@ BuiltModel buildModel(const Scenario& s) {
   model.lower_body.X_WB0.translation() = out.lower_mass.p_com;
   model.X_LW0 = model.lower_body.X_WB0.inverse();
 
-  // One contact surface per jaw and region.
-  std::map<std::pair<int, std::string>, int> surface_of;
-  for (Jaw jaw : {Jaw::kUpper, Jaw::kLower}) {
-    std::set<std::string> regions;
+  // Labels in order of first use by a pair, then the rest; atoms are labels on a jaw.
+  std::vector<PairSettings> pairs = s.pairs;
+  std::vector<std::string>& labels = model.labels;
+  auto labelId = [&](const std::string& label) {
+    auto it = std::find(labels.begin(), labels.end(), label);
+    if (it != labels.end()) return static_cast<int>(it - labels.begin());
+    labels.push_back(label);
+    return static_cast<int>(labels.size()) - 1;
+  };
+  auto matches = [](const std::vector<std::string>& patterns, const std::string& label) {
+    for (const std::string& p : patterns)
+      if (fnmatch(p.c_str(), label.c_str(), 0) == 0) return true;
+    return false;
+  };
+  if (pairs.empty()) {
+    // By default every label present on both jaws makes a pair of its own.
+    std::vector<std::string> seen;
     for (const Part& p : out.parts.parts)
-      if (p.jaw == jaw) regions.insert(p.region);
-    for (const std::string& region : regions) {
-      TriMesh mesh;
-      std::vector<std::string> names;
+      if (std::find(seen.begin(), seen.end(), p.region) == seen.end()) seen.push_back(p.region);
+    for (const std::string& label : seen) {
+      bool upper = false, lower = false;
       for (const Part& p : out.parts.parts)
-        if (p.jaw == jaw && p.region == region) {
-          append(mesh, p.mesh_W);
-          names.push_back(p.name);
-        }
-      double offset = 0;
-      for (const RegionSettings& r : s.regions)
-        if (r.name == region) offset = jaw == Jaw::kUpper ? r.offset_upper_m : r.offset_lower_m;
-      if (jaw == Jaw::kLower) mesh = transformed(mesh, model.X_LW0);
-      std::vector<double> offsets(mesh.vertexCount(), offset);
-      surface_of[{static_cast<int>(jaw), region}] = static_cast<int>(model.surfaces.size());
-      model.surfaces.push_back({region, jaw, ContactSurface(std::move(mesh), std::move(offsets)), names});
+        if (p.region == label) (p.jaw == Jaw::kUpper ? upper : lower) = true;
+      if (upper && lower) pairs.push_back({label, {label}, {label}, s.default_law, s.default_mode, {}, s.file});
     }
   }
-  for (const RegionSettings& r : s.regions)
-    if (!surface_of.count({0, r.name}) && !surface_of.count({1, r.name}))
-      throw InputError(s.file, "regions." + r.name, -1, "no part belongs to region '" + r.name + "'");
+  for (const PairSettings& ps : pairs)
+    for (const Part& p : out.parts.parts)
+      if (matches(p.jaw == Jaw::kUpper ? ps.upper : ps.lower, p.region)) labelId(p.region);
+  for (const Part& p : out.parts.parts) labelId(p.region);
 
-  // Contact pairs: by default every region present on both jaws.
-  std::vector<PairSettings> pairs = s.pairs;
-  if (pairs.empty())
-    for (const auto& [key, index] : surface_of)
-      if (key.first == 0 && surface_of.count({1, key.second})) pairs.push_back({key.second, s.default_law, s.default_mode, {}, s.file});
+  // Each pair side is the union of the jaw's parts whose labels match; a part serves one pair.
+  std::vector<std::string> taken_by(out.parts.parts.size());
   for (const PairSettings& ps : pairs) {
-    const auto upper = surface_of.find({0, ps.region});
-    const auto lower = surface_of.find({1, ps.region});
-    if (upper == surface_of.end() || lower == surface_of.end())
-      throw InputError(s.file, "contact.pairs", -1, "region '" + ps.region + "' needs parts on both jaws to make a contact pair");
     ContactPairModel pair;
-    pair.region = ps.region;
-    pair.upper_surface = upper->second;
-    pair.lower_surface = lower->second;
+    pair.name = ps.name;
     pair.law = ps.law;
-    const int region = static_cast<int>(model.pairs.size());
+    for (Jaw jaw : {Jaw::kUpper, Jaw::kLower}) {
+      TriMesh mesh;
+      std::vector<int> node_label, triangle_label;
+      std::vector<std::string> names;
+      std::vector<double> offsets;
+      double max_depth = std::numeric_limits<double>::infinity();
+      for (std::size_t i = 0; i < out.parts.parts.size(); ++i) {
+        const Part& p = out.parts.parts[i];
+        if (p.jaw != jaw || !matches(jaw == Jaw::kUpper ? ps.upper : ps.lower, p.region)) continue;
+        if (!taken_by[i].empty())
+          throw InputError(s.file, "contact.pairs", -1, "part '" + p.name + "' would serve both pairs '" + taken_by[i] + "' and '" + ps.name + "'");
+        taken_by[i] = ps.name;
+        double offset = 0;
+        for (const RegionSettings& r : s.regions)
+          if (r.name == p.region) offset = jaw == Jaw::kUpper ? r.offset_upper_m : r.offset_lower_m;
+        const int atom = atomId(labelId(p.region), jaw);
+        append(mesh, p.mesh_W);
+        node_label.resize(mesh.vertexCount(), atom);
+        triangle_label.resize(mesh.triangleCount(), atom);
+        offsets.resize(mesh.vertexCount(), offset);
+        if (!p.closed) max_depth = std::min(max_depth, p.max_depth_m);
+        names.push_back(p.name);
+      }
+      if (mesh.triangles.empty())
+        throw InputError(s.file, "contact.pairs", -1, "pair '" + ps.name + "' has no part on the " + jawName(jaw) + " jaw");
+      if (jaw == Jaw::kLower) mesh = transformed(mesh, model.X_LW0);
+      ContactSurface surface(std::move(mesh), std::move(offsets), std::move(node_label), std::move(triangle_label));
+      if (std::isfinite(max_depth)) surface.setOneSidedDepth(max_depth);
+      (jaw == Jaw::kUpper ? pair.upper_surface : pair.lower_surface) = static_cast<int>(model.surfaces.size());
+      model.surfaces.push_back({ps.name, jaw, std::move(surface), names});
+    }
+    const int index = static_cast<int>(model.pairs.size());
     const double share = ps.mode == ContactMode::kTwoWay ? 0.5 : 1.0;
-    if (ps.mode != ContactMode::kUpperNodes) pair.passes.push_back({lower->second, upper->second, Jaw::kLower, region, share});
-    if (ps.mode != ContactMode::kLowerNodes) pair.passes.push_back({upper->second, lower->second, Jaw::kUpper, region, share});
+    if (ps.mode != ContactMode::kUpperNodes) pair.passes.push_back({pair.lower_surface, pair.upper_surface, Jaw::kLower, index, share});
+    if (ps.mode != ContactMode::kLowerNodes) pair.passes.push_back({pair.upper_surface, pair.lower_surface, Jaw::kUpper, index, share});
     model.pairs.push_back(pair);
+  }
+  for (const RegionSettings& r : s.regions)
+    if (std::find(labels.begin(), labels.end(), r.name) == labels.end())
+      throw InputError(s.file, "regions." + r.name, -1, "no part carries the label '" + r.name + "'");
+
+  // Reported regions: every label in contact (both jaws' atoms of it), then the scenario's unions.
+  auto region = [&](const std::string& name, const std::vector<std::string>& patterns) {
+    RegionModel r;
+    r.name = name;
+    r.has_atom.assign(2 * labels.size(), 0);
+    for (std::size_t l = 0; l < labels.size(); ++l)
+      if (matches(patterns, labels[l])) r.has_atom[atomId(static_cast<int>(l), Jaw::kUpper)] = r.has_atom[atomId(static_cast<int>(l), Jaw::kLower)] = 1;
+    return r;
+  };
+  for (std::size_t l = 0; l < labels.size(); ++l) {
+    bool in_contact = false;
+    for (std::size_t i = 0; i < out.parts.parts.size(); ++i) in_contact |= out.parts.parts[i].region == labels[l] && !taken_by[i].empty();
+    if (in_contact) model.regions.push_back(region(labels[l], {labels[l]}));
+  }
+  for (const ReportRegionSettings& rr : s.report_regions) {
+    RegionModel r = region(rr.name, rr.labels);
+    if (std::find(r.has_atom.begin(), r.has_atom.end(), 1) == r.has_atom.end())
+      throw InputError(s.file, "report_regions." + rr.name, -1, "no label matches its patterns");
+    std::erase_if(model.regions, [&](const RegionModel& e) { return e.name == rr.name; });
+    model.regions.push_back(std::move(r));
   }
 
   // Auxiliary nodes, springs, loads.
@@ -186,6 +252,26 @@ BuiltModel buildModel(const Scenario& s) {
     }
     model.nodes.push_back({n.name, model.X_LW0 * p_W});
   }
+
+  // Overlap at rest: report it, and open the jaw along the clench axis if the scenario says so
+  // (the body-frame geometry and nodes move with the jaw).
+  model.vertical_W = s.clench_axis_W;
+  out.penetration_at_rest = initialPenetration(model, model.lower_body.X_WB0);
+  const InitialPenetrationSettings& ip = s.initial_penetration;
+  if (ip.action == InitialPenetrationSettings::Action::kError && out.penetration_at_rest.nodes > 0)
+    throw InputError(s.file, "initial_penetration", -1,
+                     std::to_string(out.penetration_at_rest.nodes) + " nodes overlap at the start, the deepest by " +
+                         std::to_string(out.penetration_at_rest.deepest_m * 1e3) + " mm (" + out.penetration_at_rest.deepest_label +
+                         "); open the jaw (action: open or separate) or fix the geometry");
+  if (ip.action == InitialPenetrationSettings::Action::kOpen) out.opened_m = ip.open_m;
+  if (ip.action == InitialPenetrationSettings::Action::kSeparate)
+    out.opened_m = separationDistance(model, model.lower_body.X_WB0, ip.tolerance_m);
+  if (out.opened_m > 0) {
+    model.lower_body.X_WB0.translation() -= out.opened_m * model.vertical_W;
+    model.X_LW0 = model.lower_body.X_WB0.inverse();
+  }
+  out.penetration_at_start = initialPenetration(model, model.lower_body.X_WB0);
+
   auto nodeWorld = [&](const std::string& name, const std::string& key) {
     const NamedNode* n = model.findNode(name);
     if (!n) throw InputError(s.file, key, -1, "unknown node '" + name + "' (define it under 'nodes')");
@@ -200,7 +286,6 @@ BuiltModel buildModel(const Scenario& s) {
     cs.prestrain_m = sp.prestrain_m;
     model.springs.emplace_back(cs, model.X_LW0);
   }
-  model.vertical_W = s.clench_axis_W;
   for (const LoadSettings& ls : s.loads) {
     PointLoad load;
     load.node = ls.node;

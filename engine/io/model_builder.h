@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/analysis/initial_penetration.h"
 #include "engine/dynamics/model.h"
 #include "engine/dynamics/stable_time_step.h"
 #include "engine/geometry/mass_properties.h"
@@ -26,6 +27,9 @@ struct BuiltModel {
   PartSet parts;                      // world frame at the start, after edits
   MassProperties lower_mass;          // world frame
   StableStep initial_stable_step;     // from every node within the skin at the start
+  PenetrationReport penetration_at_rest;   // as the geometry came
+  double opened_m = 0;                     // the opening applied along the clench axis
+  PenetrationReport penetration_at_start;  // after it
   std::vector<std::string> warnings;
 };
 

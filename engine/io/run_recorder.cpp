@@ -158,9 +158,10 @@ void RunRecorder::writeVtkFrame(const Simulation& sim) {
     piece.jaw = sm.jaw == Jaw::kLower ? 1 : 0;
     piece.pressure_MPa.assign(sm.surface.nodeCount(), 0.0);
     piece.force_N.assign(sm.surface.nodeCount(), Vec3::Zero());
-    for (std::size_t i = 0; i < model.pairs.size(); ++i)
-      if (model.pairs[i].upper_surface == static_cast<int>(s) || model.pairs[i].lower_surface == static_cast<int>(s))
-        piece.region_id = static_cast<int>(i);
+    piece.point_label.resize(sm.surface.nodeCount());
+    for (std::size_t i = 0; i < sm.surface.nodeCount(); ++i) piece.point_label[i] = labelOfAtom(sm.surface.nodeLabel(i));
+    piece.cell_label.resize(sm.surface.mesh().triangleCount());
+    for (std::size_t t = 0; t < sm.surface.mesh().triangleCount(); ++t) piece.cell_label[t] = labelOfAtom(sm.surface.triangleLabel(t));
   }
   for (std::size_t i = 0; i < model.pairs.size(); ++i)
     for (std::size_t k = 0; k < model.pairs[i].passes.size(); ++k) {
@@ -189,7 +190,7 @@ void RunRecorder::writeSummary(const Simulation& sim, const RunStats& stats, con
   nlohmann::json& m = j["model"];
   std::size_t nodes = 0, triangles = 0;
   for (const SurfaceModel& s : model.surfaces) {
-    m["surfaces"].push_back({{"region", s.region}, {"jaw", jawName(s.jaw)}, {"parts", s.parts},
+    m["surfaces"].push_back({{"pair", s.pair}, {"jaw", jawName(s.jaw)}, {"parts", s.parts},
                              {"nodes", s.surface.nodeCount()}, {"triangles", s.surface.mesh().triangleCount()},
                              {"area_mm2", surfaceArea(s.surface.mesh()) * 1e6}});
     nodes += s.surface.nodeCount();
@@ -197,7 +198,9 @@ void RunRecorder::writeSummary(const Simulation& sim, const RunStats& stats, con
   }
   m["nodes"] = nodes;
   m["triangles"] = triangles;
-  for (const ContactPairModel& p : model.pairs) m["regions"].push_back(p.region);
+  for (const ContactPairModel& p : model.pairs) m["pairs"].push_back(p.name);
+  for (const RegionModel& r : model.regions) m["regions"].push_back(r.name);
+  m["labels"] = model.labels;  // region_id in the VTK frames indexes this list
   m["lower_jaw"] = {{"mass_kg", model.lower_body.mass_kg},
                     {"centre_of_mass_mm", mmJson(model.lower_body.X_WB0.translation())},
                     {"principal_inertia_kg_mm2", vecJson(model.lower_body.principal_inertia_kg_m2 * 1e6)}};

@@ -166,6 +166,8 @@ void applyFile(YamlMap& root, Scenario& s, const std::string& dir) {
     s.parts.clear();
     for (YamlMap p : root.mapList("parts")) {
       PartSettings part;
+      part.file = s.file;
+      part.line = p.line();
       part.name = p.requiredString("name");
       part.jaw = readJaw(p, "jaw", "lower");
       part.region = p.requiredString("region");
@@ -173,6 +175,45 @@ void applyFile(YamlMap& root, Scenario& s, const std::string& dir) {
       const std::string unit = p.choice("unit", {"m", "cm", "mm", "um"}, "mm");
       part.unit_m = unit == "m" ? 1.0 : unit == "cm" ? 1e-2 : unit == "mm" ? 1e-3 : 1e-6;
       part.closed = p.boolean("closed", true);
+      part.flip = p.choice("side", {"front", "back"}, "front") == "back";
+      part.max_depth_m = p.quantity("max_depth", Dimension::kLength, part.max_depth_m, Range::positive());
+      if (auto sel = p.map("select")) {
+        SelectSettings& q = part.select;
+        if (auto c = sel->node("components")) {
+          if (c->IsScalar()) {
+            const std::string v = c->Scalar();
+            if (v != "all" && v != "closed" && v != "open") throw sel->error("components", "expected all, closed, open or a list of indices");
+            q.components = v == "closed" ? SelectSettings::Components::kClosed : v == "open" ? SelectSettings::Components::kOpen : SelectSettings::Components::kAll;
+          } else if (c->IsSequence()) {
+            for (const auto& i : *c) q.component_indices.push_back(i.as<int>());
+          } else {
+            throw sel->error("components", "expected all, closed, open or a list of indices");
+          }
+        }
+        if (auto box = sel->map("box")) {
+          q.box_min = box->vector("min", Dimension::kLength);
+          q.box_max = box->vector("max", Dimension::kLength);
+          if (!q.box_min || !q.box_max) throw box->error("", "a box needs min_mm and max_mm");
+          box->rejectUnknown();
+        }
+        for (YamlMap h : sel->mapList("half_spaces")) {
+          const auto point = h.vector("point", Dimension::kLength);
+          const auto normal = h.vector("normal", Dimension::kDimensionless);
+          if (!point || !normal || normal->norm() == 0) throw h.error("", "a half-space needs point_mm and a non-zero normal");
+          q.half_spaces.push_back({*point, normal->normalized()});
+          h.rejectUnknown();
+        }
+        if (auto v = sel->node("vertices")) {
+          if (!v->IsSequence()) throw sel->error("vertices", "expected a list of vertex indices");
+          for (const auto& i : *v) q.vertices.push_back(i.as<int>());
+        }
+        sel->rejectUnknown();
+      }
+      if (auto f = p.map("fdi")) {
+        part.fdi.left_W = f->vector("left", Dimension::kDimensionless, part.fdi.left_W).normalized();
+        part.fdi.anterior_W = f->vector("anterior", Dimension::kDimensionless, part.fdi.anterior_W).normalized();
+        f->rejectUnknown();
+      }
       p.rejectUnknown();
       s.parts.push_back(part);
     }
@@ -220,17 +261,25 @@ void applyFile(YamlMap& root, Scenario& s, const std::string& dir) {
     readContactLaw(*c, s.default_law);
     s.skin_m = c->quantity("skin", Dimension::kLength, s.skin_m, Range::positive());
     if (auto pairs = c->node("pairs")) {
-      if (!pairs->IsSequence()) throw c->error("pairs", "expected a list of regions");
+      if (!pairs->IsSequence()) throw c->error("pairs", "expected a list of regions or {name, upper, lower} maps");
       s.pairs.clear();
       for (std::size_t i = 0; i < pairs->size(); ++i) {
         const YAML::Node item = (*pairs)[i];
         PairSettings pair;
         pair.file = s.file;
         if (item.IsScalar()) {
-          pair.region = item.Scalar();
+          pair.name = item.Scalar();
+          pair.upper = pair.lower = {pair.name};
         } else {
+          // The pair's own keys: name (or region), sides, and contact overrides (read in resolvePairs).
           YamlMap pm(item, s.file, "contact.pairs[" + std::to_string(i) + "]");
-          pair.region = pm.requiredString("region");
+          const auto region = pm.string("region");
+          pair.name = pm.string("name", region.value_or(""));
+          if (pair.name.empty()) throw pm.error("", "a pair needs a name (or a region)");
+          pair.upper = pm.stringList("upper");
+          pair.lower = pm.stringList("lower");
+          if (pair.upper.empty()) pair.upper = {region.value_or(pair.name)};
+          if (pair.lower.empty()) pair.lower = {region.value_or(pair.name)};
           pair.overrides = item;
         }
         s.pairs.push_back(pair);
@@ -252,6 +301,31 @@ void applyFile(YamlMap& root, Scenario& s, const std::string& dir) {
       std::erase_if(s.nodes, [&](const NodeSettings& e) { return e.name == name; });
       s.nodes.push_back(node);
     }
+  }
+
+  if (auto rr = root.map("report_regions")) {
+    for (const auto& kv : rr->raw()) {
+      const std::string name = kv.first.as<std::string>();
+      const std::vector<std::string> labels = rr->stringList(name);
+      if (labels.empty()) throw rr->error(name, "a reported region needs at least one label pattern");
+      std::erase_if(s.report_regions, [&](const ReportRegionSettings& e) { return e.name == name; });
+      s.report_regions.push_back({name, labels});
+    }
+    rr->rejectUnknown();
+  }
+
+  if (auto ip = root.map("initial_penetration")) {
+    InitialPenetrationSettings& q = s.initial_penetration;
+    const std::string action = ip->choice("action", {"report", "open", "separate", "error"}, "report");
+    q.action = action == "open" ? InitialPenetrationSettings::Action::kOpen
+               : action == "separate" ? InitialPenetrationSettings::Action::kSeparate
+               : action == "error" ? InitialPenetrationSettings::Action::kError
+                                   : InitialPenetrationSettings::Action::kReport;
+    q.open_m = ip->quantity("open", Dimension::kLength, q.open_m, Range::nonNegative());
+    q.tolerance_m = ip->quantity("tolerance", Dimension::kLength, q.tolerance_m, Range::positive());
+    if (q.action == InitialPenetrationSettings::Action::kOpen && !(q.open_m > 0))
+      throw ip->error("open_mm", "action: open needs the opening, e.g. open_mm: 1.5");
+    ip->rejectUnknown();
   }
 
   if (auto cl = root.map("clench")) {
@@ -386,6 +460,9 @@ void resolvePairs(Scenario& s) {
     if (!pair.overrides) continue;
     YamlMap m(pair.overrides, pair.file, "contact.pairs[" + std::to_string(i) + "]");
     m.string("region");
+    m.string("name");
+    m.stringList("upper");
+    m.stringList("lower");
     pair.mode = readMode(m, pair.mode);
     readContactLaw(m, pair.law);
     m.rejectUnknown();

@@ -21,13 +21,38 @@
 
 namespace quern::io {
 
+// Which triangles of a mesh file a part takes. Every criterion given must hold.
+struct SelectSettings {
+  enum class Components { kAll, kClosed, kOpen };
+  Components components = Components::kAll;  // connected components by closedness
+  std::vector<int> component_indices;        // or by index (order of first appearance in the file)
+  std::optional<Vec3> box_min, box_max;      // triangle centroid inside the box (world, m)
+  std::vector<std::pair<Vec3, Vec3>> half_spaces;  // (point, normal): centroid on the normal's side
+  std::vector<int> vertices;                 // triangles whose corners are all listed (file indices)
+  bool any() const {
+    return components != Components::kAll || !component_indices.empty() || box_min || !half_spaces.empty() || !vertices.empty();
+  }
+};
+
+// FDI numbering of the teeth of a jaw from their place in the arch (engine/geometry/tooth_numbering.h).
+struct FdiSettings {
+  Vec3 left_W = Vec3::UnitX();       // toward the subject's left
+  Vec3 anterior_W = -Vec3::UnitY();  // toward the incisors
+};
+
 struct PartSettings {
   std::string name;
   Jaw jaw = Jaw::kLower;
-  std::string region;
+  std::string region;        // the part's label, or "fdi": one part per selected component, labelled T11 ... T48
   std::string mesh_path;     // resolved
   double unit_m = 1e-3;      // length of one file unit
   bool closed = true;        // require a closed solid
+  SelectSettings select;
+  bool flip = false;         // side: back (the open patch's other side faces the antagonist)
+  double max_depth_m = 2e-3; // one-sided layer depth for open patches
+  FdiSettings fdi;
+  std::string file;          // where it was written, for messages
+  int line = -1;
 };
 
 struct GeneratorSettings {
@@ -73,11 +98,25 @@ struct LawSettings {
 };
 
 struct PairSettings {
-  std::string region;
+  std::string name;
+  std::vector<std::string> upper, lower;   // label patterns (glob: T1?, T*) of each side
   ContactLaw law;                 // resolved from the scenario's contact defaults and overrides
   ContactMode mode = ContactMode::kTwoWay;
   YAML::Node overrides;           // the pair's own keys, applied over the defaults
   std::string file;
+};
+
+struct ReportRegionSettings {
+  std::string name;
+  std::vector<std::string> labels;  // glob patterns over the part labels
+};
+
+// Teeth that overlap at the start (real scans often do): what a run does about it.
+struct InitialPenetrationSettings {
+  enum class Action { kReport, kOpen, kSeparate, kError };
+  Action action = Action::kReport;
+  double open_m = 0;         // kOpen: opening along the clench axis
+  double tolerance_m = 1e-6; // kSeparate: how close to touching the search stops
 };
 
 struct NodeSettings {
@@ -141,6 +180,8 @@ struct Scenario {
   ContactMode default_mode = ContactMode::kTwoWay;
   double skin_m = 1e-4;
   std::vector<PairSettings> pairs;
+  std::vector<ReportRegionSettings> report_regions;
+  InitialPenetrationSettings initial_penetration;
   Vec3 clench_axis_W = Vec3::UnitY();
   std::vector<NodeSettings> nodes;
   std::vector<SpringSettings> springs;

@@ -56,7 +56,8 @@ nlohmann::json toJson(const Scenario& s) {
   }
   for (const PartSettings& p : s.parts)
     j["parts"].push_back({{"name", p.name}, {"jaw", jawName(p.jaw)}, {"region", p.region}, {"mesh", p.mesh_path},
-                          {"unit_m", p.unit_m}, {"closed", p.closed}});
+                          {"unit_m", p.unit_m}, {"closed", p.closed},
+                          {"side", p.flip ? "back" : "front"}, {"max_depth_mm", p.max_depth_m * 1e3}});
   j["lower_jaw"] = {{"mass_from", s.mass.from_meshes ? "meshes" : "given"}, {"density_kg_per_m3", s.mass.density_kg_per_m3}};
   if (!s.mass.from_meshes) {
     j["lower_jaw"]["mass_kg"] = s.mass.mass_kg;
@@ -72,9 +73,17 @@ nlohmann::json toJson(const Scenario& s) {
   j["contact"]["skin_mm"] = s.skin_m * 1e3;
   for (const PairSettings& p : s.pairs) {
     nlohmann::json pj = lawJson(p.law);
-    pj["region"] = p.region;
+    pj["name"] = p.name;
+    pj["upper"] = p.upper;
+    pj["lower"] = p.lower;
     pj["mode"] = modeName(p.mode);
     j["contact"]["pairs"].push_back(pj);
+  }
+  for (const ReportRegionSettings& r : s.report_regions) j["report_regions"][r.name] = r.labels;
+  {
+    const auto& q = s.initial_penetration;
+    const char* names[] = {"report", "open", "separate", "error"};
+    j["initial_penetration"] = {{"action", names[static_cast<int>(q.action)]}, {"open_mm", q.open_m * 1e3}, {"tolerance_mm", q.tolerance_m * 1e3}};
   }
   for (const NodeSettings& n : s.nodes)
     j["nodes"][n.name] = n.p_W ? nlohmann::json{{"point_mm", mm(*n.p_W)}} : nlohmann::json{{"at", n.landmark}};

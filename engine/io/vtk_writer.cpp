@@ -55,12 +55,14 @@ void writeVtp(const std::string& path, const std::vector<VtkPiece>& pieces, doub
         for (int k = 0; k < 3; ++k) force[3 * i + k] = piece.force_N[i][k];
       if (i < piece.pressure_MPa.size()) pressure[i] = piece.pressure_MPa[i];
     }
-    std::vector<std::int32_t> connectivity(3 * nt), offsets(nt), cell_region(nt, piece.region_id);
+    std::vector<std::int32_t> connectivity(3 * nt), offsets(nt), cell_region(nt, -1);
+    for (std::size_t t = 0; t < nt && t < piece.cell_label.size(); ++t) cell_region[t] = piece.cell_label[t];
     for (std::size_t t = 0; t < nt; ++t) {
       for (int k = 0; k < 3; ++k) connectivity[3 * t + k] = mesh.triangles[t][k];
       offsets[t] = static_cast<std::int32_t>(3 * (t + 1));
     }
-    std::vector<std::int32_t> point_region(nv, piece.region_id), point_jaw(nv, piece.jaw);
+    std::vector<std::int32_t> point_region(nv, -1), point_jaw(nv, piece.jaw);
+    for (std::size_t i = 0; i < nv && i < piece.point_label.size(); ++i) point_region[i] = piece.point_label[i];
     xml << "    <Piece NumberOfPoints=\"" << nv << "\" NumberOfPolys=\"" << nt << "\">\n";
     xml << "      <PointData Scalars=\"pressure_MPa\" Vectors=\"force_N\">\n";
     dataArray(xml, "Float64", "pressure_MPa", 1, data.add(pressure));

@@ -15,7 +15,8 @@ struct VtkPiece {
   Iso3 X_W = Iso3::Identity();     // maps them to world
   std::vector<double> pressure_MPa;
   std::vector<Vec3> force_N;
-  int region_id = -1;
+  std::vector<int> point_label;    // label id of each node (region_id in the file)
+  std::vector<int> cell_label;     // label id of each triangle
   int jaw = 0;                     // 0 upper, 1 lower
 };
 

@@ -50,7 +50,8 @@ Model model(const TriMesh& lower, double height, double upper_offset = 0.0, doub
   m.surfaces.push_back({"R", Jaw::kUpper, ContactSurface(upper, std::vector<double>(upper.vertexCount(), upper_offset)), {}});
   m.surfaces.push_back({"R", Jaw::kLower, ContactSurface(lower, std::vector<double>(lower.vertexCount(), lower_offset)), {}});
   ContactPairModel pair;
-  pair.region = "R";
+  pair.name = "R";
+  m.labels = {"R"};
   pair.upper_surface = 0;
   pair.lower_surface = 1;
   m.pairs.push_back(pair);
@@ -116,7 +117,8 @@ TEST(FunctionalSurface, SphereThroughAConcentricBallAndSocket) {
   m.surfaces.push_back({"LJ", Jaw::kUpper, ContactSurface(socket, {}), {}});
   m.surfaces.push_back({"LJ", Jaw::kLower, ContactSurface(ball, {}), {}});
   ContactPairModel pair;
-  pair.region = "LJ";
+  pair.name = "LJ";
+  m.labels = {"LJ"};
   pair.upper_surface = 0;
   pair.lower_surface = 1;
   m.pairs.push_back(pair);

@@ -48,7 +48,8 @@ std::unique_ptr<Scene> makeScene(const Iso3& G = Iso3::Identity(), double dampin
   m.surfaces.push_back({"R", Jaw::kUpper, ContactSurface(upper, {}), {"upper"}});
   m.surfaces.push_back({"R", Jaw::kLower, ContactSurface(lower, {}), {"lower"}});
   ContactPairModel pair;
-  pair.region = "R";
+  pair.name = "R";
+  m.labels = {"R"};
   pair.upper_surface = 0;
   pair.lower_surface = 1;
   pair.law.penalty.stiffness_N_per_m = kK_N_per_m;

@@ -70,7 +70,7 @@ TEST(ScenarioJson, ValuesAreResolvedAndInSI) {
   const nlohmann::json j = toJson(fullScenario(dir, "time: {duration_s: 0.4, dt_s: 5e-5}\n"));
   EXPECT_EQ(j["name"], "full");
   EXPECT_EQ(j["contact"]["pairs"].size(), 2u);
-  EXPECT_EQ(j["contact"]["pairs"][1]["region"], "LJ");
+  EXPECT_EQ(j["contact"]["pairs"][1]["name"], "LJ");
   EXPECT_DOUBLE_EQ(j["contact"]["pairs"][1]["damping_s"].get<double>(), 1e-3);
   EXPECT_DOUBLE_EQ(j["contact"]["pairs"][1]["friction"]["mu"].get<double>(), 0.2);  // inherited default
   EXPECT_DOUBLE_EQ(j["contact"]["skin_mm"].get<double>(), 0.1);

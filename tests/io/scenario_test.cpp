@@ -161,11 +161,11 @@ TEST(Scenario, PairLawInheritsAChangedContactDefault) {
             "contact:\n  stiffness_N_per_m: 60000\n  pairs:\n    - {region: LDA, friction: {mu: 0.2}}\n    - RDA\n");
   const Scenario s = loadScenario(dir.write("child.yaml", "base: base.yaml\ncontact: {stiffness_N_per_mm: 30, damping_ms: 0.5}\n"));
   ASSERT_EQ(s.pairs.size(), 2u);
-  EXPECT_EQ(s.pairs[0].region, "LDA");
+  EXPECT_EQ(s.pairs[0].name, "LDA");
   EXPECT_THAT(s.pairs[0].law.penalty.stiffness_N_per_m, IsRelNear(30000.0, kRelUnit));
   EXPECT_THAT(s.pairs[0].law.penalty.damping_s, IsRelNear(5e-4, kRelUnit));
   EXPECT_EQ(s.pairs[0].law.friction.mu, 0.2);
-  EXPECT_EQ(s.pairs[1].region, "RDA");
+  EXPECT_EQ(s.pairs[1].name, "RDA");
   EXPECT_THAT(s.pairs[1].law.penalty.stiffness_N_per_m, IsRelNear(30000.0, kRelUnit));
   EXPECT_EQ(s.pairs[1].law.friction.mu, 0.0);
   // And a pair's own override wins over the default.

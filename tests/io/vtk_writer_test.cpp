@@ -83,7 +83,8 @@ TEST(VtkWriter, TwoPieceFileReadsBackWithVtk) {
   const TriMesh lower = makeIcosphere(Vec3::Zero(), 0.004, 1);
   VtkPiece a, b;
   a.mesh = &upper;
-  a.region_id = 3;
+  a.point_label.assign(upper.vertexCount(), 3);
+  a.cell_label.assign(upper.triangleCount(), 3);
   a.jaw = 0;
   for (std::size_t i = 0; i < upper.vertexCount(); ++i) {
     a.pressure_MPa.push_back(0.25 * double(i));
@@ -91,7 +92,8 @@ TEST(VtkWriter, TwoPieceFileReadsBackWithVtk) {
   }
   b.mesh = &lower;
   b.X_W = rng.transform(0.02);  // the lower jaw's pose
-  b.region_id = 5;
+  b.point_label.assign(lower.vertexCount(), 5);
+  b.cell_label.assign(lower.triangleCount(), 5);
   b.jaw = 1;
   b.pressure_MPa = {1.5, 2.5};  // shorter than the mesh: the rest is zero
   const std::string path = dir.file("frame_00000.vtp");

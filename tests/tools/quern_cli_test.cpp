@@ -128,7 +128,7 @@ TEST(QuernCli, InfoDescribesTheModel) {
   testing::TempDir dir;
   const Result r = run("info " + sourcePath("tests/scenarios/data/goat_small.yaml"), dir);
   ASSERT_EQ(r.exit_code, 0) << r.out;
-  for (const char* text : {"lower_LDA", "upper_RJ", "Contact regions", "mass", "NC", "total clench force 650.0 N", "critical",
+  for (const char* text : {"lower_LDA", "upper_RJ", "Contact pairs", "Reported regions", "Initial penetration", "mass", "NC", "total clench force 650.0 N", "critical",
                            "Sphere fits", "occlusal (LDA+RDA lower)", "articular (LJ+RJ lower)"})
     EXPECT_THAT(r.out, HasSubstr(text));
 }

@@ -1,3 +1,5 @@
+#include <fnmatch.h>
+
 #include <cstdio>
 
 #include "engine/analysis/functional_surface.h"
@@ -42,12 +44,12 @@ int infoCommand(const std::string& path) {
   }
   std::printf("  total: %zu nodes, %zu triangles\n", nodes, triangles);
 
-  std::printf("\nContact regions\n");
+  std::printf("\nContact pairs\n");
   for (const ContactPairModel& pair : model.pairs) {
     const ContactSurface& up = model.surfaces[pair.upper_surface].surface;
     const ContactSurface& lo = model.surfaces[pair.lower_surface].surface;
     std::printf("  %-6s upper %7zu nodes (offset %.2f mm)  lower %7zu nodes (offset %.2f mm)  %s  k %.0f N/m  mu %.3f\n",
-                pair.region.c_str(), up.nodeCount(), up.maxOffset() * kMm, lo.nodeCount(), lo.maxOffset() * kMm,
+                pair.name.c_str(), up.nodeCount(), up.maxOffset() * kMm, lo.nodeCount(), lo.maxOffset() * kMm,
                 pair.passes.size() == 2 ? "two-way" : "one-way", pair.law.penalty.stiffness_N_per_m, pair.law.friction.mu);
   }
 
@@ -71,23 +73,43 @@ int infoCommand(const std::string& path) {
               model.integrator.skin_m * kMm, built.initial_stable_step.critical_dt_s, model.integrator.dt_s,
               model.integrator.stepCount());
 
+  std::printf("\nReported regions\n ");
+  for (const RegionModel& r : model.regions) std::printf(" %s", r.name.c_str());
+  std::printf("\n");
+
+  auto printPenetration = [](const char* when, const PenetrationReport& p) {
+    if (p.nodes == 0) {
+      std::printf("  %s: no overlap\n", when);
+      return;
+    }
+    std::printf("  %s: %zu nodes overlap, the deepest by %.3f mm (%s, at (%.2f, %.2f, %.2f) mm)\n", when, p.nodes,
+                p.deepest_m * kMm, p.deepest_label.c_str(), p.deepest_p_W.x() * kMm, p.deepest_p_W.y() * kMm, p.deepest_p_W.z() * kMm);
+    for (const auto& [pair, n] : p.per_pair)
+      if (n) std::printf("    pair %-8s %zu nodes\n", pair.c_str(), n);
+  };
+  std::printf("\nInitial penetration\n");
+  printPenetration("as given", built.penetration_at_rest);
+  if (built.opened_m > 0) {
+    std::printf("  opened by %.4f mm along the clench axis\n", built.opened_m * kMm);
+    printPenetration("at the start", built.penetration_at_start);
+  }
+
   std::printf("\nSphere fits through the functional surfaces (nodes within %.1f mm of the antagonist)\n", kFunctionalBand_m * kMm);
   for (const ContactPairModel& pair : model.pairs)
     for (Jaw jaw : {Jaw::kLower, Jaw::kUpper}) {
-      const std::string label = pair.region + " " + jawName(jaw);
-      printSphere(label.c_str(), fitFunctionalSphere(model, jaw, {pair.region}, kFunctionalBand_m));
+      const std::string label = pair.name + " " + jawName(jaw);
+      printSphere(label.c_str(), fitFunctionalSphere(model, jaw, {"*"}, kFunctionalBand_m, pair.name));
     }
-  auto present = [&](std::initializer_list<const char*> names) {
-    std::vector<std::string> out;
-    for (const char* n : names)
-      for (const ContactPairModel& p : model.pairs)
-        if (p.region == n) out.push_back(n);
-    return out;
+  auto present = [&](std::initializer_list<const char*> patterns) {
+    for (const char* p : patterns)
+      for (const std::string& l : model.labels)
+        if (fnmatch(p, l.c_str(), 0) == 0) return true;
+    return false;
   };
-  const auto arches = present({"LDA", "RDA"});
-  const auto joints = present({"LJ", "RJ"});
-  if (arches.size() == 2) printSphere("occlusal (LDA+RDA lower)", fitFunctionalSphere(model, Jaw::kLower, arches, kFunctionalBand_m));
-  if (joints.size() == 2) printSphere("articular (LJ+RJ lower)", fitFunctionalSphere(model, Jaw::kLower, joints, kFunctionalBand_m));
+  if (present({"LDA"}) && present({"RDA"})) printSphere("occlusal (LDA+RDA lower)", fitFunctionalSphere(model, Jaw::kLower, {"LDA", "RDA"}, kFunctionalBand_m));
+  if (present({"T3?"}) && present({"T4?"})) printSphere("occlusal (lower teeth)", fitFunctionalSphere(model, Jaw::kLower, {"T3?", "T4?"}, kFunctionalBand_m));
+  if (present({"T1?"}) && present({"T2?"})) printSphere("occlusal (upper teeth)", fitFunctionalSphere(model, Jaw::kUpper, {"T1?", "T2?"}, kFunctionalBand_m));
+  if (present({"LJ"}) && present({"RJ"})) printSphere("articular (LJ+RJ lower)", fitFunctionalSphere(model, Jaw::kLower, {"LJ", "RJ"}, kFunctionalBand_m));
 
   for (const std::string& w : built.warnings) std::printf("\nwarning: %s\n", w.c_str());
   return 0;

@@ -1,0 +1,54 @@
+#include "engine/analysis/initial_penetration.h"
+
+#include <cmath>
+
+#include "engine/core/tolerances.h"
+
+namespace quern {
+
+PenetrationReport initialPenetration(const Model& model, const Iso3& X_WL) {
+  PenetrationReport report;
+  for (const ContactPairModel& pair : model.pairs) {
+    std::size_t in_pair = 0;
+    for (const ContactPassModel& pass : pair.passes) {
+      const ContactSurface& slave = model.surfaces[pass.slave_surface].surface;
+      const ContactSurface& master = model.surfaces[pass.master_surface].surface;
+      const Iso3 X_MS = pass.slave_jaw == Jaw::kLower ? X_WL : X_WL.inverse();
+      const Iso3 X_WS = pass.slave_jaw == Jaw::kLower ? X_WL : Iso3::Identity();
+      CandidateList list;
+      list.rebuild(slave, master, X_MS, tol::kLength_m);
+      for (const CandidateList::Entry& e : list.entries) {
+        const SurfacePoint sp = master.closestByTree(X_MS * slave.node(e.node), std::numeric_limits<double>::infinity());
+        const double gap = contactGap(slave, e.node, master, sp);
+        if (!(gap < -tol::kLength_m)) continue;
+        ++in_pair;
+        if (-gap > report.deepest_m) {
+          report.deepest_m = -gap;
+          report.deepest_p_W = X_WS * slave.node(e.node);
+          report.deepest_label = model.labels[labelOfAtom(slave.nodeLabel(e.node))];
+        }
+      }
+    }
+    report.nodes += in_pair;
+    report.per_pair.push_back({pair.name, in_pair});
+  }
+  return report;
+}
+
+double separationDistance(const Model& model, const Iso3& X_WL, double tolerance_m) {
+  auto opened = [&](double d) {
+    Iso3 X = X_WL;
+    X.translation() -= d * model.vertical_W;
+    return X;
+  };
+  if (initialPenetration(model, X_WL).nodes == 0) return 0.0;
+  double lo = 0.0, hi = std::max(initialPenetration(model, X_WL).deepest_m, tolerance_m);
+  while (initialPenetration(model, opened(hi)).nodes > 0) lo = hi, hi *= 2.0;
+  while (hi - lo > tolerance_m) {
+    const double mid = 0.5 * (lo + hi);
+    (initialPenetration(model, opened(mid)).nodes > 0 ? lo : hi) = mid;
+  }
+  return hi;
+}
+
+}  // namespace quern

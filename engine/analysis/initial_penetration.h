@@ -1,0 +1,29 @@
+// Surfaces that overlap before anything moves. CT-derived teeth often do (the F1 set by up to
+// about 1.5 mm), and a run started so begins with a force spike. The report counts the nodes past
+// contact onset at a pose; the separation search finds the smallest opening along the clench
+// axis that clears them.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "engine/dynamics/model.h"
+
+namespace quern {
+
+struct PenetrationReport {
+  std::size_t nodes = 0;            // nodes whose gap past the offsets is below -1 nm
+  double deepest_m = 0;
+  Vec3 deepest_p_W = Vec3::Zero();
+  std::string deepest_label;        // the penetrating node's label (e.g. T36)
+  std::vector<std::pair<std::string, std::size_t>> per_pair;
+};
+
+// At the lower jaw pose X_WL (its centre-of-mass frame in world).
+PenetrationReport initialPenetration(const Model& model, const Iso3& X_WL);
+
+// The smallest opening d (to `tolerance_m`) such that the lower jaw moved by -d along the clench
+// axis from X_WL overlaps nothing.
+double separationDistance(const Model& model, const Iso3& X_WL, double tolerance_m);
+
+}  // namespace quern
