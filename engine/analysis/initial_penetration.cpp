@@ -9,8 +9,8 @@ namespace quern {
 PenetrationReport initialPenetration(const Model& model, const Iso3& X_WL) {
   PenetrationReport report;
   for (const ContactPairModel& pair : model.pairs) {
-    std::size_t in_pair = 0;
     for (const ContactPassModel& pass : pair.passes) {
+      std::size_t in_pass = 0;
       const ContactSurface& slave = model.surfaces[pass.slave_surface].surface;
       const ContactSurface& master = model.surfaces[pass.master_surface].surface;
       const Iso3 X_MS = pass.slave_jaw == Jaw::kLower ? X_WL : X_WL.inverse();
@@ -21,18 +21,35 @@ PenetrationReport initialPenetration(const Model& model, const Iso3& X_WL) {
         const SurfacePoint sp = master.closestByTree(X_MS * slave.node(e.node), std::numeric_limits<double>::infinity());
         const double gap = contactGap(slave, e.node, master, sp);
         if (!(gap < -tol::kLength_m)) continue;
-        ++in_pair;
+        ++in_pass;
         if (-gap > report.deepest_m) {
           report.deepest_m = -gap;
           report.deepest_p_W = X_WS * slave.node(e.node);
           report.deepest_label = model.labels[labelOfAtom(slave.nodeLabel(e.node))];
         }
       }
+      report.nodes += in_pass;
+      report.per_pass.push_back({pair.name + ": " + jawName(pass.slave_jaw) + " nodes", in_pass});
     }
-    report.nodes += in_pair;
-    report.per_pair.push_back({pair.name, in_pair});
   }
   return report;
+}
+
+double minimumGap(const Model& model, const Iso3& X_WL, int label, double search_m) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const ContactPairModel& pair : model.pairs)
+    for (const ContactPassModel& pass : pair.passes) {
+      const ContactSurface& slave = model.surfaces[pass.slave_surface].surface;
+      const ContactSurface& master = model.surfaces[pass.master_surface].surface;
+      const Iso3 X_MS = pass.slave_jaw == Jaw::kLower ? X_WL : X_WL.inverse();
+      for (std::size_t i = 0; i < slave.nodeCount(); ++i) {
+        if (labelOfAtom(slave.nodeLabel(i)) != label) continue;
+        const SurfacePoint sp = master.closestByTree(X_MS * slave.node(i), search_m);
+        if (!sp.found() || labelOfAtom(master.triangleLabel(sp.triangle)) != label) continue;
+        best = std::min(best, contactGap(slave, static_cast<int>(i), master, sp));
+      }
+    }
+  return best;
 }
 
 double separationDistance(const Model& model, const Iso3& X_WL, double tolerance_m) {

@@ -16,11 +16,16 @@ struct PenetrationReport {
   double deepest_m = 0;
   Vec3 deepest_p_W = Vec3::Zero();
   std::string deepest_label;        // the penetrating node's label (e.g. T36)
-  std::vector<std::pair<std::string, std::size_t>> per_pair;
+  // Per contact pair and side: e.g. ("teeth: lower nodes", 1298).
+  std::vector<std::pair<std::string, std::size_t>> per_pass;
 };
 
 // At the lower jaw pose X_WL (its centre-of-mass frame in world).
 PenetrationReport initialPenetration(const Model& model, const Iso3& X_WL);
+
+// The smallest gap past the offsets between the two jaws' surfaces labelled `label` at X_WL
+// (infinite when they do not face each other within `search_m`).
+double minimumGap(const Model& model, const Iso3& X_WL, int label, double search_m);
 
 // The smallest opening d (to `tolerance_m`) such that the lower jaw moved by -d along the clench
 // axis from X_WL overlaps nothing.

@@ -87,6 +87,14 @@ ContactSurface::ContactSurface(TriMesh mesh_B, std::vector<double> vertex_offset
   for (const Vec3& v : mesh_.vertices) bound_radius_ = std::max(bound_radius_, (v - bound_centre_).norm());
 }
 
+void ContactSurface::setOffsets(const std::vector<char>& which, double offset_m) {
+  for (std::size_t i = 0; i < node_offset_m_.size(); ++i)
+    if (which[i]) node_offset_m_[i] = offset_m;
+  max_offset_m_ = node_offset_m_.empty() ? 0.0 : *std::max_element(node_offset_m_.begin(), node_offset_m_.end());
+  for (std::size_t t = 0; t < mesh_.triangleCount(); ++t)
+    for (int k = 0; k < 3; ++k) corner_offset_m_[t][k] = node_offset_m_[mesh_.triangles[t][k]];
+}
+
 SurfacePoint ContactSurface::finish(const Vec3& p, int t, const ClosestOnTriangle& q) const {
   SurfacePoint sp;
   sp.triangle = t;

@@ -68,6 +68,8 @@ class ContactSurface {
   bool open() const { return open_; }
   double maxDepth() const { return max_depth_m_; }
   void setOneSidedDepth(double max_depth_m) { max_depth_m_ = max_depth_m; }
+  // Replaces the thickness offsets of the nodes for which `which` is true by `offset_m`.
+  void setOffsets(const std::vector<char>& which, double offset_m);
 
   const TriMesh& mesh() const { return mesh_; }
   std::size_t nodeCount() const { return mesh_.vertexCount(); }

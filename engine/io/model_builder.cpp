@@ -270,6 +270,21 @@ BuiltModel buildModel(const Scenario& s) {
     model.lower_body.X_WB0.translation() -= out.opened_m * model.vertical_W;
     model.X_LW0 = model.lower_body.X_WB0.inverse();
   }
+  // Seated regions: the offsets take up the joint space at the start pose.
+  for (const RegionSettings& r : s.regions) {
+    if (!r.seat) continue;
+    const int label = static_cast<int>(std::find(labels.begin(), labels.end(), r.name) - labels.begin());
+    constexpr double kSeatSearch_m = 10e-3;  // a joint space is a few millimetres
+    const double gap = minimumGap(model, model.lower_body.X_WB0, label, kSeatSearch_m);
+    if (!std::isfinite(gap))
+      throw InputError(s.file, "regions." + r.name + ".seat", -1, "the two surfaces labelled '" + r.name + "' do not face each other within 10 mm");
+    out.seated.push_back({r.name, gap});
+    for (SurfaceModel& sm : model.surfaces) {
+      std::vector<char> which(sm.surface.nodeCount(), 0);
+      for (std::size_t i = 0; i < which.size(); ++i) which[i] = labelOfAtom(sm.surface.nodeLabel(i)) == label;
+      sm.surface.setOffsets(which, std::max(0.0, gap) * (sm.jaw == Jaw::kUpper ? r.seat_upper_fraction : 1.0 - r.seat_upper_fraction));
+    }
+  }
   out.penetration_at_start = initialPenetration(model, model.lower_body.X_WB0);
 
   auto nodeWorld = [&](const std::string& name, const std::string& key) {

@@ -30,6 +30,7 @@ struct BuiltModel {
   PenetrationReport penetration_at_rest;   // as the geometry came
   double opened_m = 0;                     // the opening applied along the clench axis
   PenetrationReport penetration_at_start;  // after it
+  std::vector<std::pair<std::string, double>> seated;  // seated regions and the layer they got
   std::vector<std::string> warnings;
 };
 

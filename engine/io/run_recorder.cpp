@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include "engine/core/error.h"
 #include "engine/io/scenario_json.h"
@@ -67,6 +68,17 @@ RunRecorder::RunRecorder(const BuiltModel& built, const Scenario& scenario, cons
   pose_columns.push_back("kinetic_J");
   pose_ = std::make_unique<CsvWriter>((fs::path(dir_) / "pose.csv").string(), pose_columns);
 
+  bool has_teeth = false;
+  for (const RegionModel& r : model.regions) has_teeth |= toothNumber(r.name).has_value();
+  if (has_teeth) {
+    teeth_ = std::make_unique<CsvWriter>((fs::path(dir_) / "teeth.csv").string(),
+                                         std::vector<std::string>{"time_s", "tooth_fdi", "jaw", "Fx_N", "Fy_N", "Fz_N", "F_N",
+                                                                  "share_pct", "contact_nodes"});
+    occlusion_ = std::make_unique<CsvWriter>(
+        (fs::path(dir_) / "occlusion.csv").string(),
+        std::vector<std::string>{"time_s", "jaw", "bite_N", "left_pct", "right_pct", "anterior_pct", "posterior_pct", "cofx_mm",
+                                 "cofy_mm", "cofz_mm"});
+  }
   const long outputs = model.integrator.stepCount() / model.integrator.stepsPerOutput() + 1;
   const int frames = scenario.output.vtk_frames;
   outputs_per_frame_ = frames > 0 ? std::max(1L, outputs / frames) : 0;
@@ -78,6 +90,7 @@ RunRecorder::RunRecorder(const BuiltModel& built, const Scenario& scenario, cons
 void RunRecorder::observe(const Simulation& sim) {
   const std::vector<RegionResult> regions = reduceRegions(sim);
   writeResultants(sim, regions);
+  if (teeth_) writeTeeth(sim, reduceOcclusion(sim.model(), regions));
   writePose(sim);
   if (outputs_per_frame_ > 0 && (outputs_seen_ % outputs_per_frame_ == 0 || sim.done())) writeVtkFrame(sim);
   ++outputs_seen_;
@@ -121,6 +134,26 @@ void RunRecorder::writeResultants(const Simulation& sim, const std::vector<Regio
     w.endRow();
   }
   resultants_->flush();
+}
+
+void RunRecorder::writeTeeth(const Simulation& sim, const OcclusionReport& occlusion) {
+  const double t = sim.time_s();
+  for (const ToothForce& tooth : occlusion.teeth) {
+    const RegionResult& r = *tooth.region;
+    teeth_->add(t).add(static_cast<long>(tooth.fdi)).add(std::string(jawName(tooth.jaw)));
+    for (int k = 0; k < 3; ++k) teeth_->add(r.axis.F[k]);
+    teeth_->add(r.axis.F.norm()).add(tooth.share_pct).add(r.contact_nodes);
+    teeth_->endRow();
+    if (first_contact_s_ < 0 && r.contact_nodes > 0) first_contact_s_ = t, first_contact_tooth_ = r.region;
+  }
+  teeth_->flush();
+  for (Jaw jaw : {Jaw::kUpper, Jaw::kLower}) {
+    const ArchBalance& a = occlusion.arch(jaw);
+    occlusion_->add(t).add(std::string(jawName(jaw))).add(a.total_vertical_N).add(a.left_pct).add(a.right_pct).add(a.anterior_pct).add(a.posterior_pct);
+    for (int k = 0; k < 3; ++k) occlusion_->add(a.has_centre ? std::optional<double>(a.centre_of_force_W[k] * kMm) : std::nullopt);
+    occlusion_->endRow();
+  }
+  occlusion_->flush();
 }
 
 void RunRecorder::writePose(const Simulation& sim) {
@@ -210,6 +243,12 @@ void RunRecorder::writeSummary(const Simulation& sim, const RunStats& stats, con
     c["springs"].push_back({{"node", s.name}, {"stiffness_N_per_m", s.stiffness_N_per_m}, {"prestrain_mm", s.prestrain_m * kMm},
                             {"initial_force_N", s.initialForce_N()}});
   c["total_N"] = model.initialClenchForce_N();
+  j["initial_penetration"] = {{"at_rest_nodes", built_.penetration_at_rest.nodes},
+                              {"at_rest_deepest_mm", built_.penetration_at_rest.deepest_m * kMm},
+                              {"at_rest_deepest_label", built_.penetration_at_rest.deepest_label},
+                              {"opened_mm", built_.opened_m * kMm},
+                              {"at_start_nodes", built_.penetration_at_start.nodes}};
+  for (const auto& [region, layer] : built_.seated) j["initial_penetration"]["seated_mm"][region] = layer * kMm;
   j["time_step"] = {{"dt_s", model.integrator.dt_s},
                     {"initial_critical_dt_s", built_.initial_stable_step.critical_dt_s},
                     {"min_running_critical_dt_s", std::isfinite(min_critical_dt_s_) ? nlohmann::json(min_critical_dt_s_) : nlohmann::json(nullptr)},
@@ -221,6 +260,26 @@ void RunRecorder::writeSummary(const Simulation& sim, const RunStats& stats, con
               {"sim_per_wall", stats.wall_s > 0 ? sim.time_s() / stats.wall_s : 0.0},
               {"threads", stats.threads},
               {"candidate_rebuilds", sim.candidateRebuilds()}};
+  if (teeth_) {
+    j["occlusion"]["first_contact"] = first_contact_s_ >= 0 ? nlohmann::json{{"tooth", first_contact_tooth_}, {"time_s", first_contact_s_}}
+                                                             : nlohmann::json(nullptr);
+    // Tooth centroids at the start, for occlusal maps.
+    const Iso3& X_WL0 = model.lower_body.X_WB0;
+    for (const SurfaceModel& sm : model.surfaces) {
+      std::map<int, std::pair<Vec3, int>> sums;
+      for (std::size_t i = 0; i < sm.surface.nodeCount(); ++i) {
+        auto& e = sums[labelOfAtom(sm.surface.nodeLabel(i))];
+        e.first += sm.surface.node(i);
+        ++e.second;
+      }
+      for (const auto& [label, e] : sums) {
+        if (!toothNumber(model.labels[label])) continue;
+        Vec3 c = e.first / e.second;
+        if (sm.jaw == Jaw::kLower) c = X_WL0 * c;
+        j["model"]["teeth"][model.labels[label]] = {{"jaw", jawName(sm.jaw)}, {"centroid_mm", mmJson(c)}};
+      }
+    }
+  }
   j["warnings"] = warnings_;
   j["completed"] = failure.empty();
   if (!failure.empty()) j["failure"] = failure;
@@ -228,6 +287,18 @@ void RunRecorder::writeSummary(const Simulation& sim, const RunStats& stats, con
     nlohmann::json pj = {{"name", p.name}, {"end_s", p.end_s}, {"end_t_dimless", p.end_s / model.integrator.duration_s},
                          {"snapshot_s", p.t_s}};
     for (const RegionResult& r : p.regions) pj["regions"][r.region] = regionJson(r);
+    if (teeth_ && !p.regions.empty()) {
+      const OcclusionReport o = reduceOcclusion(model, p.regions);
+      for (const ToothForce& t : o.teeth) pj["teeth"]["T" + std::to_string(t.fdi)] = {{"share_pct", t.share_pct}, {"vertical_N", t.vertical_N}};
+      for (Jaw jaw : {Jaw::kUpper, Jaw::kLower}) {
+        const ArchBalance& a = o.arch(jaw);
+        pj["balance"][jawName(jaw)] = {{"bite_N", a.total_vertical_N}, {"left_pct", a.left_pct}, {"right_pct", a.right_pct},
+                                       {"anterior_pct", a.anterior_pct}, {"posterior_pct", a.posterior_pct}};
+        if (a.has_centre) pj["balance"][jawName(jaw)]["centre_of_force_mm"] = mmJson(a.centre_of_force_W);
+      }
+      const Guidance g = classifyGuidance(o);
+      pj["guidance"] = {{"working_side", g.working_side}, {"guiding_teeth", g.guiding_teeth}, {"kind", g.kind}, {"canine_pct", g.canine_pct}};
+    }
     j["phases"].push_back(pj);
   }
   std::ofstream out(fs::path(dir_) / "summary.json");

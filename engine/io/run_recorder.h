@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/analysis/occlusion_report.h"
 #include "engine/analysis/region_report.h"
 #include "engine/io/csv_writer.h"
 #include "engine/io/model_builder.h"
@@ -44,6 +45,7 @@ class RunRecorder : public StepObserver {
 
  private:
   void writeResultants(const Simulation& sim, const std::vector<RegionResult>& regions);
+  void writeTeeth(const Simulation& sim, const OcclusionReport& occlusion);
   void writePose(const Simulation& sim);
   void writeVtkFrame(const Simulation& sim);
 
@@ -53,6 +55,10 @@ class RunRecorder : public StepObserver {
   Progress progress_;
   std::unique_ptr<CsvWriter> resultants_;
   std::unique_ptr<CsvWriter> pose_;
+  std::unique_ptr<CsvWriter> teeth_;      // only when the model has FDI-numbered teeth
+  std::unique_ptr<CsvWriter> occlusion_;
+  std::string first_contact_tooth_;
+  double first_contact_s_ = -1;
   std::vector<PvdEntry> frames_;
   long outputs_seen_ = 0;
   long outputs_per_frame_ = 1;

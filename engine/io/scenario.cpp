@@ -245,13 +245,17 @@ void applyFile(YamlMap& root, Scenario& s, const std::string& dir) {
       for (RegionSettings& e : s.regions)
         if (e.name == name) existing = &e;
       if (!existing) {
-        s.regions.push_back({name, 0, 0});
+        s.regions.push_back({name, 0, 0, false, 0.5});
         existing = &s.regions.back();
       }
       if (auto both = r.quantity("offset", Dimension::kLength, Range::nonNegative()))
         existing->offset_upper_m = existing->offset_lower_m = *both;
       existing->offset_upper_m = r.quantity("offset_upper", Dimension::kLength, existing->offset_upper_m, Range::nonNegative());
       existing->offset_lower_m = r.quantity("offset_lower", Dimension::kLength, existing->offset_lower_m, Range::nonNegative());
+      existing->seat = r.boolean("seat", existing->seat);
+      existing->seat_upper_fraction = r.number("seat_upper_fraction", existing->seat_upper_fraction, Range::closed(0.0, 1.0));
+      if (existing->seat && (existing->offset_upper_m > 0 || existing->offset_lower_m > 0))
+        throw r.error("seat", "give either offsets or seat: true, not both");
       r.rejectUnknown();
     }
   }

@@ -74,6 +74,11 @@ struct RegionSettings {
   std::string name;
   double offset_upper_m = 0;
   double offset_lower_m = 0;
+  // Seat: the offsets fill the joint space at the start pose (after any opening), so that the
+  // surfaces just touch; the layer is split between the jaws by seat_upper_fraction. For scans
+  // whose cartilage and disc were not segmented.
+  bool seat = false;
+  double seat_upper_fraction = 0.5;
 };
 
 enum class ContactMode { kTwoWay, kLowerNodes, kUpperNodes };

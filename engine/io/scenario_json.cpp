@@ -67,7 +67,8 @@ nlohmann::json toJson(const Scenario& s) {
     j["lower_jaw"]["inertia_kg_m2"] = {I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(1, 2), I(2, 0)};
   }
   for (const RegionSettings& r : s.regions)
-    j["regions"][r.name] = {{"offset_upper_mm", r.offset_upper_m * 1e3}, {"offset_lower_mm", r.offset_lower_m * 1e3}};
+    j["regions"][r.name] = {{"offset_upper_mm", r.offset_upper_m * 1e3}, {"offset_lower_mm", r.offset_lower_m * 1e3},
+                            {"seat", r.seat}, {"seat_upper_fraction", r.seat_upper_fraction}};
   j["contact"] = lawJson(s.default_law);
   j["contact"]["mode"] = modeName(s.default_mode);
   j["contact"]["skin_mm"] = s.skin_m * 1e3;

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -24,6 +25,8 @@ inline std::string sourcePath(const std::string& relative) {
 struct RunResult {
   std::string dir;
   std::vector<io::PhaseSnapshot> phases;
+  std::shared_ptr<io::BuiltModel> built;
+  const Model& model() const { return built->model; }
   const io::PhaseSnapshot& phase(const std::string& name) const {
     for (const io::PhaseSnapshot& p : phases)
       if (p.name == name) return p;
@@ -36,14 +39,14 @@ inline RunResult runScenario(const io::Scenario& scenario, const std::string& ou
   generators::registerProjectGenerators();
   const int saved = omp_get_max_threads();
   if (threads > 0) omp_set_num_threads(threads);
-  const io::BuiltModel built = io::buildModel(scenario);
-  io::RunRecorder recorder(built, scenario, out_dir);
-  Simulation sim(built.model, &recorder);
+  auto built = std::make_shared<io::BuiltModel>(io::buildModel(scenario));
+  io::RunRecorder recorder(*built, scenario, out_dir);
+  Simulation sim(built->model, &recorder);
   while (!sim.done()) sim.step();
   sim.finish();
   recorder.writeSummary(sim, {0.0, sim.stepIndex(), omp_get_max_threads()});
   omp_set_num_threads(saved);
-  return {out_dir, recorder.phases()};
+  return {out_dir, recorder.phases(), built};
 }
 
 inline RunResult runScenarioFile(const std::string& file, const std::string& out_dir, int threads = 0) {

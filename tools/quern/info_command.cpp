@@ -84,15 +84,15 @@ int infoCommand(const std::string& path) {
     }
     std::printf("  %s: %zu nodes overlap, the deepest by %.3f mm (%s, at (%.2f, %.2f, %.2f) mm)\n", when, p.nodes,
                 p.deepest_m * kMm, p.deepest_label.c_str(), p.deepest_p_W.x() * kMm, p.deepest_p_W.y() * kMm, p.deepest_p_W.z() * kMm);
-    for (const auto& [pair, n] : p.per_pair)
-      if (n) std::printf("    pair %-8s %zu nodes\n", pair.c_str(), n);
+    for (const auto& [pass, n] : p.per_pass)
+      if (n) std::printf("    %-24s %zu\n", pass.c_str(), n);
   };
   std::printf("\nInitial penetration\n");
   printPenetration("as given", built.penetration_at_rest);
-  if (built.opened_m > 0) {
-    std::printf("  opened by %.4f mm along the clench axis\n", built.opened_m * kMm);
-    printPenetration("at the start", built.penetration_at_start);
-  }
+  if (built.opened_m > 0) std::printf("  opened by %.4f mm along the clench axis\n", built.opened_m * kMm);
+  for (const auto& [region, layer] : built.seated)
+    std::printf("  %s seated: %.3f mm of cartilage and disc fill its joint space\n", region.c_str(), layer * kMm);
+  if (built.opened_m > 0 || !built.seated.empty()) printPenetration("at the start", built.penetration_at_start);
 
   std::printf("\nSphere fits through the functional surfaces (nodes within %.1f mm of the antagonist)\n", kFunctionalBand_m * kMm);
   for (const ContactPairModel& pair : model.pairs)

@@ -1,0 +1,98 @@
+#include "engine/analysis/occlusion_report.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+
+namespace quern {
+
+namespace {
+
+// A tooth's guidance share: at least this part of the working side's load.
+constexpr double kGuidingShare = 0.10;
+// Canine guidance: the canine carries at least half of the working side's load.
+constexpr double kCanineDominance = 0.5;
+
+bool leftQuadrant(int fdi) { return fdi / 10 == 2 || fdi / 10 == 3; }
+bool anterior(int fdi) { return fdi % 10 <= 3; }
+
+}  // namespace
+
+std::optional<int> toothNumber(const std::string& region) {
+  if (region.size() != 3 || region[0] != 'T' || !std::isdigit(static_cast<unsigned char>(region[1])) ||
+      !std::isdigit(static_cast<unsigned char>(region[2])))
+    return std::nullopt;
+  const int fdi = std::stoi(region.substr(1));
+  if (fdi / 10 < 1 || fdi / 10 > 4 || fdi % 10 < 1 || fdi % 10 > 8) return std::nullopt;
+  return fdi;
+}
+
+OcclusionReport reduceOcclusion(const Model& model, const std::vector<RegionResult>& regions) {
+  OcclusionReport report;
+  for (const RegionResult& r : regions) {
+    const auto fdi = toothNumber(r.region);
+    if (!fdi) continue;
+    ToothForce t;
+    t.fdi = *fdi;
+    t.jaw = *fdi / 10 <= 2 ? Jaw::kUpper : Jaw::kLower;
+    t.region = &r;
+    t.vertical_N = r.axis.F.dot(model.vertical_W);
+    report.teeth.push_back(t);
+  }
+  for (Jaw jaw : {Jaw::kUpper, Jaw::kLower}) {
+    ArchBalance& a = jaw == Jaw::kUpper ? report.upper : report.lower;
+    Vec3 weighted = Vec3::Zero();
+    double left = 0, front = 0, weight = 0;
+    for (const ToothForce& t : report.teeth) {
+      if (t.jaw != jaw) continue;
+      a.total_vertical_N += t.vertical_N;
+      if (leftQuadrant(t.fdi)) left += t.vertical_N;
+      if (anterior(t.fdi)) front += t.vertical_N;
+      if (t.region->has_centroid && t.vertical_N > 0) weighted += t.vertical_N * t.region->centroid_W, weight += t.vertical_N;
+    }
+    if (a.total_vertical_N > 0) {
+      a.left_pct = 100.0 * left / a.total_vertical_N;
+      a.right_pct = 100.0 - a.left_pct;
+      a.anterior_pct = 100.0 * front / a.total_vertical_N;
+      a.posterior_pct = 100.0 - a.anterior_pct;
+    }
+    if (weight > 0) a.centre_of_force_W = weighted / weight, a.has_centre = true;
+  }
+  for (ToothForce& t : report.teeth) {
+    const double total = report.arch(t.jaw).total_vertical_N;
+    t.share_pct = total > 0 ? 100.0 * t.vertical_N / total : 0.0;
+  }
+  return report;
+}
+
+Guidance classifyGuidance(const OcclusionReport& report) {
+  Guidance g;
+  const ArchBalance& lower = report.lower;
+  if (!(lower.total_vertical_N > 0)) {
+    g.kind = "none";
+    return g;
+  }
+  const bool left = lower.left_pct >= lower.right_pct;
+  g.working_side = left ? "left" : "right";
+  double side = 0, canine = 0;
+  for (const ToothForce& t : report.teeth)
+    if (t.jaw == Jaw::kLower && leftQuadrant(t.fdi) == left) {
+      side += std::max(0.0, t.vertical_N);
+      if (t.fdi % 10 == 3) canine += std::max(0.0, t.vertical_N);
+    }
+  for (const ToothForce& t : report.teeth)
+    if (t.jaw == Jaw::kLower && leftQuadrant(t.fdi) == left && side > 0 && t.vertical_N >= kGuidingShare * side)
+      g.guiding_teeth.push_back(t.fdi);
+  std::sort(g.guiding_teeth.begin(), g.guiding_teeth.end());
+  g.canine_pct = side > 0 ? 100.0 * canine / side : 0.0;
+  const bool canine_guides = std::any_of(g.guiding_teeth.begin(), g.guiding_teeth.end(), [](int f) { return f % 10 == 3; });
+  if (canine >= kCanineDominance * side)
+    g.kind = "canine guidance";
+  else if (canine_guides && g.guiding_teeth.size() >= 2)
+    g.kind = "group function";
+  else
+    g.kind = "posterior contact";
+  return g;
+}
+
+}  // namespace quern
