@@ -10,6 +10,7 @@
 #include "engine/core/error.h"
 #include "engine/geometry/mesh_topology.h"
 #include "engine/analysis/initial_penetration.h"
+#include "engine/geometry/crown.h"
 #include "engine/io/mesh_io.h"
 #include "engine/io/part_selection.h"
 
@@ -92,17 +93,76 @@ void addComputedLandmarks(PartSet& set) {
   for (const Part& p : set.parts) add(p.name + "_centre", boundingBox(p.mesh_W).centre());
 }
 
-void applyEdits(const Scenario& s, PartSet& set) {
+void applyEdits(const Scenario& s, PartSet& set, const Vec3& clench_axis_W) {
+  std::vector<Part> removed;  // kept for crowns on their footprints
   for (const EditSettings& e : s.edits) {
-    const Eigen::AngleAxisd R(e.rotation_rad, e.rotation_axis);
-    int moved = 0;
-    for (Part& p : set.parts) {
-      if (p.jaw != e.jaw || p.region != e.region) continue;
-      for (Vec3& v : p.mesh_W.vertices) v = R * (v - e.rotation_centre_m) + e.rotation_centre_m + e.translation_m;
-      ++moved;
+    const std::string what = e.kind == EditSettings::Kind::kMove ? "move" : e.kind == EditSettings::Kind::kRemove ? "remove"
+                             : e.kind == EditSettings::Kind::kCrown ? "crown" : "add_part";
+    auto nothing = [&](const std::string& key) {
+      return InputError(e.file, "edits." + what + "." + key, e.line,
+                        std::string("no part labelled '") + e.region + "' on the " + jawName(e.jaw) + " jaw");
+    };
+    switch (e.kind) {
+      case EditSettings::Kind::kMove: {
+        const Eigen::AngleAxisd R(e.rotation_rad, e.rotation_axis);
+        int moved = 0;
+        for (Part& p : set.parts) {
+          if (p.jaw != e.jaw || p.region != e.region) continue;
+          for (Vec3& v : p.mesh_W.vertices) v = R * (v - e.rotation_centre_m) + e.rotation_centre_m + e.translation_m;
+          ++moved;
+        }
+        if (moved == 0) throw nothing("region");
+        break;
+      }
+      case EditSettings::Kind::kRemove: {
+        const std::size_t before = set.parts.size();
+        for (auto it = set.parts.begin(); it != set.parts.end();) {
+          if (it->jaw == e.jaw && fnmatch(e.region.c_str(), it->region.c_str(), 0) == 0) {
+            removed.push_back(*it);
+            it = set.parts.erase(it);
+          } else {
+            ++it;
+          }
+        }
+        if (set.parts.size() == before) throw nothing("region");
+        break;
+      }
+      case EditSettings::Kind::kAddPart: {
+        Part part;
+        part.name = e.part->name;
+        part.jaw = e.part->jaw;
+        part.region = e.part->region;
+        part.mesh_W = loadMesh(e.part->mesh_path, e.part->unit_m);
+        const MeshDiagnosis d = diagnose(part.mesh_W);
+        if (!d.closedSolid())
+          throw InputError(e.part->mesh_path, "edits.add_part.mesh", e.line, "needs a closed, outward-facing solid: " + d.problems());
+        set.parts.push_back(std::move(part));
+        break;
+      }
+      case EditSettings::Kind::kCrown: {
+        // On the footprint of the tooth as it is, or as it was before it was removed.
+        auto same = [&](const Part& p) { return p.jaw == e.jaw && p.region == e.region; };
+        auto present = std::find_if(set.parts.begin(), set.parts.end(), same);
+        auto gone = std::find_if(removed.begin(), removed.end(), same);
+        if (present == set.parts.end() && gone == removed.end()) throw nothing("tooth");
+        const Part original = present != set.parts.end() ? *present : *gone;
+        if (present != set.parts.end()) set.parts.erase(present);
+        CrownSettings cs;
+        cs.occlusal_dir = e.jaw == Jaw::kLower ? clench_axis_W : Vec3(-clench_axis_W);
+        cs.dome_depth_m = e.crown_dome_depth_m;
+        cs.inset_m = e.crown_inset_m;
+        const double height = toothHeight(original.mesh_W, cs.occlusal_dir) + e.crown_height_offset_m;
+        if (!(height > cs.dome_depth_m))
+          throw InputError(e.file, "edits.crown.height_offset", e.line, "the crown would be lower than its dome");
+        Part crown;
+        crown.name = original.name + "_crown";
+        crown.jaw = e.jaw;
+        crown.region = e.region;
+        crown.mesh_W = makeCrown(original.mesh_W, height, cs);
+        set.parts.push_back(std::move(crown));
+        break;
+      }
     }
-    if (moved == 0)
-      throw InputError(e.file, "edits.move.region", e.line, std::string("no part in region '") + e.region + "' on the " + jawName(e.jaw) + " jaw");
   }
 }
 
@@ -117,7 +177,7 @@ BuiltModel buildModel(const Scenario& s) {
   model.name = s.name;
   out.parts = gatherParts(s, out.warnings);
   addComputedLandmarks(out.parts);  // before edits: the muscles' nodes stay where anatomy puts them
-  applyEdits(s, out.parts);
+  applyEdits(s, out.parts, s.clench_axis_W);
 
   // Lower jaw mass properties and body frame (centre of mass, principal axes).
   if (s.mass.from_meshes) {

@@ -268,15 +268,16 @@ void RunRecorder::writeSummary(const Simulation& sim, const RunStats& stats, con
     for (const SurfaceModel& sm : model.surfaces) {
       std::map<int, std::pair<Vec3, int>> sums;
       for (std::size_t i = 0; i < sm.surface.nodeCount(); ++i) {
-        auto& e = sums[labelOfAtom(sm.surface.nodeLabel(i))];
+        // Eigen vectors start uninitialised: the pair must be built from zero explicitly.
+        auto& e = sums.try_emplace(labelOfAtom(sm.surface.nodeLabel(i)), Vec3::Zero(), 0).first->second;
         e.first += sm.surface.node(i);
         ++e.second;
       }
       for (const auto& [label, e] : sums) {
         if (!toothNumber(model.labels[label])) continue;
-        Vec3 c = e.first / e.second;
-        if (sm.jaw == Jaw::kLower) c = X_WL0 * c;
-        j["model"]["teeth"][model.labels[label]] = {{"jaw", jawName(sm.jaw)}, {"centroid_mm", mmJson(c)}};
+        Vec3 centroid = e.first / e.second;
+        if (sm.jaw == Jaw::kLower) centroid = X_WL0 * centroid;
+        j["model"]["teeth"][model.labels[label]] = {{"jaw", jawName(sm.jaw)}, {"centroid_mm", mmJson(centroid)}};
       }
     }
   }

@@ -399,20 +399,54 @@ void applyFile(YamlMap& root, Scenario& s, const std::string& dir) {
   }
 
   for (YamlMap e : root.mapList("edits")) {
-    auto move = e.map("move");
-    if (!move) throw e.error("", "an edit is one of: move");
     EditSettings edit;
     edit.file = s.file;
-    edit.line = move->line();
-    edit.jaw = readJaw(*move, "jaw", "lower");
-    edit.region = move->requiredString("region");
-    edit.translation_m = move->vector("translate", Dimension::kLength, Vec3::Zero());
-    edit.rotation_rad = move->quantity("rotate", Dimension::kAngle, 0.0);
-    edit.rotation_axis = move->vector("axis", Dimension::kDimensionless, Vec3::UnitZ());
-    if (edit.rotation_axis.norm() == 0) throw move->error("axis", "the rotation axis must not be zero");
-    edit.rotation_axis.normalize();
-    edit.rotation_centre_m = move->vector("about", Dimension::kLength, Vec3::Zero());
-    move->rejectUnknown();
+    if (auto move = e.map("move")) {
+      edit.kind = EditSettings::Kind::kMove;
+      edit.line = move->line();
+      edit.jaw = readJaw(*move, "jaw", "lower");
+      edit.region = move->requiredString("region");
+      edit.translation_m = move->vector("translate", Dimension::kLength, Vec3::Zero());
+      edit.rotation_rad = move->quantity("rotate", Dimension::kAngle, 0.0);
+      edit.rotation_axis = move->vector("axis", Dimension::kDimensionless, Vec3::UnitZ());
+      if (edit.rotation_axis.norm() == 0) throw move->error("axis", "the rotation axis must not be zero");
+      edit.rotation_axis.normalize();
+      edit.rotation_centre_m = move->vector("about", Dimension::kLength, Vec3::Zero());
+      move->rejectUnknown();
+    } else if (auto remove = e.map("remove")) {
+      edit.kind = EditSettings::Kind::kRemove;
+      edit.line = remove->line();
+      edit.jaw = readJaw(*remove, "jaw", "lower");
+      edit.region = remove->requiredString("region");
+      remove->rejectUnknown();
+    } else if (auto add = e.map("add_part")) {
+      edit.kind = EditSettings::Kind::kAddPart;
+      edit.line = add->line();
+      PartSettings part;
+      part.file = s.file;
+      part.line = add->line();
+      part.name = add->requiredString("name");
+      part.jaw = readJaw(*add, "jaw", "lower");
+      part.region = add->requiredString("region");
+      part.mesh_path = readPath(*add, "mesh", dir);
+      const std::string unit = add->choice("unit", {"m", "cm", "mm", "um"}, "mm");
+      part.unit_m = unit == "m" ? 1.0 : unit == "cm" ? 1e-2 : unit == "mm" ? 1e-3 : 1e-6;
+      edit.jaw = part.jaw;
+      edit.region = part.region;
+      edit.part = part;
+      add->rejectUnknown();
+    } else if (auto crown = e.map("crown")) {
+      edit.kind = EditSettings::Kind::kCrown;
+      edit.line = crown->line();
+      edit.jaw = readJaw(*crown, "jaw", "lower");
+      edit.region = crown->requiredString("tooth");
+      edit.crown_height_offset_m = crown->quantity("height_offset", Dimension::kLength, 0.0);
+      edit.crown_dome_depth_m = crown->quantity("dome_depth", Dimension::kLength, edit.crown_dome_depth_m, Range::nonNegative());
+      edit.crown_inset_m = crown->quantity("inset", Dimension::kLength, edit.crown_inset_m, Range::nonNegative());
+      crown->rejectUnknown();
+    } else {
+      throw e.error("", "an edit is one of: move, remove, add_part, crown");
+    }
     e.rejectUnknown();
     s.edits.push_back(edit);
   }
@@ -474,6 +508,17 @@ void resolvePairs(Scenario& s) {
 }
 
 }  // namespace
+
+void applyScenarioKeys(Scenario& s, const YAML::Node& keys, const std::string& file, const std::string& dir) {
+  if (!keys || keys.IsNull()) return;
+  const std::string chain_file = s.file;
+  s.file = file;
+  YamlMap root(keys, file);
+  if (root.has("base")) throw root.error("base", "changes cannot name a base: they apply to the case");
+  applyFile(root, s, dir);
+  s.file = chain_file;
+  resolvePairs(s);
+}
 
 Scenario loadScenario(const std::string& path) {
   std::vector<std::string> visiting;

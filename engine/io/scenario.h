@@ -141,15 +141,21 @@ struct LoadSettings {
   std::array<LawSettings, 3> force;
 };
 
+// A change to the geometry of a base case: move or rotate a region (or a tooth), remove parts
+// (missing teeth), add a part from a mesh, or put a generated crown on a tooth's footprint.
 struct EditSettings {
-  enum class Kind { kMove };
+  enum class Kind { kMove, kRemove, kAddPart, kCrown };
   Kind kind = Kind::kMove;
   Jaw jaw = Jaw::kLower;
-  std::string region;
+  std::string region;        // label (a glob pattern for remove); the tooth for a crown
   Vec3 translation_m = Vec3::Zero();
   Vec3 rotation_axis = Vec3::UnitZ();
   double rotation_rad = 0;
   Vec3 rotation_centre_m = Vec3::Zero();
+  std::optional<PartSettings> part;    // kAddPart
+  double crown_height_offset_m = 0;    // kCrown: crown top above the original tooth's top
+  double crown_dome_depth_m = 1.0e-3;
+  double crown_inset_m = 0.2e-3;
   std::string file;          // where it was written, for messages
   int line = -1;
 };
@@ -199,6 +205,10 @@ struct Scenario {
 
 // Reads a scenario file (following its base chain). Throws InputError naming file, key and line.
 Scenario loadScenario(const std::string& path);
+
+// Applies scenario keys (a map as a derived scenario file would hold, without `base`) onto s, as
+// if they were the next file in its chain: `file` names them in errors, paths are relative to dir.
+void applyScenarioKeys(Scenario& s, const YAML::Node& keys, const std::string& file, const std::string& dir);
 
 // "${VAR:-default}" and "${VAR}" expanded from the environment; relative paths joined to dir.
 std::string resolvePath(const std::string& text, const std::string& relative_to_dir);

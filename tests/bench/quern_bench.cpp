@@ -20,6 +20,7 @@
 
 #include "engine/contact/contact_kernel.h"
 #include "engine/io/model_builder.h"
+#include "engine/io/run_recorder.h"
 #include "tools/generators/registry.h"
 
 namespace quern {
@@ -216,10 +217,32 @@ void bulletPerNodeQuery(benchmark::State& state, bool quantized) {
 void BM_BulletPerNodeQuery_SeedSize(benchmark::State& state) { bulletPerNodeQuery(state, true); }
 void BM_BulletPerNodeQuery_SeedSize_NonQuantized(benchmark::State& state) { bulletPerNodeQuery(state, false); }
 
+// The F1 grinding run (real CT jaw, 27k + 18k triangles, tests/validation/human_f1_grinding.yaml):
+// one simulated second with all its outputs, as `quern run` does it. Target: under 20 s.
+void BM_F1Grinding_OneSecond(benchmark::State& state) {
+  generators::registerProjectGenerators();
+  const io::Scenario scenario =
+      io::loadScenario((std::filesystem::path(QUERN_SOURCE_DIR) / "tests" / "validation" / "human_f1_grinding.yaml").string());
+  const io::BuiltModel built = io::buildModel(scenario);
+  const std::filesystem::path out = std::filesystem::temp_directory_path() / "quern_bench_f1_grinding";
+  double simulated = 0;
+  for (auto _ : state) {
+    io::RunRecorder recorder(built, scenario, out.string());
+    Simulation sim(built.model, &recorder);
+    while (!sim.done()) sim.step();
+    sim.finish();
+    simulated += sim.time_s();
+  }
+  std::filesystem::remove_all(out);
+  state.counters["simulated_s_per_iteration"] = simulated / static_cast<double>(state.iterations());
+  state.counters["sim_per_wall"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
+}
+
 // Fixed iteration counts: every run measures the same path, rebuilds included.
 BENCHMARK(BM_ContactStep_SeedSize)->Unit(benchmark::kMillisecond)->Iterations(kStepsPerSway);
 BENCHMARK(BM_BulletPerNodeQuery_SeedSize)->Unit(benchmark::kMillisecond)->Iterations(kBulletSamples);
 BENCHMARK(BM_BulletPerNodeQuery_SeedSize_NonQuantized)->Unit(benchmark::kMillisecond)->Iterations(kBulletSamples);
+BENCHMARK(BM_F1Grinding_OneSecond)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
 
 }  // namespace
 }  // namespace quern

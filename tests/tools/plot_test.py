@@ -5,12 +5,22 @@
 
 The synthetic run follows docs/outputs.md: four regions LDA, RDA, LJ, RJ over t_dimless 0..1,
 a static clench with the seed's shares (18/14/32/36 %) until 0.5, then a shift of the load to
-RDA + LJ while LDA and RJ lose contact (blank action points and centroids). --keep DIR writes
-the synthetic run and its PNGs into DIR and leaves them there, for looking at.
+RDA + LJ while LDA and RJ lose contact (blank action points and centroids): a goat-style run,
+without teeth.csv, so without an occlusal map.
+
+The synthetic human run adds the virtual T-Scan outputs (teeth.csv, occlusion.csv, summary.json's
+model.teeth, guidance): 32 FDI teeth on a parabolic arch in the F1 frame, a clench in which the
+molars carry most, then an excursion to the right in which the left teeth drop out. Its
+fig_occlusal_map.png, the per-tooth --times table, the map's orientation, tooth positions from a
+contacts/ frame and malformed teeth.csv/occlusion.csv are checked.
+
+--keep DIR writes the synthetic runs and their PNGs into DIR and leaves them there, for looking at.
 """
 
 import argparse
+import contextlib
 import csv
+import io
 import json
 import math
 import os
@@ -168,6 +178,159 @@ def write_run(run_dir, extra_regions=0, steps=200):
 
 
 # ----------------------------------------------------------------------------------------------
+# Synthetic human run: 32 FDI teeth (virtual T-Scan outputs)
+
+# F1 anatomy frame: x to the subject's left, y posterior, z superior; the clench axis is +z.
+# Half-widths of the crowns' centroids by FDI position 1..8 on a parabolic arch y = y0 + k x^2.
+LOWER_X = [2.7, 8.2, 13.2, 16.8, 19.6, 22.6, 25.2, 27.3]
+CLENCH_WEIGHTS = {1: 0.0, 2: 0.0, 3: 1.0, 4: 3.0, 5: 5.0, 6: 14.0, 7: 13.0, 8: 8.0}   # molars carry most
+# Working side (right) at the end of the excursion: the canine leads, the molars still help.
+EXCURSION_WEIGHTS = {1: 0.0, 2: 0.0, 3: 30.0, 4: 10.0, 5: 8.0, 6: 22.0, 7: 18.0, 8: 12.0}
+TEETH_COLUMNS = ["time_s", "tooth_fdi", "jaw", "Fx_N", "Fy_N", "Fz_N", "F_N", "share_pct", "contact_nodes"]
+OCCLUSION_COLUMNS = ["time_s", "jaw", "bite_N", "left_pct", "right_pct", "anterior_pct", "posterior_pct",
+                     "cofx_mm", "cofy_mm", "cofz_mm"]
+HUMAN_CLENCH_END = 0.5
+
+
+def human_centroids():
+    """{fdi: centroid [mm]} in the F1 frame; the upper arch a little wider, in front and above."""
+    out = {}
+    for pos in range(1, 9):
+        x = LOWER_X[pos - 1]
+        for quadrant, side in ((1, -1), (2, 1), (3, 1), (4, -1)):   # quadrants 2 and 3: left, x > 0
+            upper = quadrant in (1, 2)
+            xx = side * x * (1.06 if upper else 1.0)
+            y = (-47.5 if upper else -46.0) + 0.068 * xx * xx
+            z = 48.5 + 0.1 * pos if upper else 40.0 + 0.6 * pos     # a curve of Spee, below
+            out[10 * quadrant + pos] = np.array([xx, y, z])
+    return out
+
+
+def human_shares(t):
+    """{fdi: share [%] of its jaw per time}; None entries: no row. The clench until 0.5, then the
+    jaw slides right: the left teeth (quadrants 2, 3) drop out, the right canine takes over."""
+    s = smoothstep((t - HUMAN_CLENCH_END) / 0.3)
+    weights = {}
+    for quadrant in (3, 4):
+        for pos in range(1, 9):
+            end = EXCURSION_WEIGHTS[pos] if quadrant == 4 else 0.0
+            weights[10 * quadrant + pos] = (1 - s) * CLENCH_WEIGHTS[pos] + s * end
+    total = sum(weights.values())
+    lower = {n: 100.0 * w / total for n, w in weights.items()}
+    lower = {n: np.where(t > 0.004, v, 0.0) for n, v in lower.items()}   # no contact at the start
+    upper = {(1 if n // 10 == 4 else 2) * 10 + n % 10: v for n, v in lower.items()}   # antagonists
+    return {**lower, **upper}, s
+
+
+def write_human_run(run_dir, steps=200):
+    """A human run folder: the goat-style resultants/pose of write_run (figs 4-6 only need them)
+    plus teeth.csv, occlusion.csv and the human parts of summary.json."""
+    write_run(run_dir, steps=steps)
+    t = np.linspace(0.0, 1.0, steps + 1)
+    shares, s = human_shares(t)
+    centroids = human_centroids()
+    bite = 300.0 * (1 + 0.2 * s) * (t > 0.004)
+    rows = []
+    for i in range(len(t)):
+        for n in sorted(shares, key=lambda m: (m // 10 not in (3, 4), m)):
+            v = float(shares[n][i])
+            left = n // 10 in (2, 3)
+            if v < 0.2 and t[i] > HUMAN_CLENCH_END:
+                if left and n % 2:
+                    continue                 # a tooth without contact may have no row at all
+                v = -0.05 if left else 0.0   # ... or a share a hair below zero
+            Fz = max(v, 0.0) / 100 * bite[i]
+            Fx = -0.3 * Fz * s[i]            # the lateral part grows with the excursion to the right
+            rows.append([t[i] * DURATION_S, n, "upper" if n // 10 in (1, 2) else "lower", Fx, 0.0, Fz,
+                         math.hypot(Fx, Fz), v, int(Fz > 0) * (2 + int(v / 3))])
+    with open(os.path.join(run_dir, "teeth.csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(TEETH_COLUMNS)
+        for row in rows:
+            w.writerow([row[c] if c in (1, 2) else fmt(row[c]) for c in range(len(row))])
+
+    with open(os.path.join(run_dir, "occlusion.csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(OCCLUSION_COLUMNS)
+        for i in range(len(t)):
+            for jaw, quadrants in (("upper", (1, 2)), ("lower", (3, 4))):
+                ns = [n for n in shares if n // 10 in quadrants]
+                v = np.array([max(float(shares[n][i]), 0.0) for n in ns])
+                if v.sum() <= 0:
+                    w.writerow([fmt(t[i] * DURATION_S), jaw, 0, 0, 0, 0, 0, "", "", ""])
+                    continue
+                # The lower jaw slides 1 mm to the right (-x) during the excursion.
+                P = np.array([centroids[n] + (np.array([-1.0 * s[i], 0, 0]) if jaw == "lower" else 0)
+                              for n in ns])
+                cof = (v[:, None] * P).sum(axis=0) / v.sum()
+                left = sum(x for n, x in zip(ns, v) if n // 10 in (2, 3))
+                anterior = sum(x for n, x in zip(ns, v) if n % 10 <= 3)
+                w.writerow([fmt(t[i] * DURATION_S), jaw, fmt(bite[i]), fmt(left), fmt(100 - left),
+                            fmt(anterior), fmt(100 - anterior)] + [fmt(c) for c in cof])
+
+    with open(os.path.join(run_dir, "summary.json")) as f:
+        summary = json.load(f)
+    summary["scenario"]["name"] = "synthetic human grinding"
+    summary["scenario"]["clench"] = {"axis": [0.0, 0.0, 1.0]}
+    summary["model"] = {"labels": [f"T{n}" for n in sorted(centroids)] + ["LJ", "RJ"],
+                        "teeth": {f"T{n}": {"jaw": "upper" if n // 10 in (1, 2) else "lower",
+                                            "centroid_mm": [float(c) for c in centroids[n]]}
+                                  for n, c in centroids.items()}}
+    summary["occlusion"] = {"first_contact": {"tooth": "T36", "time_s": 0.005 * DURATION_S}}
+    k_end = [int(np.searchsorted(t, HUMAN_CLENCH_END)), len(t) - 1]
+    guidance = [{"working_side": "left", "guiding_teeth": [36, 37], "kind": "posterior contact",
+                 "canine_pct": 2.3},
+                {"working_side": "right", "guiding_teeth": [43, 44, 45, 46], "kind": "group function",
+                 "canine_pct": 30.0}]
+    summary["phases"] = [{"name": "clench", "end_s": HUMAN_CLENCH_END * DURATION_S,
+                          "end_t_dimless": HUMAN_CLENCH_END, "regions": {}},
+                         {"name": "excursion_right", "end_s": DURATION_S, "end_t_dimless": 1.0,
+                          "regions": {}}]
+    for phase, k, g in zip(summary["phases"], k_end, guidance):
+        phase["teeth"] = {f"T{n}": {"share_pct": float(v[k]), "vertical_N": float(v[k] / 100 * bite[k])}
+                          for n, v in shares.items()}
+        phase["guidance"] = g
+    with open(os.path.join(run_dir, "summary.json"), "w") as f:
+        json.dump(summary, f, indent=2)
+    return run_dir
+
+
+def write_vtp_frame(path, pieces):
+    """A contacts/ frame as `quern run` writes it (raw appended VTK XML PolyData, UInt64 headers),
+    with only what the plot reads: Points and the point data region_id."""
+    blocks, offset, xml = [], 0, []
+    for points, region in pieces:
+        arrays = []
+        for name, values in (("region_id", np.asarray(region, dtype="<i4")),
+                             ("Points", np.asarray(points, dtype="<f8"))):
+            data = values.tobytes()
+            blocks.append(struct.pack("<Q", len(data)) + data)
+            arrays.append((name, "Int32" if name == "region_id" else "Float64",
+                           3 if name == "Points" else 1, offset))
+            offset += len(blocks[-1])
+
+        def tag(a):
+            return (f'        <DataArray type="{a[1]}" Name="{a[0]}" NumberOfComponents="{a[2]}" '
+                    f'format="appended" offset="{a[3]}"/>\n')
+        xml.append(f'    <Piece NumberOfPoints="{len(points)}" NumberOfPolys="0">\n'
+                   f'      <PointData Scalars="region_id">\n{tag(arrays[0])}      </PointData>\n'
+                   f'      <Points>\n{tag(arrays[1])}      </Points>\n    </Piece>\n')
+    head = ('<?xml version="1.0"?>\n<VTKFile type="PolyData" version="1.0" byte_order="LittleEndian" '
+            'header_type="UInt64">\n  <PolyData>\n' + "".join(xml) +
+            '  </PolyData>\n  <AppendedData encoding="raw">\n   _')
+    with open(path, "wb") as f:
+        f.write(head.encode() + b"".join(blocks) + b"\n  </AppendedData>\n</VTKFile>\n")
+
+
+def load_plot_module(script):
+    import importlib.util
+    spec = importlib.util.spec_from_file_location("quern_plot_under_test", script)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+# ----------------------------------------------------------------------------------------------
 # Checks
 
 
@@ -184,24 +347,186 @@ def png_size(path):
     return struct.unpack(">II", head[16:24])
 
 
-def check_figures(out_dir, label):
+def check_png(path, label, min_size=(800, 500)):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.image as mpimg
 
+    name = os.path.basename(path)
+    if not check(os.path.isfile(path), f"{label}: {name} was not written"):
+        return
+    size = png_size(path)
+    if not check(size is not None, f"{label}: {name} is not a PNG"):
+        return
+    check(size[0] >= min_size[0] and size[1] >= min_size[1], f"{label}: {name} is only {size[0]}x{size[1]} px")
+    check(size[0] <= 6000 and size[1] <= 6000, f"{label}: {name} is {size[0]}x{size[1]} px, too large")
+    pixels = mpimg.imread(path)[..., :3]
+    # A blank or near-blank canvas has almost no variance; plotted lines on white give some.
+    check(float(pixels.var()) > 1e-3, f"{label}: {name} looks blank (variance {pixels.var():.2e})")
+    non_white = float(np.mean(np.any(pixels < 0.9, axis=-1)))
+    check(non_white > 0.01, f"{label}: {name} has only {100 * non_white:.2f} % non-white pixels")
+
+
+def check_figures(out_dir, label):
     for name in FIGURES:
-        path = os.path.join(out_dir, name)
-        if not check(os.path.isfile(path), f"{label}: {name} was not written"):
-            continue
-        size = png_size(path)
-        if not check(size is not None, f"{label}: {name} is not a PNG"):
-            continue
-        check(size[0] >= 800 and size[1] >= 500, f"{label}: {name} is only {size[0]}x{size[1]} px")
+        check_png(os.path.join(out_dir, name), label)
+
+
+def check_occlusal_map(path, label):
+    """A valid, non-blank PNG of sensible size, with coloured discs (the loaded teeth) on it."""
+    check_png(path, label, min_size=(800, 600))
+    if os.path.isfile(path) and png_size(path):
+        import matplotlib.image as mpimg
         pixels = mpimg.imread(path)[..., :3]
-        # A blank or near-blank canvas has almost no variance; plotted lines on white give some.
-        check(float(pixels.var()) > 1e-3, f"{label}: {name} looks blank (variance {pixels.var():.2e})")
-        non_white = float(np.mean(np.any(pixels < 0.9, axis=-1)))
-        check(non_white > 0.01, f"{label}: {name} has only {100 * non_white:.2f} % non-white pixels")
+        colourful = float(np.mean(pixels.max(axis=-1) - pixels.min(axis=-1) > 0.3))
+        check(colourful > 0.002, f"{label}: {os.path.basename(path)} shows no coloured tooth discs "
+                                 f"({100 * colourful:.3f} % coloured pixels)")
+
+
+def split_tables(stdout):
+    """(region table, tooth table) of the --times output: the tooth table starts at its '#' line."""
+    lines = stdout.splitlines()
+    at = next((i for i, line in enumerate(lines) if line.startswith("#") and "each tooth's share" in line),
+              len(lines))
+    return parse_table("\n".join(lines[:at])), parse_table("\n".join(lines[at:]))
+
+
+def check_orientation(script):
+    """The occlusal map's frame: incisors up, the subject's right on the viewer's left, for the
+    F1 frame (x left, y posterior, z superior) and the goat's (x anterior, y up, z right)."""
+    module = load_plot_module(script)
+    f1 = human_centroids()
+    to_goat = np.array([[0, -1, 0], [0, 0, 1], [-1, 0, 0]], dtype=float)   # F1 -> goat axes
+    for frame, centroids, axis, left, anterior in (
+            ("F1", f1, [0, 0, 1], [1, 0, 0], [0, -1, 0]),
+            ("goat", {n: to_goat @ c for n, c in f1.items()}, [0, 1, 0], [0, 0, -1], [1, 0, 0])):
+        origin, e_x, e_y = module.occlusal_basis(centroids, axis)
+        check(np.allclose(e_x, left, atol=1e-9), f"{frame} frame: map x should be the subject's left "
+                                                 f"{left}, got {np.round(e_x, 3)}")
+        check(np.allclose(e_y, anterior, atol=1e-9), f"{frame} frame: map y should be anterior "
+                                                     f"{anterior}, got {np.round(e_y, 3)}")
+        X = {n: (c - origin) @ e_x for n, c in centroids.items()}
+        Y = {n: (c - origin) @ e_y for n, c in centroids.items()}
+        check(X[48] < 0 < X[38] and X[18] < 0 < X[28],
+              f"{frame} frame: the subject's right molars should be on the viewer's left")
+        check(min(Y[41], Y[31]) > max(Y[n] for n in Y if n % 10 >= 3),
+              f"{frame} frame: the lower incisors should be at the top")
+
+
+def check_human_run(script, base, tmp):
+    human = write_human_run(os.path.join(base, "synthetic_human"))
+    map_png = os.path.join(human, "fig_occlusal_map.png")
+
+    # 5. A human run: figs 4-6 and the occlusal map at the end of each phase (the default).
+    proc = run_plot(script, human)
+    check(proc.returncode == 0, f"plot of the synthetic human run failed ({proc.returncode}):\n{proc.stderr}")
+    check("Traceback" not in proc.stderr, f"traceback on the synthetic human run:\n{proc.stderr}")
+    check(not proc.stderr.strip(), f"warnings on a well-formed human run:\n{proc.stderr}")
+    check_figures(human, "human")
+    check_occlusal_map(map_png, "human")
+    check("fig_occlusal_map.png" in proc.stdout,
+          f"human: the map is not among the files written:\n{proc.stdout}")
+
+    # 6. --times: the same region table as before, then a per-tooth table; maps at those times.
+    out = os.path.join(base, "synthetic_human_times")
+    proc = run_plot(script, human, "--out", out, "--times", "0.25,0.5", "0.75,0.99")
+    check(proc.returncode == 0, f"human --times run failed:\n{proc.stderr}")
+    check_occlusal_map(os.path.join(out, "fig_occlusal_map.png"), "human --times")
+    # Four times: four panels a row, where the default (two phase ends) has two.
+    sizes = [png_size(p) for p in (map_png, os.path.join(out, "fig_occlusal_map.png"))]
+    if all(sizes):
+        check(sizes[1][0] > 1.5 * sizes[0][0], f"human --times: a map at four times should be wider "
+                                               f"than one at two: {sizes[1]} vs {sizes[0]} px")
+    regions, teeth = split_tables(proc.stdout)
+    check("RJ" in regions and "sum" in regions, f"human --times: region table missing:\n{proc.stdout}")
+    lower = [10 * q + p for q in (4, 3) for p in range(1, 9)]
+    upper = [10 * q + p for q in (1, 2) for p in range(1, 9)]
+    if check(all(str(n) in teeth for n in lower + upper) and "t_used" in teeth
+             and all(f"{j}_{c}" in teeth for j in ("lower", "upper")
+                     for c in ("sum", "bite_N", "left_pct", "right_pct", "anterior_pct", "posterior_pct")),
+             f"human --times: tooth table lacks rows:\n{proc.stdout}"):
+        share = {n: teeth[str(n)] for n in lower + upper}
+        expected_36 = 100 * CLENCH_WEIGHTS[6] / (2 * sum(CLENCH_WEIGHTS.values()))
+        check(abs(share[36][0] - expected_36) < 0.2,
+              f"T36 at t=0.25 should carry {expected_36:.1f} %: {share[36]}")
+        molars = sum(share[n][0] for n in lower if n % 10 >= 6)
+        check(molars > 70, f"the molars should carry most of the clench: {molars:.1f} %")
+        check(all(math.isnan(share[n][0]) for n in (31, 32, 41, 42)),
+              f"the incisors have no contact in the clench: {[share[n][0] for n in (31, 32, 41, 42)]}")
+        check(all(math.isnan(share[n][3]) for n in lower + upper if n // 10 in (2, 3)),
+              f"the left teeth should be out of contact at t=0.99: {[share[n][3] for n in range(31, 39)]}")
+        right = sum(share[n][3] for n in lower if n // 10 == 4 and math.isfinite(share[n][3]))
+        check(abs(right - 100) < 0.5, f"the right lower teeth should carry all at t=0.99: {right:.1f} %")
+        check(share[43][3] > share[46][3] > share[48][3],
+              f"canine 43 should lead at t=0.99: 43 {share[43][3]}, 46 {share[46][3]}, 48 {share[48][3]}")
+        check(all(abs(teeth[f"{j}_sum"][k] - 100) < 0.5 for j in ("lower", "upper") for k in range(4)),
+              f"each jaw's shares should sum to 100: {teeth['lower_sum']}, {teeth['upper_sum']}")
+        check(abs(teeth["lower_left_pct"][0] - 50) < 0.5 and teeth["lower_right_pct"][3] > 99.5,
+              f"balance from occlusion.csv: {teeth['lower_left_pct']}, {teeth['lower_right_pct']}")
+        check(abs(teeth["t_used"][3] - 0.99) < 0.006, f"nearest output time of 0.99: {teeth['t_used']}")
+
+    # 7. Tooth positions: summary.json's are the contract; the first contacts/ frame, when there,
+    #    is the meshes themselves and wins where the two disagree, with a warning naming the teeth.
+    framed = os.path.join(tmp, "framed_human")
+    shutil.copytree(human, framed)
+    with open(os.path.join(framed, "summary.json")) as f:
+        summary = json.load(f)
+    truth = human_centroids()
+    labels = summary["model"]["labels"]
+    summary["model"]["teeth"]["T17"]["centroid_mm"] = [None, None, None]
+    summary["model"]["teeth"]["T35"]["centroid_mm"] = [-512.7, 5224.9, -17732.8]
+    with open(os.path.join(framed, "summary.json"), "w") as f:
+        json.dump(summary, f)
+    rng = np.random.default_rng(7)
+    pieces = []
+    for quadrants in ((1, 2), (3, 4)):
+        P, R = [], []
+        for n, c in truth.items():
+            if n // 10 in quadrants:
+                cloud = rng.normal(0.0, 2.0, (40, 3))
+                P.append(c + cloud - cloud.mean(axis=0))   # the cloud's mean is the centroid
+                R += [labels.index(f"T{n}")] * len(cloud)
+        pieces.append((np.vstack(P), R))
+    os.makedirs(os.path.join(framed, "contacts"))
+    write_vtp_frame(os.path.join(framed, "contacts", "frame_00000.vtp"), pieces)
+    proc = run_plot(script, framed)
+    check(proc.returncode == 0, f"human run with a contacts/ frame failed:\n{proc.stderr}")
+    check("Traceback" not in proc.stderr, f"traceback with a contacts/ frame:\n{proc.stderr}")
+    check("17, 35" in proc.stderr and "frame_00000.vtp" in proc.stderr,
+          f"the warning should name teeth 17 and 35 and the frame:\n{proc.stderr}")
+    check_occlusal_map(os.path.join(framed, "fig_occlusal_map.png"), "human with frame")
+    module = load_plot_module(script)
+    with contextlib.redirect_stderr(io.StringIO()):   # its warnings were checked above
+        used = module.tooth_centroids(module.Run(framed))
+    check(all(np.allclose(used[n], truth[n], atol=1e-6) for n in truth),
+          "tooth positions from the frame should be the true centroids")
+    # Without the frame, the missing and the implausible ones are dropped, with a warning.
+    shutil.rmtree(os.path.join(framed, "contacts"))
+    warnings = io.StringIO()
+    with contextlib.redirect_stderr(warnings):
+        used = module.tooth_centroids(module.Run(framed))
+    check(17 not in used and 35 not in used and len(used) == 30,
+          f"without the frame, teeth 17 and 35 should have no position: {sorted(used)}")
+    check("17, 35" in warnings.getvalue(), f"the warning should name teeth 17 and 35:\n{warnings.getvalue()}")
+
+    # 8. Malformed teeth.csv / occlusion.csv: one error line naming the file and the column.
+    for name, column in (("teeth.csv", "share_pct"), ("teeth.csv", "tooth_fdi"), ("occlusion.csv", "cofx_mm")):
+        bad = os.path.join(tmp, f"human_no_{column}")
+        shutil.copytree(human, bad, ignore=shutil.ignore_patterns("*.png"))
+        drop_column(os.path.join(human, name), os.path.join(bad, name), column)
+        check_one_error(run_plot(script, bad), f"{name} without {column}", [name, column])
+        check(not os.path.exists(os.path.join(bad, "fig_occlusal_map.png")),
+              f"{name} without {column}: a map was drawn anyway")
+    bad = os.path.join(tmp, "human_bad_fdi")
+    shutil.copytree(human, bad, ignore=shutil.ignore_patterns("*.png"))
+    with open(os.path.join(human, "teeth.csv")) as f:
+        lines = f.read().splitlines()
+    cells = lines[3].split(",")
+    cells[TEETH_COLUMNS.index("tooth_fdi")] = "19"
+    lines[3] = ",".join(cells)
+    with open(os.path.join(bad, "teeth.csv"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+    check_one_error(run_plot(script, bad), "FDI number 19", ["teeth.csv", "tooth_fdi", "line 4"])
 
 
 def check_one_error(proc, label, must_name):
@@ -256,6 +581,11 @@ def main():
         check(proc.returncode == 0, f"plot of the synthetic run failed ({proc.returncode}):\n{proc.stderr}")
         check("Traceback" not in proc.stderr, f"traceback on the synthetic run:\n{proc.stderr}")
         check_figures(run, "synthetic")
+        # A goat-style run has no teeth.csv: no occlusal map, and not a word about it.
+        check(not os.path.exists(os.path.join(run, "fig_occlusal_map.png")),
+              "synthetic goat run: an occlusal map was drawn without teeth.csv")
+        check(not any(w in proc.stderr for w in ("teeth", "occlusion", "occlusal")),
+              f"synthetic goat run: the missing teeth.csv should go unmentioned:\n{proc.stderr}")
 
         # 2. --times prints a share table, and --out puts the PNGs elsewhere.
         out = os.path.join(base, "synthetic_out")
@@ -311,6 +641,10 @@ def main():
 
         check_one_error(run_plot(script, os.path.join(tmp, "does_not_exist")), "missing run folder",
                         ["does_not_exist"])
+
+        # 5-8. The virtual T-Scan on a synthetic human run.
+        check_orientation(script)
+        check_human_run(script, base, tmp)
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
 

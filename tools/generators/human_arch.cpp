@@ -87,9 +87,11 @@ std::vector<ToothPlan> humanLeftCrowns(const HumanJawRecipe& r, const HumanArch&
     const bool upper = jaw == Jaw::kUpper;
     const HumanJawRecipe::Teeth& md = upper ? r.upper_mesiodistal_m : r.lower_mesiodistal_m;
     const HumanJawRecipe::Teeth& bl = upper ? r.upper_buccolingual_m : r.lower_buccolingual_m;
-    const double centre = upper ? r.upper_arch_offset_m : 0.0;
     double arc = 0.0;  // along this jaw's own centre line
     for (int k = 0; k < r.lastTooth(); ++k) {
+      // Lower incisors stand with their labial faces flush (the incisal edges in one curve).
+      const double flush = !upper && k < 2 ? 0.5 * (bl[0] - bl[k]) : 0.0;
+      const double centre = (upper ? r.upper_arch_offset_m : 0.0) + flush;
       const double a0 = arc, a1 = arc + md[k];
       arc = a1;
       const double s0 = upper ? arch.lowerParameterOfUpperArc(a0) : a0;

@@ -10,7 +10,8 @@
 //
 // Each crown occupies its mesio-distal width along its centre line, from the midline on: its
 // footprint is the quadrilateral between the normals at its mesial and distal contact points,
-// its bucco-lingual width across the line. Neighbouring crowns share the normal between them,
+// its bucco-lingual width across the line (the lower incisors' labial faces flush with the
+// central incisor's, so that their incisal edges form one curve). Neighbouring crowns share the normal between them,
 // so footprints of one quadrant never overlap, and the central incisors meet at x = 0.
 #pragma once
 

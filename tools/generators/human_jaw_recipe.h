@@ -6,10 +6,12 @@
 // Geometry in brief (the frame of ../shared/anatomy/human-f1: x to the subject's left, y
 // posterior, z superior; the left side x > 0 is generated, the right is its mirror image):
 // - template: the seed's original model (Table 5: 87 x 117 x 71 mm), placed like the F1 meshes.
-//   Its measured length L0 (posterior border of the condyles to the pogonion), width W0 (outer
-//   borders of the condyles) and height H0 (condyle tops to the menton) follow from the condyle
-//   and body parameters below; the generated jaw is the template scaled about the midpoint of the
-//   condyle-head centres by (width / W0, length / L0, height / H0), as the seed scaled its mesh.
+//   Its length L0 (posterior border of the condyles to the most anterior point of the mandible,
+//   the lower central incisors' labial faces at the midline, as in F1), width W0 (outer borders of
+//   the condyles) and height H0 (condyle tops to the menton, the lowest point of the body, which
+//   is not meshed) follow from the parameters below; the generated jaw is the template scaled
+//   about the midpoint of the condyle-head centres by (width / W0, length / L0, height / H0), as
+//   the seed scaled its mesh. Gaps set at rest (joint_gap, anterior_clearance) are not scaled.
 // - arch: the lower crowns' centre line runs from (0, arch_front_y) with tangent angle
 //     theta(s) = theta_inf (g((s - s_c) / l) - g(-s_c / l)) / (1 - g(-s_c / l)),
 //     g = logistic, theta_inf = 90 deg - arch_divergence, s = arc length from the midline,
@@ -46,9 +48,9 @@ struct HumanJawRecipe {
   double width_m = 117.0 * mm;  // outer borders of the condyles
   double height_m = 71.0 * mm;  // condyle tops to the bottom of the body
 
-  // Mandibular body (not meshed): where the seed's measurements end.
-  double pogonion_y_m = -48.3 * mm;  // most anterior point of the body (chin), y
-  double menton_z_m = 13.1 * mm;     // lowest point of the body's lower border, z
+  // Mandibular body (not meshed): its lowest point, where the seed's height ends.
+  double menton_y_m = -39.8 * mm;
+  double menton_z_m = 13.1 * mm;
 
   // Arch form (lower crowns' centre line, left side).
   double arch_front_y_m = -45.3 * mm;
@@ -66,7 +68,7 @@ struct HumanJawRecipe {
                             6.5 * mm, 10.0 * mm, 9.0 * mm, 8.5 * mm};
   Teeth upper_buccolingual_m{7.0 * mm, 6.0 * mm, 8.0 * mm, 9.0 * mm,
                              9.0 * mm, 11.0 * mm, 11.0 * mm, 10.0 * mm};
-  double crown_depth_m = 5.0 * mm;  // crown block from the occlusal table to its back face
+  double crown_depth_m = 4.0 * mm;  // crown block from the occlusal table to its back face
 
   // Occlusal sphere (curves of Spee and Wilson).
   double monson_radius_m = 100.0 * mm;
@@ -101,11 +103,11 @@ struct HumanJawRecipe {
   double joint_gap_m = 1.0 * mm;               // articular surfaces apart at the seat
   double eminence_slope_rad = 30.0 * deg;      // posterior slope, to the occlusal plane
   double eminence_height_m = 7.0 * mm;         // fossa roof above the eminence crest
-  double fossa_anteroposterior_radius_m = 8.0 * mm;  // roof curvature across the condyle's axis
+  double fossa_anteroposterior_radius_m = 9.0 * mm;  // roof curvature across the condyle's axis
   double fossa_mediolateral_radius_m = 30.0 * mm;    // roof curvature along it
   double eminence_crest_radius_m = 5.0 * mm;
   double postglenoid_slope_rad = 45.0 * deg;
-  double fossa_margin_m = 3.0 * mm;  // roof beyond the condyle: medial, lateral, posterior, anterior
+  double fossa_margin_m = 2.5 * mm;  // roof beyond the condyle: medial, lateral, posterior, anterior
   double joint_block_depth_m = 3.0 * mm;
 
   int lastTooth() const { return teeth_per_jaw == 14 ? 7 : 8; }

@@ -9,6 +9,7 @@
 //   surface to the other's facets.
 #pragma once
 
+#include <limits>
 #include <optional>
 #include <vector>
 

@@ -8,7 +8,11 @@ following docs/outputs.md, and writes
     fig4_action_points.png      traces of the regions' action points with force arrows (Fig. 4)
     fig5_vertical_shares.png    vertical share of each region against t_dimless (Fig. 5)
     fig6_forces_and_points.png  |F|/clench, totals, action point coordinates (Fig. 6)
-With --times, also prints each region's vertical share at those t_dimless values to stdout.
+    fig_occlusal_map.png        per-tooth force shares on an occlusal view of both arches, a
+                                "virtual T-Scan" (only when RUN_DIR/teeth.csv exists)
+With --times, also prints each region's vertical share at those t_dimless values to stdout, and
+(with teeth.csv) each tooth's share of its jaw's bite; the occlusal map is then drawn at those
+times too (default: the end of each phase).
 
 Needs Debian's python3 (python3-matplotlib, numpy); no pandas. A malformed run folder gives
 exit code 1 and one error line on stderr naming the file and the column.
@@ -20,6 +24,7 @@ import json
 import math
 import os
 import sys
+import textwrap
 
 import numpy as np
 
@@ -29,6 +34,13 @@ RESULTANT_REQUIRED = ["t_dimless", "region", "Fx_N", "Fy_N", "Fz_N", "ax_mm", "a
                       "vertical_share_pct", "F_over_clench"]
 RESULTANT_TEXT_COLUMNS = {"region", "resultant"}
 POSE_REQUIRED = ["t_dimless"]
+# The virtual T-Scan's inputs (docs/outputs.md); only these columns are needed for the map.
+TEETH_REQUIRED = ["time_s", "tooth_fdi", "jaw", "share_pct"]
+OCCLUSION_REQUIRED = ["time_s", "jaw", "left_pct", "right_pct", "anterior_pct", "posterior_pct",
+                      "cofx_mm", "cofy_mm", "cofz_mm"]
+JAW_TEXT_COLUMNS = {"jaw"}
+JAWS = ("lower", "upper")   # the map's row order: the lower arch first, as a T-Scan reads
+NEIGHBOUR_GAP_MM = 25.0     # neighbouring crowns' centroids further apart than this: not an arch
 
 # The seed's four regions keep fixed colours in every figure: left side cool, right side warm.
 MAIN_REGIONS = ["LDA", "RDA", "LJ", "RJ"]
@@ -140,6 +152,14 @@ class Run:
             missing = [c for c in ("px_mm", "py_mm", "pz_mm") if c not in cols]
             if missing:
                 raise RunFolderError(f"{res_path}: missing column '{missing[0]}' (needed by --point pierce)")
+        # teeth.csv and occlusion.csv next, so that a malformed one also fails before any warning.
+        teeth_path = os.path.join(run_dir, "teeth.csv")
+        occlusion_path = os.path.join(run_dir, "occlusion.csv")
+        teeth = occlusion = None
+        if os.path.isfile(teeth_path):
+            teeth = read_teeth(teeth_path)
+            if os.path.isfile(occlusion_path):
+                occlusion = read_occlusion(occlusion_path)
         self.regions = {}
         order = []
         for name in cols["region"]:
@@ -172,8 +192,21 @@ class Run:
 
         self.name = dig(self.summary, "scenario", "name") or os.path.basename(os.path.normpath(run_dir))
         self.clench_N = self._clench(cols)
-        self.duration_s = self._duration(cols)
+        self.duration_s = self._duration(cols) or as_float(dig(self.summary, "scenario", "time", "duration_s"))
         self.phases = self._phases()
+
+        # The virtual T-Scan: per-tooth shares (teeth.csv), balance and centre of force
+        # (occlusion.csv). Goat runs have no teeth and no teeth.csv: then self.teeth is None.
+        self.teeth = teeth
+        self.occlusion = occlusion
+        if teeth is not None:
+            duration = self.duration_s or float(np.max(teeth["time_s"])) or 1.0
+            teeth["t_dimless"] = teeth["time_s"] / duration
+            if occlusion is None:
+                warn(f"{occlusion_path}: not found; no centre of force or balance on the occlusal map")
+            else:
+                for jaw in occlusion.values():
+                    jaw["t_dimless"] = jaw["time_s"] / duration
 
     def _clench(self, cols):
         total = as_float(dig(self.summary, "clench", "total_N"))
@@ -194,6 +227,8 @@ class Run:
     def _phases(self):
         """[(name, end_t_dimless)] from summary.json; end_s is converted if end_t_dimless is absent."""
         phases = dig(self.summary, "phases")
+        # The phases' own records too (per-tooth shares, balance, guidance), for the occlusal map.
+        self.phase_records = []
         if not isinstance(phases, list):
             return []
         out = []
@@ -206,7 +241,11 @@ class Run:
                 end = end_s / self.duration_s if end_s is not None else None
             if end is not None:
                 out.append((str(p.get("name", f"phase {i + 1}")), end))
+                self.phase_records.append((out[-1][0], end, p))
         return out
+
+    def phase_end(self, name):
+        return next((end for n, end in self.phases if n == name), None)
 
     def plotted_regions(self):
         """All regions, or only the seed's four when per-tooth regions would swamp the figures."""
@@ -238,6 +277,154 @@ def is_joint(region):
     # LJ/RJ, or names such as "TMJ_L", "left_joint": everything else is a dental arch or a tooth.
     r = region.upper()
     return r in ("LJ", "RJ") or "TMJ" in r or "JOINT" in r
+
+
+def own_regions(names):
+    """(regions, note): the regions whose vertical shares may be added up without counting a
+    contact twice. Without teeth every region is a label of its own (the goat's LDA, RDA, LJ, RJ).
+    With teeth (T## by FDI number) the own labels are the teeth and LJ/RJ; the rest (LDA, RDA,
+    molars, ...) are unions of teeth. A tooth contact also lies in one upper and one lower tooth
+    (a region holds a contact when either side's node is in it), so only one jaw's teeth are
+    added up: the upper ones (the jaw the forces act on), or the lower ones if there are none."""
+    teeth = [r for r in names if tooth_number(r) is not None]
+    if not teeth:
+        return list(names), "all regions"
+    upper = [r for r in teeth if fdi_jaw(tooth_number(r)) == "upper"]
+    lower = [r for r in teeth if fdi_jaw(tooth_number(r)) == "lower"]
+    jaw_teeth, jaw, other = (upper, "upper", lower) if upper else (lower, "lower", upper)
+    joints = [r for r in names if r in ("LJ", "RJ")]
+    own = [r for r in names if r in jaw_teeth or r in joints]
+    unions = [r for r in names if r not in teeth and r not in joints]
+    note = f"{jaw} teeth" + (f", {', '.join(joints)}" if joints else "")
+    left_out = (["the lower teeth (the same contacts as the upper)"] if other and jaw == "upper" else []) + \
+               ([f"the unions {', '.join(unions)}"] if unions else [])
+    if left_out:
+        note += "; not " + " nor ".join(left_out)
+    return own, note
+
+
+# ----------------------------------------------------------------------------------------------
+# The run's anatomical frame
+
+COORDS = "xyz"
+# Known frames, by the coordinate along the clench axis: (lateral coordinate, +1 if + is the
+# subject's right / -1 if left, antero-posterior coordinate, +1 if + is anterior / -1 posterior).
+FRAME_CONVENTIONS = {1: (2, +1, 0, +1),    # the goat: x anterior, y up (clench), z right
+                     2: (0, -1, 1, -1)}    # F1: x the subject's left, y posterior, z superior
+FRAME_MIN_SEPARATION_MM = 5.0              # left/right or arch/joint centres closer: no evidence
+
+
+class Frame:
+    """Which world coordinate is vertical (the one nearest the clench axis), lateral and
+    antero-posterior, and which way each points. The lateral and antero-posterior axes come from
+    the regions' positions (left vs right regions, dental arches vs joints) where these tell,
+    else from the known frames (FRAME_CONVENTIONS)."""
+
+    def __init__(self, axis, positions=None):
+        self.axis = np.asarray(axis, dtype=float) / np.linalg.norm(axis)
+        self.vertical = int(np.argmax(np.abs(self.axis)))
+        self.vertical_sign = 1 if self.axis[self.vertical] > 0 else -1
+        self.tilt_deg = math.degrees(math.acos(min(1.0, abs(self.axis[self.vertical]))))
+        others = [i for i in range(3) if i != self.vertical]
+        convention = FRAME_CONVENTIONS.get(self.vertical)
+        lateral, lateral_sign, ap, ap_sign = (convention if convention else (others[1], 0, others[0], 0))
+        left, right, arches, joints = positions or (None, None, None, None)
+        self.from_data = []
+        if left is not None and right is not None:
+            d = np.asarray(left) - np.asarray(right)
+            i, j = sorted(others, key=lambda k: -abs(d[k]))
+            if abs(d[i]) > FRAME_MIN_SEPARATION_MM and abs(d[i]) > 2 * abs(d[j]):
+                if (i, j) != (lateral, ap):
+                    ap_sign = 0 if ap != j else ap_sign
+                lateral, ap = i, j
+                lateral_sign = -1 if d[i] > 0 else 1
+                self.from_data.append("lateral")
+        if arches is not None and joints is not None:
+            e = float(np.asarray(arches)[ap] - np.asarray(joints)[ap])
+            if abs(e) > FRAME_MIN_SEPARATION_MM:
+                ap_sign = 1 if e > 0 else -1
+                self.from_data.append("antero-posterior")
+        self.lateral, self.lateral_sign, self.ap, self.ap_sign = lateral, lateral_sign, ap, ap_sign
+
+    def role(self, i):
+        return {self.vertical: "vertical", self.lateral: "lateral", self.ap: "antero-posterior"}[i]
+
+    def direction(self, i):
+        """'+ left', '+ anterior', '+ clench direction', ... ('' when not known)."""
+        if i == self.vertical:
+            return "+ clench direction" if self.vertical_sign > 0 else "− clench direction"
+        if i == self.lateral:
+            return {1: "+ right", -1: "+ left"}.get(self.lateral_sign, "")
+        return {1: "+ anterior", -1: "+ posterior"}.get(self.ap_sign, "")
+
+    def label(self, i):
+        """Axis label: 'x lateral [mm]  (+ left)'."""
+        d = self.direction(i)
+        return f"{COORDS[i]} {self.role(i)} [mm]" + (f"  ({d})" if d else "")
+
+    def short(self, i):
+        """For the coordinate rows of fig 6: 'lateral, + left'."""
+        role = {"antero-posterior": "antero-post."}.get(self.role(i), self.role(i))
+        d = self.direction(i).replace(" direction", "")
+        return f"{role}, {d}" if d else role
+
+    def unit(self, i):
+        return np.eye(3)[i]
+
+    def occlusal_view(self):
+        """(horizontal, vertical coordinate, title) of the plane perpendicular to the clench axis:
+        antero-posterior across, lateral up, a true projection (no flipped axis)."""
+        h, v = self.ap, self.lateral
+        toward_viewer = np.cross(self.unit(h), self.unit(v))
+        side = "from below" if toward_viewer @ self.axis < 0 else "from above"
+        return h, v, f"{COORDS[h]}–{COORDS[v]} plane (occlusal view, {side})"
+
+    def frontal_view(self):
+        """(horizontal, vertical, title) of the plane of the clench axis and the lateral axis."""
+        h, v = self.lateral, self.vertical
+        toward_viewer = np.cross(self.unit(h), self.unit(v))
+        along = toward_viewer @ self.unit(self.ap) * self.ap_sign   # > 0: the viewer is in front
+        side = {1: ", from the front", -1: ", from behind"}.get(int(np.sign(along)), "")
+        return h, v, f"{COORDS[h]}–{COORDS[v]} plane (frontal view{side})"
+
+    def vertical_name(self):
+        """The clench-axis component's name in legends: 'F_y', or 'F·a' for a tilted axis."""
+        if self.tilt_deg < 0.5:
+            return f"{'' if self.vertical_sign > 0 else '−'}F_{COORDS[self.vertical]}"
+        return "F·a"
+
+
+def mean_position(run, names):
+    """Mean contact centroid (else action point) of the regions over the run, or None."""
+    points = []
+    for r in names:
+        s = run.regions.get(r)
+        if s is None:
+            continue
+        for prefix in ("c", "a"):
+            if all(f"{prefix}{c}_mm" in s for c in COORDS):
+                P = np.vstack([s[f"{prefix}{c}_mm"] for c in COORDS])
+                ok = np.all(np.isfinite(P), axis=0)
+                if ok.any():
+                    points.append(P[:, ok].mean(axis=1))
+                    break
+    return np.mean(points, axis=0) if points else None
+
+
+def run_frame(run):
+    """The run's Frame: the clench axis from summary.json, the rest from where its regions lie."""
+    teeth = [r for r in run.order if tooth_number(r) is not None]
+    left_teeth = [r for r in teeth if tooth_number(r) // 10 in (2, 3)]
+    right_teeth = [r for r in teeth if tooth_number(r) // 10 in (1, 4)]
+    left = right = None
+    for lset, rset in ((["LJ"], ["RJ"]), (["LDA"], ["RDA"]), (left_teeth, right_teeth)):
+        lp, rp = mean_position(run, lset), mean_position(run, rset)
+        if lp is not None and rp is not None:
+            left, right = lp, rp
+            break
+    joints = [r for r in run.order if is_joint(r)]
+    arches = [r for r in run.order if not is_joint(r)]
+    return Frame(clench_axis(run), (left, right, mean_position(run, arches), mean_position(run, joints)))
 
 
 # ----------------------------------------------------------------------------------------------
@@ -531,6 +718,594 @@ def summed_over_regions(run, regions):
 
 
 # ----------------------------------------------------------------------------------------------
+# Virtual T-Scan: teeth.csv, occlusion.csv and the occlusal map
+
+
+def fdi_parts(fdi):
+    """(quadrant, position) of a permanent tooth's FDI number (11-18, 21-28, 31-38, 41-48), or None."""
+    quadrant, position = divmod(int(fdi), 10)
+    return (quadrant, position) if 1 <= quadrant <= 4 and 1 <= position <= 8 else None
+
+
+def fdi_jaw(fdi):
+    return "upper" if int(fdi) // 10 in (1, 2) else "lower"
+
+
+def tooth_number(name):
+    """36 from "T36" (a region or label name), else None."""
+    if isinstance(name, str) and len(name) == 3 and name[0] == "T" and name[1:].isdigit():
+        n = int(name[1:])
+        return n if fdi_parts(n) else None
+    return None
+
+
+def arch_order(jaw):
+    """FDI numbers along an arch as a dental chart lists them: the subject's right molars first."""
+    right, left = (1, 2) if jaw == "upper" else (4, 3)
+    return [10 * right + p for p in range(8, 0, -1)] + [10 * left + p for p in range(1, 9)]
+
+
+def check_jaw_column(path, jaws):
+    for i, j in enumerate(jaws):
+        if j not in JAWS:
+            raise RunFolderError(f"{path}: column 'jaw', line {i + 2}: expected 'upper' or 'lower', not {j!r}")
+
+
+def check_times(path, t):
+    bad = np.flatnonzero(~np.isfinite(t))
+    if bad.size:
+        raise RunFolderError(f"{path}: column 'time_s', line {bad[0] + 2}: empty")
+
+
+def read_teeth(path):
+    """teeth.csv as {"time_s": sorted output times, "share": {fdi: share_pct per time (NaN = no row)}}."""
+    cols = read_csv_columns(path, TEETH_REQUIRED, JAW_TEXT_COLUMNS)
+    check_times(path, cols["time_s"])
+    jaws = np.array([str(j).lower() for j in cols["jaw"]], dtype=object)
+    check_jaw_column(path, jaws)
+    fdi = cols["tooth_fdi"]
+    for i, v in enumerate(fdi):
+        if not (math.isfinite(v) and v == int(v) and fdi_parts(v)):
+            raise RunFolderError(f"{path}: column 'tooth_fdi', line {i + 2}: not the FDI number of a "
+                                 f"permanent tooth (11-18, 21-28, 31-38, 41-48): {v:g}")
+        if jaws[i] != fdi_jaw(v):
+            raise RunFolderError(f"{path}: column 'jaw', line {i + 2}: tooth {int(v)} is in the "
+                                 f"{fdi_jaw(v)} jaw, not the {jaws[i]}")
+    times = np.unique(cols["time_s"])
+    k = np.searchsorted(times, cols["time_s"])
+    fdi = fdi.astype(int)
+    share = {}
+    for n in np.unique(fdi):
+        rows = fdi == n
+        share[int(n)] = np.full(len(times), math.nan)
+        share[int(n)][k[rows]] = cols["share_pct"][rows]
+    return {"path": path, "time_s": times, "share": share}
+
+
+def read_occlusion(path):
+    """occlusion.csv as {jaw: {column: array over that jaw's output times}}, cof as a (3, n) array."""
+    cols = read_csv_columns(path, OCCLUSION_REQUIRED, JAW_TEXT_COLUMNS)
+    check_times(path, cols["time_s"])
+    jaws = np.array([str(j).lower() for j in cols["jaw"]], dtype=object)
+    check_jaw_column(path, jaws)
+    out = {}
+    for jaw in JAWS:
+        idx = np.flatnonzero(jaws == jaw)
+        if idx.size == 0:
+            continue
+        idx = idx[np.argsort(cols["time_s"][idx], kind="stable")]
+        rec = {c: cols[c][idx] for c in OCCLUSION_REQUIRED if c != "jaw"}
+        rec["bite_N"] = cols["bite_N"][idx] if "bite_N" in cols else np.full(idx.size, math.nan)
+        rec["cof"] = np.vstack([rec["cofx_mm"], rec["cofy_mm"], rec["cofz_mm"]])
+        out[jaw] = rec
+    return out
+
+
+def vector3(value):
+    """A finite 3-vector from JSON, or None."""
+    if not isinstance(value, (list, tuple)) or len(value) != 3:
+        return None
+    v = [as_float(x) for x in value]
+    return np.array(v) if all(x is not None for x in v) else None
+
+
+def read_vtp_pieces(path):
+    """[(points (n, 3), region_id (n,))] of a VTK XML PolyData file with raw appended data (what
+    `quern run` writes into contacts/); ValueError for anything else."""
+    import re
+
+    with open(path, "rb") as f:
+        raw = f.read()
+    at = raw.find(b"<AppendedData")
+    if at < 0:
+        raise ValueError("no raw appended data block")
+    head = raw[:at].decode("latin-1")
+    root = re.search(r"<VTKFile\b[^>]*>", head)
+    attrs = dict(re.findall(r'(\w+)="([^"]*)"', root.group(0) if root else ""))
+    if "compressor" in attrs or attrs.get("byte_order", "LittleEndian") != "LittleEndian":
+        raise ValueError("compressed or big-endian data")
+    header = {"UInt64": np.dtype("<u8"), "UInt32": np.dtype("<u4")}[attrs.get("header_type", "UInt32")]
+    tag = raw[at:raw.index(b">", at) + 1].decode("latin-1")
+    if 'encoding="raw"' not in tag:
+        raise ValueError("appended data not raw")
+    start = raw.index(b"_", at + len(tag)) + 1
+    types = {"Float64": "<f8", "Float32": "<f4", "Int32": "<i4", "Int64": "<i8", "UInt32": "<u4"}
+
+    def array(tag_text):
+        a = dict(re.findall(r'(\w+)="([^"]*)"', tag_text))
+        dtype = np.dtype(types[a["type"]])
+        offset = start + int(a["offset"])
+        nbytes = int(np.frombuffer(raw, header, 1, offset)[0])
+        values = np.frombuffer(raw, dtype, nbytes // dtype.itemsize, offset + header.itemsize)
+        return values.reshape(-1, int(a.get("NumberOfComponents", "1")))
+
+    pieces = []
+    for piece in re.findall(r"<Piece\b.*?</Piece>", head, re.S):
+        point_data = re.search(r"<PointData\b.*?</PointData>", piece, re.S)
+        points = re.search(r"<Points>.*?</Points>", piece, re.S)
+        region = [t for t in re.findall(r"<DataArray\b[^>]*>", point_data.group(0) if point_data else "")
+                  if 'Name="region_id"' in t]
+        if not points or not region:
+            raise ValueError("a piece without Points or point data region_id")
+        P = array(re.search(r"<DataArray\b[^>]*>", points.group(0)).group(0))[:, :3]
+        r = array(region[0])[:, 0]
+        if len(r) != len(P):
+            raise ValueError("region_id and Points differ in length")
+        pieces.append((P, r))
+    return pieces
+
+
+def first_frame(contacts_dir):
+    """The contacts/ frame with the earliest time in contacts.pvd (else frame_00000.vtp), or None."""
+    import re
+
+    pvd = os.path.join(contacts_dir, "contacts.pvd")
+    if os.path.isfile(pvd):
+        try:
+            with open(pvd, encoding="utf-8") as f:
+                text = f.read()
+        except (OSError, UnicodeDecodeError):
+            text = ""
+        frames = []
+        for tag in re.findall(r"<DataSet\b[^>]*>", text):
+            a = dict(re.findall(r'(\w+)="([^"]*)"', tag))
+            t = as_float(a.get("timestep"))
+            if t is not None and a.get("file"):
+                frames.append((t, a["file"]))
+        if frames:
+            return os.path.join(contacts_dir, min(frames)[1])
+    path = os.path.join(contacts_dir, "frame_00000.vtp")
+    return path if os.path.isfile(path) else None
+
+
+def frame_tooth_centroids(run):
+    """Tooth centroids (mean of each tooth's surface nodes) in the first contacts/ frame: the same
+    quantity as summary.json's model.teeth, from the meshes themselves. ({fdi: xyz}, path)."""
+    labels = dig(run.summary, "model", "labels")
+    contacts = os.path.join(run.dir, "contacts")
+    if not isinstance(labels, list) or not os.path.isdir(contacts):
+        return {}, None
+    path = first_frame(contacts)
+    if path is None or not os.path.isfile(path):
+        return {}, None
+    try:
+        pieces = read_vtp_pieces(path)
+    except (OSError, ValueError, KeyError, IndexError, TypeError) as e:
+        warn(f"{path}: cannot read the tooth positions ({e}); using summary.json's")
+        return {}, None
+    sums = {}
+    for P, region in pieces:
+        for r in np.unique(region):
+            n = tooth_number(labels[r]) if 0 <= r < len(labels) else None
+            if n is None:
+                continue
+            sel = P[region == r]
+            s, c = sums.get(n, (np.zeros(3), 0))
+            sums[n] = (s + sel.sum(axis=0), c + len(sel))
+    return {n: s / c for n, (s, c) in sums.items() if c}, path
+
+
+def drop_outliers(centroids):
+    """Centroids far off their arch (an arch spans ~60 mm): {fdi: xyz} kept, [fdi] dropped."""
+    kept, dropped = dict(centroids), []
+    for jaw in JAWS:
+        numbers = [n for n in kept if fdi_jaw(n) == jaw]
+        if len(numbers) < 4:
+            continue
+        P = np.array([kept[n] for n in numbers])
+        d = np.linalg.norm(P - np.median(P, axis=0), axis=1)
+        limit = max(50.0, 4.0 * float(np.median(d)))
+        for n, dist in zip(numbers, d):
+            if dist > limit:
+                dropped.append(n)
+                del kept[n]
+    return kept, sorted(dropped)
+
+
+def tooth_centroids(run):
+    """{fdi: crown centroid [mm], world frame at the start} for the teeth of teeth.csv.
+
+    summary.json's model.teeth is the contract. When the run's first contacts/ frame is there,
+    the centroids are recomputed from it and win where they disagree (a warning names the teeth);
+    without it, implausible centroids are dropped. A tooth still without one is placed at the
+    mean contact centroid of its region in resultants.csv, if it has one."""
+    summary_path = os.path.join(run.dir, "summary.json")
+    wanted = sorted(run.teeth["share"])
+    listed = dig(run.summary, "model", "teeth")
+    from_summary = {}
+    if isinstance(listed, dict):
+        for name, rec in listed.items():
+            n = tooth_number(name)
+            if n is not None:
+                from_summary[n] = vector3(rec.get("centroid_mm")) if isinstance(rec, dict) else None
+    from_frame, frame_path = frame_tooth_centroids(run)
+
+    out, notes = {}, []
+    if from_frame:
+        off, worst = [], 0.0
+        for n in wanted:
+            f, s = from_frame.get(n), from_summary.get(n)
+            if f is not None:
+                out[n] = f
+                if n in from_summary and (s is None or np.linalg.norm(s - f) > 0.5):
+                    off.append(n)
+                    worst = max(worst, float(np.linalg.norm(s - f)) if s is not None else 0.0)
+            elif s is not None:
+                out[n] = s
+        if off:
+            how = f" (up to {worst:.3g} mm off)" if worst else ""
+            notes.append(f"{summary_path}: model.teeth centroid_mm of {fdi_list(off)} missing or "
+                         f"disagreeing with the surfaces in {frame_path}{how}; using the frame's")
+    else:
+        bad = [n for n in wanted if n in from_summary and from_summary[n] is None]
+        out, far = drop_outliers({n: from_summary[n] for n in wanted if from_summary.get(n) is not None})
+        if bad or far:
+            notes.append(f"{summary_path}: model.teeth centroid_mm of {fdi_list(sorted(bad + far))} "
+                         f"{'missing or ' if bad else ''}implausible; not used")
+
+    # Last resort: where the tooth's region touched during the run (resultants.csv).
+    guessed, lost = [], []
+    for n in wanted:
+        if n in out:
+            continue
+        s = run.regions.get(f"T{n}")
+        C = np.vstack([s[f"c{c}_mm"] for c in "xyz"]) if s and all(f"c{c}_mm" in s for c in "xyz") else None
+        ok = np.all(np.isfinite(C), axis=0) if C is not None else None
+        if ok is not None and ok.any():
+            out[n] = C[:, ok].mean(axis=1)
+            guessed.append(n)
+        else:
+            lost.append(n)
+    if guessed:
+        notes.append(f"teeth {fdi_list(guessed)} placed at their mean contact centroid (resultants.csv)")
+    if lost:
+        notes.append(f"teeth {fdi_list(lost)} have no position and are left off the occlusal map")
+    # Neighbouring crowns are some 5-12 mm apart; far more means positions that cannot be right.
+    for jaw in JAWS:
+        ns = arch_order(jaw)
+        far = [(a, b, float(np.linalg.norm(out[a] - out[b]))) for a, b in zip(ns, ns[1:])
+               if a in out and b in out]
+        far = [f for f in far if f[2] > NEIGHBOUR_GAP_MM]
+        if far:
+            a, b, d = max(far, key=lambda f: f[2])
+            notes.append(f"the {jaw} arch's tooth positions look scrambled ({len(far)} pairs of "
+                         f"neighbouring teeth over {NEIGHBOUR_GAP_MM:g} mm apart, {a}-{b} {d:.0f} mm): "
+                         f"the occlusal map will not read right")
+    for note in notes:
+        warn(note)
+    return out
+
+
+def fdi_list(numbers):
+    return ", ".join(str(n) for n in numbers)
+
+
+def clench_axis(run):
+    """summary.json scenario.clench.axis, default [0, 1, 0] (the goat's vertical)."""
+    raw = dig(run.summary, "scenario", "clench", "axis")
+    v = vector3(raw)
+    if v is None or np.linalg.norm(v) < 1e-12:
+        if raw is not None:
+            warn(f"summary.json: scenario.clench.axis {raw!r} is not a 3-vector; using [0, 1, 0]")
+        v = np.array([0.0, 1.0, 0.0])
+    return v / np.linalg.norm(v)
+
+
+def occlusal_basis(centroids, axis):
+    """The occlusal map's frame: (origin, e_x, e_y), both unit vectors perpendicular to the clench
+    axis. e_y is anterior (molars, FDI positions 6-8, to incisors, 1-2): the incisors at the top.
+    e_x is the subject's left (quadrant 3 relative to 4, or 2 relative to 1): the subject's right
+    on the viewer's left, as T-Scan and dental charts draw it. That is the occlusal plane seen from
+    below: the upper arch's true view, the lower arch's view from above mirrored left to right."""
+    a = np.asarray(axis, dtype=float)
+    a = a / np.linalg.norm(a)
+
+    def in_plane(v):
+        return v - v.dot(a) * a
+
+    def mean_of(quadrants, positions):
+        P = [c for n, c in centroids.items() if fdi_parts(n)[0] in quadrants and fdi_parts(n)[1] in positions]
+        return np.mean(P, axis=0) if P else None
+
+    anterior = None
+    for quadrants in ((3, 4), (1, 2), (1, 2, 3, 4)):
+        molars, incisors = mean_of(quadrants, (6, 7, 8)), mean_of(quadrants, (1, 2))
+        if molars is not None and incisors is not None:
+            v = in_plane(incisors - molars)
+            if np.linalg.norm(v) > 1e-6:
+                anterior = v / np.linalg.norm(v)
+                break
+    if anterior is None:
+        raise ValueError("no molars (FDI positions 6-8) and incisors (1-2) to tell anterior from")
+    left = None
+    for lq, rq in ((3, 4), (2, 1)):
+        L, R = mean_of((lq,), range(1, 9)), mean_of((rq,), range(1, 9))
+        if L is not None and R is not None:
+            v = in_plane(L - R)
+            v -= v.dot(anterior) * anterior
+            if np.linalg.norm(v) > 1e-6:
+                left = v / np.linalg.norm(v)
+                break
+    if left is None:   # one side only: a right-handed anatomical frame has left = axis x anterior
+        left = np.cross(a, anterior)
+    origin = np.mean(list(centroids.values()), axis=0)
+    return origin, left, anterior
+
+
+def map_times(run, requested):
+    """[(index into teeth.csv's times, phase name or None)]: the output times nearest the requested
+    t_dimless values, else nearest each phase's end, else the last output time; no repeats."""
+    t = run.teeth["t_dimless"]
+    if requested:
+        wanted = [(v, None) for v in requested]
+    else:
+        wanted = [(end, name) for name, end in run.phases] or [(float(t[-1]), None)]
+    chosen = []
+    for value, phase in wanted:
+        k = int(np.argmin(np.abs(t - value)))
+        if all(k != c[0] for c in chosen):
+            chosen.append((k, phase))
+    return chosen
+
+
+def phase_nearest(run, t_dimless):
+    """(name, record) of the phase whose end is nearest t_dimless, or (None, None)."""
+    if not run.phase_records:
+        return None, None
+    name, _, record = min(run.phase_records, key=lambda p: abs(p[1] - t_dimless))
+    return name, record
+
+
+def guidance_text(name, end, guidance):
+    """Two short lines on a phase's guidance (summary.json), and the guiding teeth."""
+    if not isinstance(guidance, dict):
+        return None, []
+    teeth = [int(n) for n in guidance.get("guiding_teeth") or [] if as_float(n) is not None]
+    kind = str(guidance.get("kind") or "none")
+    side = guidance.get("working_side")
+    canine = as_float(guidance.get("canine_pct"))
+    when = f"end of {name.replace('_', ' ')}" + (f", t/T {end:.2f}" if end is not None else "")
+    lines = [f"guidance ({when}):", kind + (f", working side {side}" if side and kind != "none" else "")]
+    more = ([f"guiding teeth {fdi_list(teeth)}"] if teeth else []) + \
+           ([f"canines {canine:.0f} %"] if canine is not None else [])
+    if more:
+        lines.append(" · ".join(more))
+    return "\n".join(lines), teeth
+
+
+def balance_text(occlusion, jaw, time_s):
+    """'bite 80 N · L 52 | R 48 % · ant 0 | post 100 %' at the occlusion.csv time nearest time_s."""
+    rec = (occlusion or {}).get(jaw)
+    if rec is None:
+        return "", None
+    i = int(np.argmin(np.abs(rec["time_s"] - time_s)))
+
+    def pct(c):
+        v = rec[c][i]
+        return f"{v:.0f}" if math.isfinite(v) else "-"
+    bite = rec["bite_N"][i]
+    parts = [f"bite {bite:.0f} N"] if math.isfinite(bite) else []
+    if not math.isfinite(bite) or bite > 0:
+        parts += [f"L {pct('left_pct')} | R {pct('right_pct')} %",
+                  f"ant {pct('anterior_pct')} | post {pct('posterior_pct')} %"]
+    else:
+        parts.append("no contact")
+    cof = rec["cof"][:, i]
+    return " · ".join(parts), (cof if np.all(np.isfinite(cof)) else None)
+
+
+def share_label(v):
+    return f"{v:.0f}%" if v >= 9.5 else f"{v:.1f}%"
+
+
+def fig_occlusal_map(run, plt, out_path, requested):
+    """A virtual T-Scan: per-tooth share of each jaw's bite on an occlusal view of both arches.
+    Returns False (and draws nothing) when no tooth has a position."""
+    import matplotlib.patheffects as patheffects
+    from matplotlib.cm import ScalarMappable
+    from matplotlib.colors import Normalize
+    from matplotlib.patches import Circle
+
+    teeth = run.teeth
+    centroids = tooth_centroids(run)
+    try:
+        origin, e_x, e_y = occlusal_basis(centroids, clench_axis(run)) if centroids else (None,) * 3
+    except ValueError as e:
+        warn(f"{teeth['path']}: no occlusal map: {e}")
+        return False
+    if origin is None:
+        warn(f"{teeth['path']}: no occlusal map: no tooth has a position")
+        return False
+
+    def to_map(P):
+        d = np.asarray(P, dtype=float) - (origin if np.ndim(P) == 1 else origin[:, None])
+        return np.array([e_x @ d, e_y @ d])
+
+    xy = {n: to_map(c) for n, c in centroids.items()}
+    arches = {jaw: [n for n in arch_order(jaw) if n in xy] for jaw in JAWS}
+    # Sizes follow the spacing of neighbouring teeth: a tooth's outline nearly touches the next;
+    # a disc's area is proportional to the share, one tooth taking a quarter of the bite filling
+    # its outline.
+    gaps = [np.linalg.norm(xy[a] - xy[b]) for ns in arches.values() for a, b in zip(ns, ns[1:])]
+    spacing = float(np.median(gaps)) if gaps else 8.0
+    r_tooth = 0.42 * spacing
+    r_full = 2.0 * r_tooth     # disc radius at 100 %
+
+    # Outward normals of each arch, for the FDI numbers (outside) and the shares (inside).
+    normals = {}
+    for jaw, ns in arches.items():
+        if not ns:
+            continue
+        centre = np.mean([xy[n] for n in ns], axis=0)
+        for i, n in enumerate(ns):
+            a, b = xy[ns[max(i - 1, 0)]], xy[ns[min(i + 1, len(ns) - 1)]]
+            tangent = b - a
+            nrm = np.array([-tangent[1], tangent[0]]) if np.linalg.norm(tangent) > 1e-9 else xy[n] - centre
+            nrm = nrm / (np.linalg.norm(nrm) or 1.0)
+            normals[n] = nrm if nrm @ (xy[n] - centre) >= 0 else -nrm
+
+    chosen = map_times(run, requested)
+    shares = {k: {n: s[k] for n, s in teeth["share"].items()} for k, _ in chosen}
+    top = max([v for d in shares.values() for v in d.values() if math.isfinite(v)] + [0.0])
+    norm = Normalize(0.0, max(10.0, 10.0 * math.ceil(top / 10.0)))
+    cmap = plt.get_cmap("turbo")
+
+    pts = np.array(list(xy.values()))
+    pad = 2.7 * r_tooth
+    xlim = (pts[:, 0].min() - pad, pts[:, 0].max() + pad)
+    ylim = (pts[:, 1].min() - pad, pts[:, 1].max() + pad)
+    aspect = (ylim[1] - ylim[0]) / (xlim[1] - xlim[0])
+
+    rows = [jaw for jaw in JAWS if arches[jaw]]   # the lower arch, then the upper
+    n = len(chosen)
+    blocks = math.ceil(n / 4)
+    ncols = math.ceil(n / blocks)
+    # Inches: the panels' width, plus room for the titles (two lines over the lower arch, one
+    # over the upper), the guidance under each column, the row labels, colour bar and title.
+    panel_w = 4.0
+    panel_h = panel_w * aspect
+    fig = plt.figure(figsize=(max(8.5, ncols * (panel_w + 0.2) + 1.7),
+                              blocks * (len(rows) * (panel_h + 0.35) + 0.9) + 0.8),
+                     dpi=110, layout="constrained")
+    # A thin empty row between blocks of panels keeps one block's guidance off the next's titles.
+    per_block = len(rows) + 1
+    grid = fig.add_gridspec(per_block * blocks - 1, ncols,
+                            height_ratios=([1.0] * len(rows) + [0.06]) * (blocks - 1) + [1.0] * len(rows))
+    stroke = [patheffects.withStroke(linewidth=2.5, foreground="white")]
+    all_axes = []
+    for c, (k, phase) in enumerate(chosen):
+        t_dimless, time_s = teeth["t_dimless"][k], teeth["time_s"][k]
+        guide_phase, record = phase_nearest(run, t_dimless)
+        guide, guiding = guidance_text(guide_phase, run.phase_end(guide_phase), dig(record, "guidance")) \
+            if record else (None, [])
+        phase = phase or next((name for name, end in run.phases if abs(end - t_dimless) < 2e-3), None)
+        when = f"t/T = {t_dimless:.2f}  ({time_s:.3g} s)"
+        if phase:
+            when += f", end of {phase.replace('_', ' ')}"
+        for row, jaw in enumerate(rows):
+            ax = fig.add_subplot(grid[per_block * (c // ncols) + row, c % ncols])
+            all_axes.append(ax)
+            ax.set_xlim(*xlim)
+            ax.set_ylim(*ylim)
+            ax.set_aspect("equal")
+            ax.set_xticks([])
+            ax.set_yticks([])
+            for spine in ax.spines.values():
+                spine.set_color("0.8")
+            for x, letter in ((0.015, "R"), (0.985, "L")):
+                ax.text(x, 0.5, letter, transform=ax.transAxes, ha="left" if x < 0.5 else "right",
+                        va="center", fontsize=15, color="0.7", fontweight="bold")
+            balance, cof = balance_text(run.occlusion, jaw, time_s)
+            what = f"{jaw} arch: {balance}" if balance else f"{jaw} arch"
+            ax.set_title(f"{when}\n{what}" if row == 0 else what, fontsize=9.5)
+            if c % ncols == 0:
+                ax.set_ylabel(f"{jaw} arch", fontsize=11, fontweight="bold")
+            if row == len(rows) - 1 and guide:   # under the column: it holds for both arches
+                ax.set_xlabel(guide, fontsize=9, color="0.15")
+
+            ns = arches[jaw]
+            # share_pct <= 0 (or no row) is no contact: the force along the clench axis may
+            # come out a hair negative on a tooth that only grazes.
+            values = {m: shares[k].get(m, math.nan) for m in ns}
+            loaded = sorted((v, m) for m, v in values.items() if math.isfinite(v) and v > 0)
+            for v, m in reversed(loaded):   # largest first, so small discs stay on top
+                r = max(r_full * math.sqrt(v / 100.0), 0.22 * r_tooth)
+                ax.add_patch(Circle(xy[m], r, facecolor=cmap(norm(v)), edgecolor="0.15", lw=0.6,
+                                    alpha=0.9, zorder=3))
+            for m in ns:
+                ring = m in guiding
+                ax.add_patch(Circle(xy[m], r_tooth, fill=False, edgecolor="k" if ring else "0.55",
+                                    lw=2.2 if ring else 0.9, zorder=4))
+                v = values[m]
+                r = max(r_full * math.sqrt(v / 100.0), r_tooth) if math.isfinite(v) and v > 0 else r_tooth
+                ax.text(*(xy[m] + normals[m] * (r + 0.75 * r_tooth)), str(m), ha="center", va="center",
+                        fontsize=7.5, color="0.3", zorder=6, path_effects=stroke)
+            for v, m in loaded:
+                r = max(r_full * math.sqrt(v / 100.0), r_tooth)
+                ax.text(*(xy[m] - normals[m] * (r + 0.8 * r_tooth)), share_label(v), ha="center",
+                        va="center", fontsize=8, fontweight="bold", color="k", zorder=7,
+                        path_effects=stroke)
+            rec = (run.occlusion or {}).get(jaw)
+            if rec is not None:
+                path = to_map(rec["cof"])
+                ax.plot(path[0], path[1], color="0.35", lw=1.1, alpha=0.45, zorder=5)
+                if cof is not None:
+                    p = to_map(cof)
+                    ax.plot(p[0], p[1], marker="X", ms=12, mfc="k", mec="white", mew=1.2, ls="",
+                            zorder=8)
+    colourbar = fig.colorbar(ScalarMappable(norm=norm, cmap=cmap), ax=all_axes,
+                             shrink=0.5 if blocks == 1 else 0.35, aspect=25, pad=0.02)
+    colourbar.set_label("tooth's share of its jaw's bite  [%]")
+    first = dig(run.summary, "occlusion", "first_contact")
+    first = (f"; first contact {first.get('tooth')} at {as_float(first.get('time_s')):.3g} s"
+             if isinstance(first, dict) and as_float(first.get("time_s")) is not None else "")
+    key = ("incisors up, subject's right on the left · disc area and colour: the tooth's share "
+           "(teeth.csv) · hollow: no contact · bold ring: guiding tooth · ×: centre of force "
+           "(occlusion.csv), grey: its path over the run")
+    fig.suptitle(f"{run.name}: per-tooth share of the bite, occlusal view (virtual T-Scan){first}\n"
+                 + textwrap.fill(key, int(13 * fig.get_figwidth())), fontsize=10.5)
+    # "tight": the guidance under the bottom panels is never cut off, whatever the arch's shape.
+    fig.savefig(out_path, bbox_inches="tight", pad_inches=0.15)
+    plt.close(fig)
+    return True
+
+
+def table_cell(v, spec, width=9):
+    return f"{v:{spec}}".rjust(width) if math.isfinite(v) else "-".rjust(width)
+
+
+def print_tooth_shares(run, times):
+    """Each tooth's share of its jaw's bite (and the jaw's balance) at the teeth.csv output time
+    nearest each requested t_dimless; '-' = no contact."""
+    teeth = run.teeth
+    t = teeth["t_dimless"]
+    ks = [int(np.argmin(np.abs(t - v))) for v in times]
+    name_w = 20
+    print()
+    print(f"# {run.name}: each tooth's share [%] of its jaw's bite (teeth.csv) at the output time "
+          f"nearest each requested t_dimless; - = no contact")
+    print("t_req".ljust(name_w) + "".join(table_cell(v, ".3f") for v in times))
+    print("t_used".ljust(name_w) + "".join(table_cell(t[k], ".3f") for k in ks))
+    for jaw in JAWS:
+        numbers = [n for n in arch_order(jaw) if n in teeth["share"]]
+        if not numbers:
+            continue
+        print(f"# {jaw} arch, from the subject's right molars to the left")
+        total = np.zeros(len(ks))
+        for n in numbers:
+            values = np.array([teeth["share"][n][k] for k in ks])
+            values = np.where(values > 0, values, math.nan)
+            total += np.nan_to_num(values)
+            print(str(n).ljust(name_w) + "".join(table_cell(v, ".1f") for v in values))
+        print(f"{jaw}_sum".ljust(name_w) + "".join(table_cell(v, ".1f") for v in total))
+        rec = (run.occlusion or {}).get(jaw)
+        if rec is not None:
+            at = [int(np.argmin(np.abs(rec["time_s"] - teeth["time_s"][k]))) for k in ks]
+            for column in ("bite_N", "left_pct", "right_pct", "anterior_pct", "posterior_pct"):
+                print(f"{jaw}_{column}".ljust(name_w) + "".join(table_cell(rec[column][i], ".1f") for i in at))
+
+
+# ----------------------------------------------------------------------------------------------
 # --times table
 
 
@@ -591,7 +1366,9 @@ def main(argv=None):
     parser.add_argument("run_dir", metavar="RUN_DIR", help="folder written by `quern run --out`")
     parser.add_argument("--out", metavar="OUT_DIR", help="where to write the PNGs (default RUN_DIR)")
     parser.add_argument("--times", metavar="T1,T2", type=parse_times, nargs="+",
-                        help="print the regions' vertical shares at these t_dimless values")
+                        help="print the regions' vertical shares (and, with teeth.csv, the teeth's "
+                             "shares) at these t_dimless values, and draw the occlusal map at them "
+                             "(default: at the end of each phase)")
     parser.add_argument("--point", choices=["action", "pierce"], default="action",
                         help="plot the action point a (default; nearest the origin on the central "
                              "axis) or the pierce point p (where the axis meets the upper surface)")
@@ -620,8 +1397,15 @@ def main(argv=None):
             path = os.path.join(out_dir, name)
             draw(run, plt, colours, regions, path)
             written.append(path)
+        # The virtual T-Scan needs teeth: goat runs have no teeth.csv and get no occlusal map.
+        if run.teeth is not None:
+            path = os.path.join(out_dir, "fig_occlusal_map.png")
+            if fig_occlusal_map(run, plt, path, times):
+                written.append(path)
         if times:
             print_shares(run, times)
+            if run.teeth is not None:
+                print_tooth_shares(run, times)
         # With a table on stdout, the list of files goes to stderr to keep stdout parseable.
         for path in written:
             print(f"wrote {path}", file=sys.stderr if times else sys.stdout)

@@ -20,8 +20,34 @@ struct PlotOptions {
   std::string run_dir;
   std::string out_dir;
   std::string times;
+  std::vector<std::string> compare;  // run folders to overlay (quern compare)
+  std::string sweep_dir;             // a sweep folder: shares against the swept parameters
 };
 int plotCommand(const PlotOptions& options);
+
+struct CompareOptions {
+  std::vector<std::string> inputs;  // run folders, or scenarios to run first
+  std::string out_dir = "runs/compare";
+};
+int compareCommand(const CompareOptions& options);
+
+struct SweepOptions {
+  std::string study;
+  std::string out_dir;
+  int jobs = 0;              // cases at a time (0: one per core)
+  bool slurm = false;        // submit a Slurm job array instead of running locally
+  bool wait = false;         // with --slurm: wait for the array, then collect
+  int slurm_cpus = 1;
+  std::string slurm_partition, slurm_time;
+  std::string collect_dir;   // only collect the results of a sweep folder
+};
+int sweepCommand(const SweepOptions& options);
+
+struct RehabOptions {
+  std::string study;
+  std::string out_dir;
+};
+int rehabCommand(const RehabOptions& options);
 
 struct GenerateOptions {
   std::string generator = "goat_jaw";

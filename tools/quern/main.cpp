@@ -28,6 +28,28 @@ int main(int argc, char** argv) {
   plot_cmd->add_option("--out,-o", plot.out_dir, "Folder for the PNG files (default: the run folder)");
   plot_cmd->add_option("--times", plot.times, "Comma-separated dimensionless times at which to print shares");
 
+  quern::cli::CompareOptions compare;
+  CLI::App* compare_cmd = app.add_subcommand("compare", "Compare cases phase by phase (run folders, or scenarios run first)");
+  compare_cmd->add_option("inputs", compare.inputs, "Run folders or scenario files")->required()->expected(2, -1);
+  compare_cmd->add_option("--out,-o", compare.out_dir, "Folder for compare.json, compare.md and the plots");
+
+  quern::cli::SweepOptions sweep;
+  CLI::App* sweep_cmd = app.add_subcommand("sweep", "Run a parameter study locally or as a Slurm job array, and collect sweep.csv");
+  sweep_cmd->add_option("study", sweep.study, "Sweep study YAML");
+  sweep_cmd->add_option("--out,-o", sweep.out_dir, "Sweep folder (default: runs/<study name>)");
+  sweep_cmd->add_option("--jobs,-j", sweep.jobs, "Cases at a time (default: one per core)")->check(CLI::NonNegativeNumber);
+  sweep_cmd->add_flag("--slurm", sweep.slurm, "Write and submit an sbatch job array (one case per task)");
+  sweep_cmd->add_flag("--wait", sweep.wait, "With --slurm: wait for the array to finish, then collect");
+  sweep_cmd->add_option("--cpus-per-task", sweep.slurm_cpus, "With --slurm: CPUs per task")->check(CLI::PositiveNumber);
+  sweep_cmd->add_option("--partition", sweep.slurm_partition, "With --slurm: the partition");
+  sweep_cmd->add_option("--time", sweep.slurm_time, "With --slurm: the time limit (HH:MM:SS)");
+  sweep_cmd->add_option("--collect", sweep.collect_dir, "Only collect a sweep folder's results into sweep.csv");
+
+  quern::cli::RehabOptions rehab;
+  CLI::App* rehab_cmd = app.add_subcommand("rehab", "Find restoration parameters that restore a target load distribution (NLopt)");
+  rehab_cmd->add_option("study", rehab.study, "Rehabilitation study YAML")->required();
+  rehab_cmd->add_option("--out,-o", rehab.out_dir, "Folder for the evaluations, rehab.json and rehab_path.csv");
+
   quern::cli::GenerateOptions gen;
   CLI::App* gen_cmd = app.add_subcommand("generate", "Write a generated jaw's parts as mesh files");
   gen_cmd->add_option("generator", gen.generator, "Generator name (goat_jaw)")->required();
@@ -43,6 +65,9 @@ int main(int argc, char** argv) {
     if (*info_cmd) return quern::cli::infoCommand(info_scenario);
     if (*plot_cmd) return quern::cli::plotCommand(plot);
     if (*gen_cmd) return quern::cli::generateCommand(gen);
+    if (*compare_cmd) return quern::cli::compareCommand(compare);
+    if (*sweep_cmd) return quern::cli::sweepCommand(sweep);
+    if (*rehab_cmd) return quern::cli::rehabCommand(rehab);
   } catch (const quern::InputError& e) {
     std::fprintf(stderr, "quern: error: %s\n", e.what());
     return 2;

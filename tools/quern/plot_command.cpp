@@ -17,7 +17,15 @@ int plotCommand(const PlotOptions& options) {
   const std::string python = python_env && *python_env ? python_env : QUERN_PYTHON;
   const std::string script = (fs::path(QUERN_SOURCE_DIR) / "tools" / "plot" / "quern_plot.py").string();
   if (!fs::exists(script)) throw InputError(script, "", -1, "the plotting script is missing");
-  std::vector<std::string> args{python, script, options.run_dir};
+  std::vector<std::string> args{python, script};
+  if (!options.sweep_dir.empty()) {
+    args.insert(args.end(), {"--sweep", options.sweep_dir});
+  } else if (options.compare.empty()) {
+    args.push_back(options.run_dir);
+  } else {
+    args.push_back("--compare");
+    args.insert(args.end(), options.compare.begin(), options.compare.end());
+  }
   if (!options.out_dir.empty()) args.insert(args.end(), {"--out", options.out_dir});
   if (!options.times.empty()) args.insert(args.end(), {"--times", options.times});
   std::vector<char*> argv;

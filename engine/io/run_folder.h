@@ -1,0 +1,54 @@
+// Reading back what `quern run` wrote: the phases of summary.json and the time series of
+// resultants.csv. Used by compare, sweep and rehab, which work on run folders.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/core/types.h"
+
+namespace quern::io {
+
+struct RegionAtPhase {
+  double vertical_share_pct = 0;
+  double F_over_clench = 0;
+  Vec3 F_N = Vec3::Zero();
+  std::optional<Vec3> action_point_mm, centroid_mm;
+  int contact_nodes = 0;
+};
+
+struct PhaseResult {
+  std::string name;
+  double end_s = 0;
+  std::map<std::string, RegionAtPhase> regions;
+  std::map<std::string, double> tooth_share_pct;  // T36 -> share, when the model has teeth
+};
+
+// One region's contact history: the times at which it gains and loses contact.
+struct ContactHistory {
+  std::vector<double> gained_s, lost_s;
+  bool in_contact_at_start = false;
+};
+
+struct RunFolder {
+  std::string dir;
+  std::string name;                  // the scenario's
+  double clench_N = 0;
+  bool completed = true;
+  std::vector<std::string> regions;  // in output order
+  std::vector<PhaseResult> phases;
+  std::map<std::string, ContactHistory> contact;
+  std::vector<double> times_s;
+  // region -> per output time: vertical share, contact nodes
+  std::map<std::string, std::vector<double>> share_series;
+  std::map<std::string, std::vector<int>> nodes_series;
+  std::map<std::string, std::vector<double>> force_series;  // |F| / clench
+  const PhaseResult* phase(const std::string& name) const;
+};
+
+// Throws InputError naming the file when a run folder's outputs are missing or malformed.
+RunFolder readRunFolder(const std::string& dir);
+
+}  // namespace quern::io

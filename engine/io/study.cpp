@@ -1,0 +1,158 @@
+#include "engine/io/study.h"
+
+#include <cmath>
+#include <filesystem>
+
+#include "engine/core/error.h"
+#include "engine/io/yaml_fields.h"
+
+namespace quern::io {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+YAML::Node loadYaml(const std::string& path) {
+  if (!fs::exists(path)) throw InputError(path, "", -1, "study file not found");
+  try {
+    return YAML::LoadFile(path);
+  } catch (const YAML::ParserException& e) {
+    throw InputError(path, "", e.mark.line + 1, "YAML syntax error: " + e.msg);
+  }
+}
+
+CaseTemplate readCases(YamlMap& root, const std::string& file) {
+  CaseTemplate t;
+  t.file = file;
+  t.dir = fs::path(file).parent_path().string();
+  t.case_file = resolvePath(root.requiredString("case"), t.dir);
+  if (!fs::exists(t.case_file)) throw root.error("case", "scenario not found: " + t.case_file);
+  if (auto changes = root.node("changes")) {
+    if (!changes->IsMap()) throw root.error("changes", "expected a map of scenario keys");
+    t.changes = *changes;
+  }
+  return t;
+}
+
+}  // namespace
+
+std::vector<ParameterValues> SweepStudy::combinations() const {
+  std::vector<ParameterValues> out;
+  if (parameter_names.empty()) return {ParameterValues{}};
+  if (!grid) {
+    for (std::size_t k = 0; k < parameter_values.front().size(); ++k) {
+      ParameterValues v;
+      for (std::size_t p = 0; p < parameter_names.size(); ++p) v[parameter_names[p]] = parameter_values[p][k];
+      out.push_back(v);
+    }
+    return out;
+  }
+  std::vector<std::size_t> index(parameter_names.size(), 0);
+  while (true) {
+    ParameterValues v;
+    for (std::size_t p = 0; p < parameter_names.size(); ++p) v[parameter_names[p]] = parameter_values[p][index[p]];
+    out.push_back(v);
+    std::size_t p = parameter_names.size();
+    while (p > 0) {
+      --p;
+      if (++index[p] < parameter_values[p].size()) break;
+      index[p] = 0;
+      if (p == 0) return out;
+    }
+  }
+}
+
+SweepStudy loadSweepStudy(const std::string& path) {
+  SweepStudy s;
+  s.file = fs::absolute(path).lexically_normal().string();
+  YamlMap root(loadYaml(s.file), s.file);
+  s.name = root.string("name", fs::path(s.file).stem().string());
+  s.cases = readCases(root, s.file);
+  s.grid = root.choice("mode", {"grid", "zip"}, "grid") == "grid";
+  if (auto params = root.map("parameters")) {
+    for (const auto& kv : params->raw()) {
+      const std::string name = kv.first.as<std::string>();
+      std::vector<double> values;
+      const YAML::Node n = *params->node(name);
+      if (n.IsSequence()) {
+        for (const auto& v : n) {
+          try {
+            values.push_back(v.as<double>());
+          } catch (const YAML::Exception&) {
+            throw params->error(name, "expected numbers");
+          }
+        }
+      } else if (n.IsMap()) {
+        YamlMap r(n, s.file, "parameters." + name);
+        const double from = r.number("from", 0.0), to = r.number("to", 0.0), step = r.number("step", 1.0, Range::positive());
+        r.rejectUnknown();
+        if (to < from) throw r.error("to", "must not be below 'from'");
+        const long count = std::lround(std::floor((to - from) / step + 1e-9)) + 1;
+        for (long k = 0; k < count; ++k) values.push_back(from + static_cast<double>(k) * step);
+      } else {
+        throw params->error(name, "expected a list of values or {from, to, step}");
+      }
+      if (values.empty()) throw params->error(name, "has no values");
+      s.parameter_names.push_back(name);
+      s.parameter_values.push_back(values);
+    }
+  }
+  if (!s.grid)
+    for (const auto& v : s.parameter_values)
+      if (v.size() != s.parameter_values.front().size()) throw root.error("mode", "zip needs every parameter to have as many values");
+  root.rejectUnknown();
+  // A typo in a placeholder is found now, not after the first case ran.
+  ParameterValues probe;
+  for (std::size_t p = 0; p < s.parameter_names.size(); ++p) probe[s.parameter_names[p]] = s.parameter_values[p].front();
+  substitute(s.cases.changes, probe, s.file);
+  return s;
+}
+
+RehabStudy loadRehabStudy(const std::string& path) {
+  RehabStudy s;
+  s.file = fs::absolute(path).lexically_normal().string();
+  YamlMap root(loadYaml(s.file), s.file);
+  s.name = root.string("name", fs::path(s.file).stem().string());
+  s.cases = readCases(root, s.file);
+  for (YamlMap p : root.mapList("parameters")) {
+    RehabParameter q;
+    q.name = p.requiredString("name");
+    q.initial = p.number("initial", 0.0);
+    q.lower = p.number("lower", -std::numeric_limits<double>::infinity());
+    q.upper = p.number("upper", std::numeric_limits<double>::infinity());
+    q.step = p.number("step", 0.0, Range::nonNegative());
+    if (!(q.lower <= q.initial && q.initial <= q.upper)) throw p.error("initial", "must lie within [lower, upper]");
+    p.rejectUnknown();
+    s.parameters.push_back(q);
+  }
+  if (s.parameters.empty()) throw root.error("", "a rehabilitation needs at least one free parameter");
+  auto target = root.map("target");
+  if (!target) throw root.error("", "missing 'target'");
+  if (auto sc = target->string("scenario")) s.target.scenario = resolvePath(*sc, s.cases.dir);
+  if (auto tc = target->node("changes")) s.target.changes = *tc;
+  if (auto run = target->string("run")) s.target.run_dir = resolvePath(*run, s.cases.dir);
+  if (auto shares = target->map("shares")) {
+    for (const auto& kv : shares->raw()) s.target.shares[kv.first.as<std::string>()] = shares->number(kv.first.as<std::string>(), 0.0);
+    shares->rejectUnknown();
+  }
+  s.target.phases = target->stringList("phases");
+  s.target.regions = target->stringList("regions");
+  s.target.teeth = target->boolean("teeth", false);
+  const int sources = !s.target.scenario.empty() + !s.target.run_dir.empty() + !s.target.shares.empty();
+  if (sources != 1) throw target->error("", "give exactly one of scenario, run or shares");
+  target->rejectUnknown();
+  if (auto opt = root.map("optimizer")) {
+    s.algorithm = opt->choice("algorithm", {"bobyqa", "cobyla", "neldermead", "sbplx"}, s.algorithm);
+    s.max_evaluations = static_cast<int>(opt->integer("max_evaluations", s.max_evaluations, Range::positive()));
+    s.x_tolerance = opt->number("x_tolerance", s.x_tolerance, Range::positive());
+    s.f_tolerance = opt->number("f_tolerance", s.f_tolerance, Range::positive());
+    opt->rejectUnknown();
+  }
+  root.rejectUnknown();
+  ParameterValues probe;
+  for (const RehabParameter& p : s.parameters) probe[p.name] = p.initial;
+  substitute(s.cases.changes, probe, s.file);
+  return s;
+}
+
+}  // namespace quern::io

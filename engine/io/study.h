@@ -1,0 +1,68 @@
+// Studies made of many cases of one base scenario: parameter sweeps (grid or list) and the
+// rehabilitation optimiser's free parameters, read from YAML with the same strictness as a
+// scenario (unknown keys, units, ranges: errors naming file, key and line).
+//
+//   name: goat_rda_offset
+//   case: ../scenarios/goat_rda_lowered_4mm.yaml    # the base scenario of every case
+//   parameters:
+//     lift_mm: [0, 0.5, 1.0]                        # sweep: a list ...
+//     mu: {from: 0, to: 0.1, step: 0.05}            # ... or a range
+//   mode: grid                                      # grid (every combination) or zip (in step)
+//   changes:                                        # derived-scenario keys, ${parameter} placeholders
+//     edits: [{move: {jaw: lower, region: RDA, translate_mm: [0, "${lift_mm}", 0]}}]
+//     contact: {friction: {mu: "${mu}"}}
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "engine/io/case_template.h"
+
+namespace quern::io {
+
+struct SweepStudy {
+  std::string file;
+  std::string name;
+  CaseTemplate cases;
+  std::vector<std::string> parameter_names;
+  std::vector<std::vector<double>> parameter_values;  // per parameter
+  bool grid = true;
+  // The cases in order: grid varies the last parameter fastest.
+  std::vector<ParameterValues> combinations() const;
+};
+
+SweepStudy loadSweepStudy(const std::string& path);
+
+struct RehabParameter {
+  std::string name;
+  double initial = 0, lower = 0, upper = 0;
+  double step = 0;   // the optimiser's first step (0: a quarter of the range, or 1)
+};
+
+// The target a rehabilitation must restore: a healthy scenario's shares (or a run folder's), or
+// explicit shares; compared per phase and region (teeth included when `teeth` is set).
+struct RehabTarget {
+  std::string scenario;          // run first ...
+  YAML::Node changes;            // ... with these (non-parametric) changes, e.g. the study's resolution
+  std::string run_dir;           // or read
+  std::map<std::string, double> shares;  // or given: region -> vertical share %, at every phase
+  std::vector<std::string> phases;       // empty: all phases of the case
+  std::vector<std::string> regions;      // empty: every region
+  bool teeth = false;                    // compare per-tooth shares (the virtual T-Scan) instead
+};
+
+struct RehabStudy {
+  std::string file;
+  std::string name;
+  CaseTemplate cases;
+  std::vector<RehabParameter> parameters;
+  RehabTarget target;
+  std::string algorithm = "bobyqa";  // NLopt's derivative-free local optimisers: bobyqa, cobyla, neldermead, sbplx
+  int max_evaluations = 100;
+  double x_tolerance = 1e-3;         // in the parameters' own units
+  double f_tolerance = 1e-6;         // on the residual
+};
+
+RehabStudy loadRehabStudy(const std::string& path);
+
+}  // namespace quern::io
