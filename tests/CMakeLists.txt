@@ -30,7 +30,9 @@ foreach(source ${QUERN_TEST_SOURCES})
   quern_add_test(${source})
 endforeach()
 # The command-line tests run the quern binary.
-add_dependencies(tools_quern_cli_test quern)
+foreach(t tools_quern_cli_test tools_compare_command_test tools_rehab_command_test tools_sweep_command_test)
+  add_dependencies(${t} quern)
+endforeach()
 
 # Plotting tool (tools/plot/quern_plot.py): draws the seed's Figs 4-6 from a synthetic run folder
 # and checks the PNGs and the error handling. Needs Debian's python3 with python3-matplotlib
@@ -39,6 +41,11 @@ add_test(NAME tools_plot
          COMMAND ${QUERN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/plot_test.py
                  ${PROJECT_SOURCE_DIR}/tools/plot/quern_plot.py)
 set_tests_properties(tools_plot PROPERTIES LABELS "tools" TIMEOUT 120)
+
+# quern sweep as a Slurm job array on a real single-node cluster that the script configures and
+# starts (slurm-wlm and munge from .ci/deps); compared with the local run.
+add_test(NAME tools_slurm_sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/slurm_sweep_test.sh $<TARGET_FILE:quern> ${PROJECT_SOURCE_DIR})
+set_tests_properties(tools_slurm_sweep PROPERTIES LABELS "tools" TIMEOUT 900 RUN_SERIAL TRUE)
 
 if(QUERN_BUILD_BENCH)
   add_subdirectory(bench)

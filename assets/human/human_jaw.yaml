@@ -7,7 +7,28 @@
 # length 87, width 117, height 71 mm), placed like F1 (a 35-year-old male, CT).
 #
 # What it produces (measured with this recipe; checked by tests/tools/human_jaw_test.cpp):
-#   WHAT_IT_PRODUCES
+#   edge 0.5 mm: 28,430 nodes, 56,716 triangles (crowns 16,922 nodes, joints 11,508); F1's meshes:
+#                27,205 + 17,992 triangles. Generated in 0.04-0.09 s (Release build, 2 cores)
+#   edge 1.0 mm:  8,672 nodes, 17,200 triangles;  edge 0.25 mm: 110,670 nodes, 221,196 triangles, ~0.9 s
+#   size: 87.0 x 117.0 x 71.0 mm (the scaling factors are 1.0000); landmarks near F1: incisal point
+#   (0, -48.3, 44.8), condyle tops z 84.1, bite points (+-23.0, -21.7, 45.9) (F1 +-24.8, -20.4,
+#   47.0), condyle-head centres (+-48.8, 33.2, 79.6) (F1's TMJ points +-51.8, 31.5, 79.6)
+#   lower occlusal nodes' least-squares sphere: centre (0, -32.3, 142.9) mm, radius 101.2 mm
+#   (rms 0.8 mm; edge 1.0: 99.7 mm); curve of Spee 2.3 mm deep (first molar below the chord from
+#   the canine tip to the third molar); lower molars' buccal cusps above the lingual ones (Wilson)
+#   centric occlusion: every premolar and molar touches (smallest vertical gap 0, nowhere
+#   negative); incisors and canines 0.30 mm apart vertically, 0.17 mm in closest approach;
+#   overbite 2.3 mm, overjet 2.3 mm from the upper incisal edge (3.0 mm between labial faces);
+#   lower buccal cusps and upper palatal cusps in the opposing fossae (upper M1's mesiopalatal
+#   cusp in the lower M1's central fossa); upper crowns seated 0.5-3.3 mm from their designed
+#   heights, no lower crown needed to rise
+#   joints: condyle tops exactly 1.000 mm from the fossa roofs, common normal vertical (1.4 deg
+#   for the facets); occlusal plane (incisal point, lower M1 mesiobuccal cusps) 3.1 deg to x-y;
+#   eminence posterior slope 31.1 deg to it (34.3 deg to x-y; F1: 25-30 deg); the left condyle
+#   moved 4 mm forward and 1 mm medially has to descend 2.0 mm to keep the joint gap
+#   Table 5 subjects (below): closed, in centric occlusion, joint gap 1.000 mm, size within
+#   0.05 mm; scaling steepens what it stretches vertically: eminence slopes 39 / 35 / 46 / 40 deg,
+#   least-squares occlusal spheres (now ellipsoids) of radius 64 / 89 / 53 / 66 mm
 #
 # Subjects of the seed's Table 5 (the seed scaled its mesh in the three directions; so does this
 # generator, about the midpoint of the condyle-head centres (0, 33.2, 79.6) mm; the rest pose,
@@ -62,7 +83,7 @@ crown_margin_width_mm: 1.2 # marginal ridges and crown edges rounded off over 1.
 crown_margin_drop_mm: 0.6  # ... by 0.6 mm: embrasures between neighbours take the opposing cusps
 
 # --- anterior crowns ---------------------------------------------------------------------------
-incisal_guidance_deg: 55   # upper incisors' lingual surface, 50-60 deg to the occlusal plane
+incisal_guidance_deg: 60   # upper incisors' lingual surface, 50-65 deg to the occlusal plane: overbite ~2.4 mm
 canine_guidance_deg: 45    # upper canines' lingual slope (lateral guidance 40-50 deg)
 upper_edge_inset_mm: 0.7   # upper incisal edge / canine tip 0.7 mm inside the labial face: overjet ~2.5 mm
 lower_canine_tip_inset_mm: 1.5  # lower canine cusp tip 1.5 mm inside its labial face
@@ -72,8 +93,8 @@ edge_rounding_mm: 0.5      # incisal edges and canine tips rounded over ~0.5 mm 
 anterior_clearance_mm: 0.3 # incisors and canines 0.3 mm apart vertically in centric occlusion (normal 0.1-0.5 mm)
 
 # --- temporomandibular joints ----------------------------------------------------------------
-condyle_centre_x_mm: 48.75 # head centres: lateral poles at +-58.5 mm, the seed's 117 mm width (F1: 117.7 mm)
-condyle_centre_y_mm: 33.2  # F1 head 27.0-38.7 mm antero-posteriorly; posterior border 38.7 (F1 38.9)
+condyle_centre_x_mm: 48.755 # head centres: lateral poles at +-58.5 mm, the seed's 117 mm width (F1: 117.7 mm)
+condyle_centre_y_mm: 33.22 # F1 head 27.0-38.7 mm antero-posteriorly; posterior border 38.7 (F1 38.9)
 condyle_top_z_mm: 84.1     # F1 condyle tops z = 84.1
 condyle_mediolateral_mm: 20      # adult condylar head 18-22 mm medio-laterally ...
 condyle_anteroposterior_mm: 10   # ... by 8-10 mm antero-posteriorly

@@ -65,14 +65,32 @@ OcclusionReport reduceOcclusion(const Model& model, const std::vector<RegionResu
   return report;
 }
 
-Guidance classifyGuidance(const OcclusionReport& report) {
+Vec3 leftDirection(const Model& model) {
+  Vec3 sum[2] = {Vec3::Zero(), Vec3::Zero()};
+  int count[2] = {0, 0};
+  for (const SurfaceModel& sm : model.surfaces) {
+    if (sm.jaw != Jaw::kLower) continue;
+    for (std::size_t i = 0; i < sm.surface.nodeCount(); ++i) {
+      const auto fdi = toothNumber(model.labels[labelOfAtom(sm.surface.nodeLabel(i))]);
+      if (!fdi) continue;
+      const int side = leftQuadrant(*fdi) ? 0 : 1;
+      sum[side] += model.lower_body.X_WB0 * sm.surface.node(i);
+      ++count[side];
+    }
+  }
+  if (count[0] == 0 || count[1] == 0) return Vec3::Zero();
+  return (sum[0] / count[0] - sum[1] / count[1]).normalized();
+}
+
+Guidance classifyGuidance(const OcclusionReport& report, const Vec3& left_W, const Vec3& displacement_W) {
   Guidance g;
   const ArchBalance& lower = report.lower;
   if (!(lower.total_vertical_N > 0)) {
     g.kind = "none";
     return g;
   }
-  const bool left = lower.left_pct >= lower.right_pct;
+  const double lateral = left_W.dot(displacement_W);
+  const bool left = std::abs(lateral) > kExcursion_m ? lateral > 0 : lower.left_pct >= lower.right_pct;
   g.working_side = left ? "left" : "right";
   double side = 0, canine = 0;
   for (const ToothForce& t : report.teeth)
@@ -80,13 +98,19 @@ Guidance classifyGuidance(const OcclusionReport& report) {
       side += std::max(0.0, t.vertical_N);
       if (t.fdi % 10 == 3) canine += std::max(0.0, t.vertical_N);
     }
-  for (const ToothForce& t : report.teeth)
-    if (t.jaw == Jaw::kLower && leftQuadrant(t.fdi) == left && side > 0 && t.vertical_N >= kGuidingShare * side)
-      g.guiding_teeth.push_back(t.fdi);
+  for (const ToothForce& t : report.teeth) {
+    if (t.jaw != Jaw::kLower) continue;
+    if (leftQuadrant(t.fdi) == left && side > 0 && t.vertical_N >= kGuidingShare * side) g.guiding_teeth.push_back(t.fdi);
+    if (leftQuadrant(t.fdi) != left && t.vertical_N >= kGuidingShare * lower.total_vertical_N) g.balancing_contacts.push_back(t.fdi);
+  }
   std::sort(g.guiding_teeth.begin(), g.guiding_teeth.end());
+  std::sort(g.balancing_contacts.begin(), g.balancing_contacts.end());
   g.canine_pct = side > 0 ? 100.0 * canine / side : 0.0;
+  g.working_pct = 100.0 * side / lower.total_vertical_N;
   const bool canine_guides = std::any_of(g.guiding_teeth.begin(), g.guiding_teeth.end(), [](int f) { return f % 10 == 3; });
-  if (canine >= kCanineDominance * side)
+  if (!(side > 0))
+    g.kind = "none";
+  else if (canine >= kCanineDominance * side)
     g.kind = "canine guidance";
   else if (canine_guides && g.guiding_teeth.size() >= 2)
     g.kind = "group function";

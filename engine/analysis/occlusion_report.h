@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "engine/analysis/region_report.h"
+#include "engine/core/tolerances.h"
 
 namespace quern {
 
@@ -28,12 +29,17 @@ struct ArchBalance {
   bool has_centre = false;
 };
 
-// Which teeth guide a lateral excursion, from the lower teeth on the working side.
+// Which teeth guide a lateral excursion. The working side is the side toward which the jaw moves
+// (laterotrusion), the balancing side the other; from the lower teeth: guiding teeth carry at
+// least 10 % of the working side's load; balancing contacts (mediotrusive interferences) carry at
+// least 10 % of the whole arch's load on the balancing side.
 struct Guidance {
   std::string working_side;           // "left" or "right"
-  std::vector<int> guiding_teeth;     // FDI numbers carrying >= 10 % of the working side's load
+  std::vector<int> guiding_teeth;     // FDI numbers
+  std::vector<int> balancing_contacts;
   std::string kind;                   // "canine guidance", "group function", "posterior contact", "none"
   double canine_pct = 0;              // the working canine's part of the working side's load
+  double working_pct = 0;             // the working side's part of the arch's load
 };
 
 struct OcclusionReport {
@@ -47,7 +53,17 @@ std::optional<int> toothNumber(const std::string& region);
 
 OcclusionReport reduceOcclusion(const Model& model, const std::vector<RegionResult>& regions);
 
-// The working side is the side whose lower teeth carry more of the load.
-Guidance classifyGuidance(const OcclusionReport& report);
+// Below this lateral motion of the control node a phase is no excursion (a clench settles by
+// micrometres; an excursion moves millimetres): its guidance is not classified in the summary.
+inline constexpr double kExcursion_m = 1e5 * tol::kLength_m;  // 0.1 mm
+
+// left_W: toward the subject's left; lateral_displacement_W: the jaw's motion in the excursion
+// (its component along left_W picks the working side; without motion, the more loaded side).
+Guidance classifyGuidance(const OcclusionReport& report, const Vec3& left_W = Vec3::Zero(),
+                          const Vec3& lateral_displacement_W = Vec3::Zero());
+
+// Toward the subject's left: from the centroid of the lower right teeth' nodes to that of the
+// lower left teeth', at the start (zero without teeth on both sides).
+Vec3 leftDirection(const Model& model);
 
 }  // namespace quern

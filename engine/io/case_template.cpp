@@ -48,17 +48,19 @@ YAML::Node substituteNode(const YAML::Node& n, const ParameterValues& values, co
   return YAML::Clone(n);
 }
 
-// Every ${name} left over that is a declared parameter was substituted; any other that looks
-// like a parameter (no ':-', not set in the environment) is a mistake worth naming.
-void checkLeftovers(const YAML::Node& n, const std::string& file) {
+// A ${name} that names no parameter (and no environment variable, for paths) is a mistake worth
+// naming, at its line in the study.
+void checkPlaceholders(const YAML::Node& n, const ParameterValues& values, const std::string& file) {
   static const std::regex placeholder(R"(\$\{([A-Za-z_][A-Za-z0-9_]*)\})");
   if (n.IsScalar()) {
-    std::smatch m;
     const std::string text = n.Scalar();
-    if (std::regex_search(text, m, placeholder) && !std::getenv(m[1].str().c_str()))
-      throw InputError(file, "changes", n.Mark().line + 1, "'${" + m[1].str() + "}' names no parameter");
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), placeholder); it != std::sregex_iterator(); ++it) {
+      const std::string name = (*it)[1].str();
+      if (!values.count(name) && !std::getenv(name.c_str()))
+        throw InputError(file, "changes", n.Mark().line + 1, "'${" + name + "}' names no parameter");
+    }
   } else {
-    for (const auto& item : n) checkLeftovers(n.IsMap() ? item.second : item, file);
+    for (const auto& item : n) checkPlaceholders(n.IsMap() ? item.second : item, values, file);
   }
 }
 
@@ -66,7 +68,7 @@ void checkLeftovers(const YAML::Node& n, const std::string& file) {
 
 YAML::Node substitute(const YAML::Node& changes, const ParameterValues& values, const std::string& file) {
   if (!changes || changes.IsNull()) return YAML::Node(YAML::NodeType::Map);
-  checkLeftovers(substituteNode(changes, values, file), file);
+  checkPlaceholders(changes, values, file);
   return substituteNode(changes, values, file);
 }
 

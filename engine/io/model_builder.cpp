@@ -4,10 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <set>
 
 #include "engine/core/error.h"
+#include "engine/core/tolerances.h"
 #include "engine/geometry/mesh_topology.h"
 #include "engine/analysis/initial_penetration.h"
 #include "engine/geometry/crown.h"
@@ -29,15 +31,7 @@ constexpr double kLargestPlausiblePart_m = 1.0;
 
 PartSet gatherParts(const Scenario& s, std::vector<std::string>& warnings) {
   PartSet set;
-  if (s.generator) {
-    auto it = registry().find(s.generator->name);
-    if (it == registry().end()) {
-      std::string known;
-      for (const auto& [name, fn] : registry()) known += (known.empty() ? "" : ", ") + name;
-      throw InputError(s.file, "geometry.generator", -1, "unknown generator '" + s.generator->name + "' (known: " + known + ")");
-    }
-    set = it->second(*s.generator);
-  }
+  if (s.generator) set = runGenerator(*s.generator, s.file);
   for (const PartSettings& ps : s.parts) {
     const TriMesh mesh = loadMesh(ps.mesh_path, ps.unit_m);
     const double size = boundingBox(mesh).extent().norm();
@@ -91,6 +85,60 @@ void addComputedLandmarks(PartSet& set) {
     if (p.jaw == Jaw::kLower) lower.grow(boundingBox(p.mesh_W));
   if (!lower.empty()) add("lower_centre", lower.centre());
   for (const Part& p : set.parts) add(p.name + "_centre", boundingBox(p.mesh_W).centre());
+}
+
+// The height h in [lo, hi] at which crown(h) just touches the antagonist jaw's parts (their
+// smallest signed distance to the crown's nodes is zero), by bisection to the length scale; the
+// crown grows into the antagonist as h rises.
+double touchingHeight(const std::function<TriMesh(double)>& crown_at, double lo, double hi, const PartSet& set, Jaw antagonist) {
+  TriMesh other;
+  for (const Part& p : set.parts)
+    if (p.jaw == antagonist) append(other, p.mesh_W);
+  const ContactSurface surface(std::move(other), {});
+  // Both ways: the crown's nodes against the antagonist, and the antagonist's nodes (a cusp tip
+  // between the crown's nodes) against the crown.
+  auto gap = [&](double height) {
+    const TriMesh crown_mesh = crown_at(height);
+    double g = std::numeric_limits<double>::infinity();
+    for (const Vec3& v : crown_mesh.vertices) g = std::min(g, surface.closestByTree(v, std::numeric_limits<double>::infinity()).signed_distance);
+    const ContactSurface crown(crown_mesh, {});
+    const Aabb box = boundingBox(crown_mesh);
+    for (std::size_t i = 0; i < surface.nodeCount(); ++i)
+      if (box.squaredDistance(surface.node(i)) == 0.0)
+        g = std::min(g, crown.closestByTree(surface.node(i), std::numeric_limits<double>::infinity()).signed_distance);
+    return g;
+  };
+  if (gap(lo) <= 0.0) return lo;
+  if (gap(hi) > 0.0) return hi;
+  while (hi - lo > 1e3 * tol::kLength_m) {
+    const double mid = 0.5 * (lo + hi);
+    (gap(mid) > 0.0 ? lo : hi) = mid;
+  }
+  return lo;
+}
+
+// The contralateral tooth (quadrant 1 <-> 2, 3 <-> 4) mirrored about the plane that bisects it
+// and the missing tooth: CAD practice for a crown when the other side is sound.
+TriMesh mirroredContralateral(const EditSettings& e, const Part& original, const PartSet& set) {
+  const std::string& label = e.region;
+  if (label.size() != 3 || label[0] != 'T')
+    throw InputError(e.file, "edits.crown.tooth", e.line, "a mirrored crown needs an FDI tooth (T##)");
+  const int quadrant = label[1] - '0';
+  const char other_quadrant = static_cast<char>('0' + (quadrant == 1 ? 2 : quadrant == 2 ? 1 : quadrant == 3 ? 4 : 3));
+  const std::string contra = std::string("T") + other_quadrant + label[2];
+  auto it = std::find_if(set.parts.begin(), set.parts.end(), [&](const Part& p) { return p.jaw == e.jaw && p.region == contra; });
+  if (it == set.parts.end()) throw InputError(e.file, "edits.crown.shape", e.line, "no contralateral tooth " + contra + " to mirror");
+  auto centroid = [](const TriMesh& m) {
+    Vec3 c = Vec3::Zero();
+    for (const Vec3& v : m.vertices) c += v;
+    return Vec3(c / static_cast<double>(m.vertexCount()));
+  };
+  const Vec3 a = centroid(original.mesh_W), b = centroid(it->mesh_W);
+  const Vec3 n = (a - b).normalized(), mid = 0.5 * (a + b);
+  TriMesh mesh = it->mesh_W;
+  for (Vec3& v : mesh.vertices) v = v - 2.0 * (v - mid).dot(n) * n;
+  flipOrientation(mesh);
+  return mesh;
 }
 
 void applyEdits(const Scenario& s, PartSet& set, const Vec3& clench_axis_W) {
@@ -149,16 +197,36 @@ void applyEdits(const Scenario& s, PartSet& set, const Vec3& clench_axis_W) {
         if (present != set.parts.end()) set.parts.erase(present);
         CrownSettings cs;
         cs.occlusal_dir = e.jaw == Jaw::kLower ? clench_axis_W : Vec3(-clench_axis_W);
-        cs.dome_depth_m = e.crown_dome_depth_m;
+        cs.fossa_depth_m = e.crown_fossa_depth_m;
         cs.inset_m = e.crown_inset_m;
-        const double height = toothHeight(original.mesh_W, cs.occlusal_dir) + e.crown_height_offset_m;
-        if (!(height > cs.dome_depth_m))
-          throw InputError(e.file, "edits.crown.height_offset", e.line, "the crown would be lower than its dome");
+        const Jaw antagonist = e.jaw == Jaw::kLower ? Jaw::kUpper : Jaw::kLower;
+        // crown(h): the mirrored tooth raised by h along the occlusal direction, or the generic
+        // crown h high; h counts from the original tooth's height or from the first touch.
+        std::function<TriMesh(double)> crown_at;
+        double base_height = 0, lowest = 0, highest = 0;
+        if (e.crown_mirror) {
+          const TriMesh mirrored = mirroredContralateral(e, original, set);
+          crown_at = [mirrored, a = cs.occlusal_dir](double h) {
+            TriMesh m = mirrored;
+            for (Vec3& v : m.vertices) v += h * a;
+            return m;
+          };
+          const double reach = toothHeight(original.mesh_W, cs.occlusal_dir);
+          lowest = -reach, highest = reach;
+        } else {
+          crown_at = [&original, cs](double h) { return makeCrown(original.mesh_W, h, cs); };
+          base_height = toothHeight(original.mesh_W, cs.occlusal_dir);
+          lowest = cs.fossa_depth_m * 1.01, highest = 2.0 * base_height;
+        }
+        if (e.crown_from_touch) base_height = touchingHeight(crown_at, lowest, highest, set, antagonist);
+        const double height = base_height + e.crown_height_offset_m;
+        if (!e.crown_mirror && !(height > cs.fossa_depth_m))
+          throw InputError(e.file, "edits.crown.height_offset", e.line, "the crown would be lower than its fossa is deep");
         Part crown;
         crown.name = original.name + "_crown";
         crown.jaw = e.jaw;
         crown.region = e.region;
-        crown.mesh_W = makeCrown(original.mesh_W, height, cs);
+        crown.mesh_W = crown_at(height);
         set.parts.push_back(std::move(crown));
         break;
       }
@@ -170,6 +238,16 @@ void applyEdits(const Scenario& s, PartSet& set, const Vec3& clench_axis_W) {
 
 void registerGenerator(const std::string& name, GeneratorFunction generator) { registry()[name] = std::move(generator); }
 bool hasGenerator(const std::string& name) { return registry().count(name) > 0; }
+
+PartSet runGenerator(const GeneratorSettings& settings, const std::string& file) {
+  auto it = registry().find(settings.name);
+  if (it == registry().end()) {
+    std::string known;
+    for (const auto& [name, f] : registry()) known += (known.empty() ? "" : ", ") + name;
+    throw InputError(file, "geometry.generator", -1, "unknown generator '" + settings.name + "' (known: " + known + ")");
+  }
+  return it->second(settings);
+}
 
 BuiltModel buildModel(const Scenario& s) {
   BuiltModel out;

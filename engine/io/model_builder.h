@@ -21,6 +21,8 @@ namespace quern::io {
 using GeneratorFunction = std::function<PartSet(const GeneratorSettings&)>;
 void registerGenerator(const std::string& name, GeneratorFunction generator);
 bool hasGenerator(const std::string& name);
+// Runs a registered generator; an unknown name is an InputError naming `file` and geometry.generator.
+PartSet runGenerator(const GeneratorSettings& settings, const std::string& file);
 
 struct BuiltModel {
   Model model;

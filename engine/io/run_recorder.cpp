@@ -84,6 +84,7 @@ RunRecorder::RunRecorder(const BuiltModel& built, const Scenario& scenario, cons
   outputs_per_frame_ = frames > 0 ? std::max(1L, outputs / frames) : 0;
   for (const Phase& p : model.phases) phases_.push_back({p.name, p.end_s, -1, {}});
   p_W_control0_ = model.lower_body.X_WB0 * controlNode_L(model);
+  left_W_ = leftDirection(model);
   warnings_ = built.warnings;
 }
 
@@ -102,6 +103,7 @@ void RunRecorder::observe(const Simulation& sim) {
     if (t <= p.end_s + slack) {
       p.t_s = t;
       p.regions = regions;
+      p.control_displacement_W = sim.X_WL() * controlNode_L(sim.model()) - p_W_control0_;
     }
 
   // The critical step with the contacts active now; warn once if dt exceeds it.
@@ -297,8 +299,15 @@ void RunRecorder::writeSummary(const Simulation& sim, const RunStats& stats, con
                                        {"anterior_pct", a.anterior_pct}, {"posterior_pct", a.posterior_pct}};
         if (a.has_centre) pj["balance"][jawName(jaw)]["centre_of_force_mm"] = mmJson(a.centre_of_force_W);
       }
-      const Guidance g = classifyGuidance(o);
-      pj["guidance"] = {{"working_side", g.working_side}, {"guiding_teeth", g.guiding_teeth}, {"kind", g.kind}, {"canine_pct", g.canine_pct}};
+      const double lateral_m = left_W_.dot(p.control_displacement_W);
+      if (std::abs(lateral_m) < kExcursion_m) {
+        pj["guidance"] = {{"kind", "no excursion"}, {"lateral_mm", lateral_m * 1e3}};
+      } else {
+        const Guidance g = classifyGuidance(o, left_W_, p.control_displacement_W);
+        pj["guidance"] = {{"working_side", g.working_side}, {"guiding_teeth", g.guiding_teeth},
+                          {"balancing_contacts", g.balancing_contacts}, {"kind", g.kind},
+                          {"canine_pct", g.canine_pct}, {"working_side_pct", g.working_pct}, {"lateral_mm", lateral_m * 1e3}};
+      }
     }
     j["phases"].push_back(pj);
   }

@@ -22,6 +22,7 @@ struct PhaseSnapshot {
   double end_s = 0;
   double t_s = -1;                      // time of the snapshot (the last output at or before end_s)
   std::vector<RegionResult> regions;
+  Vec3 control_displacement_W = Vec3::Zero();  // of the control node since the start
   bool reached() const { return t_s >= 0; }
 };
 
@@ -68,6 +69,7 @@ class RunRecorder : public StepObserver {
   double min_critical_dt_s_ = std::numeric_limits<double>::infinity();
   std::size_t max_active_nodes_ = 0;
   Vec3 p_W_control0_ = Vec3::Zero();
+  Vec3 left_W_ = Vec3::Zero();  // toward the subject's left, for the working side of excursions
 };
 
 }  // namespace quern::io

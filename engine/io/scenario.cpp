@@ -1,5 +1,6 @@
 #include "engine/io/scenario.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <regex>
@@ -17,6 +18,9 @@ std::string resolvePath(const std::string& text, const std::string& dir) {
   std::string out;
   auto begin = std::sregex_iterator(text.begin(), text.end(), var);
   std::size_t last = 0;
+  // A path that starts with a value from the environment is read as the shell that set it would
+  // read it, relative to the working directory; one written in the file, relative to the file.
+  bool from_environment = false;
   for (auto it = begin; it != std::sregex_iterator(); ++it) {
     const std::smatch& m = *it;
     out += text.substr(last, static_cast<std::size_t>(m.position()) - last);
@@ -24,12 +28,13 @@ std::string resolvePath(const std::string& text, const std::string& dir) {
     if ((!env || !*env) && !m[2].matched)
       throw InputError("the environment variable " + m[1].str() + " is not set and '" + text +
                        "' gives no default (write ${" + m[1].str() + ":-default})");
+    if (m.position() == 0) from_environment = env && *env;
     out += (env && *env) ? std::string(env) : m[3].str();
     last = static_cast<std::size_t>(m.position() + m.length());
   }
   out += text.substr(last);
   fs::path p(out);
-  if (p.is_relative()) p = fs::path(dir) / p;
+  if (p.is_relative()) p = (from_environment ? fs::current_path() : fs::path(dir)) / p;
   return p.lexically_normal().string();
 }
 
@@ -61,6 +66,18 @@ std::string readPath(YamlMap& m, const std::string& key, const std::string& dir)
   } catch (const InputError& e) {
     throw m.error(key, e.what());
   }
+}
+
+// A list of non-negative whole numbers (component or vertex indices) under `key` of m.
+std::vector<int> indexList(const YamlMap& m, const std::string& key, const YAML::Node& list) {
+  std::vector<int> out;
+  for (const YAML::Node& item : list) {
+    const std::string text = item.IsScalar() ? item.Scalar() : "";
+    const bool whole = !text.empty() && text.size() < 10 && std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
+    if (!whole) throw m.error(key, "expected a list of whole-number indices, got '" + (text.empty() ? std::string("a non-scalar") : text) + "'");
+    out.push_back(std::stoi(text));
+  }
+  return out;
 }
 
 Jaw readJaw(YamlMap& m, const std::string& key, const std::string& default_value) {
@@ -185,7 +202,7 @@ void applyFile(YamlMap& root, Scenario& s, const std::string& dir) {
             if (v != "all" && v != "closed" && v != "open") throw sel->error("components", "expected all, closed, open or a list of indices");
             q.components = v == "closed" ? SelectSettings::Components::kClosed : v == "open" ? SelectSettings::Components::kOpen : SelectSettings::Components::kAll;
           } else if (c->IsSequence()) {
-            for (const auto& i : *c) q.component_indices.push_back(i.as<int>());
+            q.component_indices = indexList(*sel, "components", *c);
           } else {
             throw sel->error("components", "expected all, closed, open or a list of indices");
           }
@@ -205,13 +222,21 @@ void applyFile(YamlMap& root, Scenario& s, const std::string& dir) {
         }
         if (auto v = sel->node("vertices")) {
           if (!v->IsSequence()) throw sel->error("vertices", "expected a list of vertex indices");
-          for (const auto& i : *v) q.vertices.push_back(i.as<int>());
+          q.vertices = indexList(*sel, "vertices", *v);
         }
         sel->rejectUnknown();
       }
       if (auto f = p.map("fdi")) {
-        part.fdi.left_W = f->vector("left", Dimension::kDimensionless, part.fdi.left_W).normalized();
-        part.fdi.anterior_W = f->vector("anterior", Dimension::kDimensionless, part.fdi.anterior_W).normalized();
+        const Vec3 left = f->vector("left", Dimension::kDimensionless, part.fdi.left_W);
+        const Vec3 anterior = f->vector("anterior", Dimension::kDimensionless, part.fdi.anterior_W);
+        if (left.norm() == 0) throw f->error("left", "the direction must not be zero");
+        if (anterior.norm() == 0) throw f->error("anterior", "the direction must not be zero");
+        // Sides and order along the arch need two independent directions (1e-6: a tenth of a
+        // milliradian from parallel).
+        if (left.normalized().cross(anterior.normalized()).norm() < 1e-6)
+          throw f->error("anterior", "the left and anterior directions must not be parallel");
+        part.fdi.left_W = left.normalized();
+        part.fdi.anterior_W = anterior.normalized();
         f->rejectUnknown();
       }
       p.rejectUnknown();
@@ -320,7 +345,9 @@ void applyFile(YamlMap& root, Scenario& s, const std::string& dir) {
 
   if (auto ip = root.map("initial_penetration")) {
     InitialPenetrationSettings& q = s.initial_penetration;
-    const std::string action = ip->choice("action", {"report", "open", "separate", "error"}, "report");
+    // A derived file that leaves the action out keeps its base's, as every other key does.
+    const char* names[] = {"report", "open", "separate", "error"};
+    const std::string action = ip->choice("action", {"report", "open", "separate", "error"}, names[static_cast<int>(q.action)]);
     q.action = action == "open" ? InitialPenetrationSettings::Action::kOpen
                : action == "separate" ? InitialPenetrationSettings::Action::kSeparate
                : action == "error" ? InitialPenetrationSettings::Action::kError
@@ -441,7 +468,10 @@ void applyFile(YamlMap& root, Scenario& s, const std::string& dir) {
       edit.jaw = readJaw(*crown, "jaw", "lower");
       edit.region = crown->requiredString("tooth");
       edit.crown_height_offset_m = crown->quantity("height_offset", Dimension::kLength, 0.0);
-      edit.crown_dome_depth_m = crown->quantity("dome_depth", Dimension::kLength, edit.crown_dome_depth_m, Range::nonNegative());
+      // The offset counts from the original tooth's height or from the crown's first touch.
+      edit.crown_from_touch = crown->choice("height_from", {"original", "touch"}, "original") == "touch";
+      edit.crown_mirror = crown->choice("shape", {"generic", "mirror"}, "generic") == "mirror";
+      edit.crown_fossa_depth_m = crown->quantity("fossa_depth", Dimension::kLength, edit.crown_fossa_depth_m, Range::nonNegative());
       edit.crown_inset_m = crown->quantity("inset", Dimension::kLength, edit.crown_inset_m, Range::nonNegative());
       crown->rejectUnknown();
     } else {

@@ -153,8 +153,10 @@ struct EditSettings {
   double rotation_rad = 0;
   Vec3 rotation_centre_m = Vec3::Zero();
   std::optional<PartSettings> part;    // kAddPart
-  double crown_height_offset_m = 0;    // kCrown: crown top above the original tooth's top
-  double crown_dome_depth_m = 1.0e-3;
+  double crown_height_offset_m = 0;    // kCrown: crown rim above the original tooth's top ...
+  bool crown_from_touch = false;       // ... or above the height at which the crown touches the antagonist
+  bool crown_mirror = false;           // the contralateral tooth mirrored (CAD practice) instead of the generic shape
+  double crown_fossa_depth_m = 1.5e-3;
   double crown_inset_m = 0.2e-3;
   std::string file;          // where it was written, for messages
   int line = -1;

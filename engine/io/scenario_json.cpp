@@ -38,6 +38,28 @@ nlohmann::json loadLawJson(const LawSettings& l) {
   return {};
 }
 
+nlohmann::json partJson(const PartSettings& p) {
+  return {{"name", p.name}, {"jaw", jawName(p.jaw)}, {"region", p.region}, {"mesh", p.mesh_path}, {"unit_m", p.unit_m},
+          {"closed", p.closed}, {"side", p.flip ? "back" : "front"}, {"max_depth_mm", p.max_depth_m * 1e3}};
+}
+
+nlohmann::json editJson(const EditSettings& e) {
+  switch (e.kind) {
+    case EditSettings::Kind::kMove:
+      return {{"move", {{"jaw", jawName(e.jaw)}, {"region", e.region}, {"translate_mm", mm(e.translation_m)},
+                        {"rotate_deg", e.rotation_rad * 180.0 / 3.14159265358979323846}, {"axis", vec(e.rotation_axis)},
+                        {"about_mm", mm(e.rotation_centre_m)}}}};
+    case EditSettings::Kind::kRemove: return {{"remove", {{"jaw", jawName(e.jaw)}, {"region", e.region}}}};
+    case EditSettings::Kind::kAddPart: return {{"add_part", partJson(*e.part)}};
+    case EditSettings::Kind::kCrown:
+      return {{"crown",
+               {{"jaw", jawName(e.jaw)}, {"tooth", e.region}, {"height_offset_mm", e.crown_height_offset_m * 1e3},
+                {"height_from", e.crown_from_touch ? "touch" : "original"}, {"shape", e.crown_mirror ? "mirror" : "generic"},
+                {"fossa_depth_mm", e.crown_fossa_depth_m * 1e3}, {"inset_mm", e.crown_inset_m * 1e3}}}};
+  }
+  return {};
+}
+
 }  // namespace
 
 nlohmann::json toJson(const Scenario& s) {
@@ -54,10 +76,7 @@ nlohmann::json toJson(const Scenario& s) {
       j["geometry"]["recipe_overrides"] = e.c_str();
     }
   }
-  for (const PartSettings& p : s.parts)
-    j["parts"].push_back({{"name", p.name}, {"jaw", jawName(p.jaw)}, {"region", p.region}, {"mesh", p.mesh_path},
-                          {"unit_m", p.unit_m}, {"closed", p.closed},
-                          {"side", p.flip ? "back" : "front"}, {"max_depth_mm", p.max_depth_m * 1e3}});
+  for (const PartSettings& p : s.parts) j["parts"].push_back(partJson(p));
   j["lower_jaw"] = {{"mass_from", s.mass.from_meshes ? "meshes" : "given"}, {"density_kg_per_m3", s.mass.density_kg_per_m3}};
   if (!s.mass.from_meshes) {
     j["lower_jaw"]["mass_kg"] = s.mass.mass_kg;
@@ -93,10 +112,7 @@ nlohmann::json toJson(const Scenario& s) {
     j["clench"]["springs"].push_back({{"node", sp.node}, {"stiffness_N_per_m", sp.stiffness_N_per_m}, {"prestrain_mm", sp.prestrain_m * 1e3}});
   for (const LoadSettings& l : s.loads)
     j["loads"].push_back({{"node", l.node}, {"Fx", loadLawJson(l.force[0])}, {"Fy", loadLawJson(l.force[1])}, {"Fz", loadLawJson(l.force[2])}});
-  for (const EditSettings& e : s.edits)
-    j["edits"].push_back({{"move", {{"jaw", jawName(e.jaw)}, {"region", e.region}, {"translate_mm", mm(e.translation_m)},
-                                    {"rotate_deg", e.rotation_rad * 180.0 / 3.14159265358979323846}, {"axis", vec(e.rotation_axis)},
-                                    {"about_mm", mm(e.rotation_centre_m)}}}});
+  for (const EditSettings& e : s.edits) j["edits"].push_back(editJson(e));
   j["time"] = {{"duration_s", s.time.duration_s}, {"dt_safety", s.time.dt_safety}, {"output_interval_s", s.time.output_interval_s},
                {"mass_damping_per_s", s.time.mass_damping_per_s}, {"gravity_m_per_s2", vec(s.time.gravity_m_per_s2)}};
   // As a scenario writes it: the step with its unit, or the word auto under the bare key.

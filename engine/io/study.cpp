@@ -142,7 +142,15 @@ RehabStudy loadRehabStudy(const std::string& path) {
   if (sources != 1) throw target->error("", "give exactly one of scenario, run or shares");
   target->rejectUnknown();
   if (auto opt = root.map("optimizer")) {
-    s.algorithm = opt->choice("algorithm", {"bobyqa", "cobyla", "neldermead", "sbplx"}, s.algorithm);
+    s.algorithm = opt->choice("algorithm", {"bobyqa", "cobyla", "neldermead", "sbplx", "direct"}, s.algorithm);
+    s.polish = opt->choice("polish", {"", "bobyqa", "cobyla", "neldermead", "sbplx"}, s.polish);
+    s.global_share = opt->number("global_share", s.global_share, {0.0, 1.0, false});
+    if (!s.polish.empty() && s.algorithm != "direct")
+      throw opt->error("polish", "a polish follows a global search: it needs algorithm: direct");
+    if (s.algorithm == "direct")
+      for (const RehabParameter& p : s.parameters)
+        if (!std::isfinite(p.lower) || !std::isfinite(p.upper))
+          throw opt->error("algorithm", "direct searches within the bounds: give every parameter lower and upper");
     s.max_evaluations = static_cast<int>(opt->integer("max_evaluations", s.max_evaluations, Range::positive()));
     s.x_tolerance = opt->number("x_tolerance", s.x_tolerance, Range::positive());
     s.f_tolerance = opt->number("f_tolerance", s.f_tolerance, Range::positive());

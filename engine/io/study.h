@@ -57,7 +57,11 @@ struct RehabStudy {
   CaseTemplate cases;
   std::vector<RehabParameter> parameters;
   RehabTarget target;
-  std::string algorithm = "bobyqa";  // NLopt's derivative-free local optimisers: bobyqa, cobyla, neldermead, sbplx
+  // NLopt's derivative-free optimisers: local bobyqa, cobyla, neldermead, sbplx; global direct
+  // (DIRECT-L, deterministic, within the bounds), which `polish` (a local one) then refines.
+  std::string algorithm = "bobyqa";
+  std::string polish;                // after a global search: the local optimiser that refines
+  double global_share = 0.6;         // the part of the evaluations the global search may take
   int max_evaluations = 100;
   double x_tolerance = 1e-3;         // in the parameters' own units
   double f_tolerance = 1e-6;         // on the residual

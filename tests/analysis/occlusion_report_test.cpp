@@ -10,7 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "engine/geometry/primitives.h"
 #include "tests/support/matchers.h"
+#include "tests/support/scene.h"
 
 namespace quern {
 namespace {
@@ -25,6 +27,9 @@ constexpr double kPct = 1e-12;
 // Vertical components and weighted centroids: dot products and sums of ~100 N x ~0.05 m terms.
 constexpr double kForce_N = 1e-12;
 constexpr double kPosition_m = 1e-15;
+// A direction from two node centroids (8 nodes each, through the body frame and back): a few
+// roundings of 1e-17 m over 0.02 m, 1e-15 after normalising; 1e-14 leaves a margin.
+constexpr double kDirection = 1e-14;
 
 // A clench axis that is not a coordinate axis, so that a dropped projection shows.
 const Vec3 kVertical = Vec3(0.2, 1.0, -0.1).normalized();
@@ -194,6 +199,60 @@ TEST(Guidance, NoLowerToothLoadIsNone) {
   const Guidance upper_only = guidance({tooth("T13", 50), tooth("T16", 20), tooth("LJ", 100)});
   EXPECT_EQ(upper_only.kind, "none");
   EXPECT_THAT(upper_only.guiding_teeth, IsEmpty());
+}
+
+TEST(Guidance, TheJawsMotionPicksTheWorkingSide) {
+  // Moving 1 mm toward the subject's left (+x): the left side works even though the right side
+  // carries more; the loaded right molar is then a balancing contact (>= 10 % of the arch).
+  const Model model = modelWithVertical();
+  const OcclusionReport report = reduceOcclusion(model, {tooth("T33", 40), tooth("T46", 60)});
+  const Guidance g = classifyGuidance(report, Vec3::UnitX(), Vec3(1e-3, 0, 0));
+  EXPECT_EQ(g.working_side, "left");
+  EXPECT_EQ(g.kind, "canine guidance");
+  EXPECT_NEAR(g.canine_pct, 100.0, kPct);
+  EXPECT_NEAR(g.working_pct, 40.0, kPct);
+  EXPECT_THAT(g.guiding_teeth, ElementsAre(33));
+  EXPECT_THAT(g.balancing_contacts, ElementsAre(46));
+  // Toward the right: the right side works, the canine is on the balancing side.
+  const Guidance r = classifyGuidance(report, Vec3::UnitX(), Vec3(-1e-3, 0, 0));
+  EXPECT_EQ(r.working_side, "right");
+  EXPECT_EQ(r.kind, "posterior contact");
+  EXPECT_THAT(r.balancing_contacts, ElementsAre(33));
+  EXPECT_NEAR(r.working_pct, 60.0, kPct);
+}
+
+TEST(Guidance, ASettlingMotionIsNoExcursion) {
+  // Five micrometres sideways is the clench settling, not an excursion: the more loaded side works.
+  const Model model = modelWithVertical();
+  const OcclusionReport report = reduceOcclusion(model, {tooth("T33", 40), tooth("T46", 60)});
+  EXPECT_EQ(classifyGuidance(report, Vec3::UnitX(), Vec3(5e-6, 0, 0)).working_side, "right");
+  EXPECT_EQ(classifyGuidance(report).working_side, "right");  // no motion given
+  // Moving toward an unloaded side leaves nothing to classify there.
+  const OcclusionReport right_only = reduceOcclusion(model, {tooth("T46", 60), tooth("T43", 40)});
+  EXPECT_EQ(classifyGuidance(right_only, Vec3::UnitX(), Vec3(1e-3, 0, 0)).kind, "none");
+}
+
+TEST(LeftDirection, PointsFromTheLowerRightTeethToTheLowerLeftTeeth) {
+  // Lower T36 on +x, T46 on -x (4 mm higher), upper teeth above: left is +x, tilted by the
+  // height difference of the two teeth's node centroids.
+  PartSet set;
+  set.parts.push_back(quern::testing::makePart("u", Jaw::kUpper, "T16", makeBox(Vec3(-0.02, 0, -0.005), Vec3(0.02, 0.005, 0.005), Eigen::Vector3i(2, 1, 1))));
+  set.parts.push_back(quern::testing::makePart("l36", Jaw::kLower, "T36", makeBox(Vec3(0.005, -0.009, -0.005), Vec3(0.015, -0.005, 0.005), Eigen::Vector3i(1, 1, 1))));
+  set.parts.push_back(quern::testing::makePart("l46", Jaw::kLower, "T46", makeBox(Vec3(-0.015, -0.005, -0.005), Vec3(-0.005, -0.001, 0.005), Eigen::Vector3i(1, 1, 1))));
+  io::Scenario s;
+  s.time.dt_s = 1e-5;
+  io::PairSettings teeth;
+  teeth.name = "teeth";
+  teeth.upper = {"T*"};
+  teeth.lower = {"T*"};
+  s.pairs = {teeth};
+  const io::BuiltModel built = quern::testing::buildScene(set, s);
+  // Centroids (0.010, -0.007, 0) and (-0.010, -0.003, 0): the direction (0.020, -0.004, 0).
+  EXPECT_THAT(leftDirection(built.model), IsNearVec(Vec3(Vec3(0.020, -0.004, 0).normalized()), kDirection));
+  // Without teeth on one side there is no direction.
+  PartSet one = set;
+  one.parts.pop_back();
+  EXPECT_EQ(leftDirection(quern::testing::buildScene(one, s).model), Vec3::Zero());
 }
 
 }  // namespace

@@ -1,4 +1,6 @@
 find_package(benchmark REQUIRED)
 add_executable(quern_bench quern_bench.cpp)
 target_link_libraries(quern_bench PRIVATE quern_engine quern_generators benchmark::benchmark yaml-cpp quern_warnings)
+target_compile_definitions(quern_bench PRIVATE QUERN_BINARY_DIR="${PROJECT_BINARY_DIR}")
+add_dependencies(quern_bench quern)
 set_target_properties(quern_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -13,7 +13,9 @@
 #include <btBulletCollisionCommon.h>
 #include <omp.h>
 
+#include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -238,11 +240,38 @@ void BM_F1Grinding_OneSecond(benchmark::State& state) {
   state.counters["sim_per_wall"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
 }
 
+// A 9-case sweep (studies/goat_rda_offset_sweep.yaml) run by `quern sweep`, one thread per case,
+// with one case at a time and with two: parallel efficiency = T(1 job) / (2 T(2 jobs)), target
+// >= 80 % on 2 cores.
+double sweepSeconds(int jobs) {
+  const std::string out = (std::filesystem::temp_directory_path() / ("quern_bench_sweep_" + std::to_string(jobs))).string();
+  const std::string command = std::string(QUERN_BINARY_DIR) + "/quern sweep " + QUERN_SOURCE_DIR +
+                              "/studies/goat_rda_offset_sweep.yaml --threads 1 --jobs " + std::to_string(jobs) + " --out " + out + " > /dev/null 2>&1";
+  const auto start = std::chrono::steady_clock::now();
+  if (std::system(command.c_str()) != 0) throw std::runtime_error("the sweep failed: " + command);
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::filesystem::remove_all(out);
+  return s;
+}
+
+void BM_Sweep9_ParallelEfficiency(benchmark::State& state) {
+  double one = 0, two = 0;
+  for (auto _ : state) {
+    one += sweepSeconds(1);
+    two += sweepSeconds(2);
+  }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["jobs1_s"] = one / n;
+  state.counters["jobs2_s"] = two / n;
+  state.counters["parallel_efficiency"] = one / (2.0 * two);
+}
+
 // Fixed iteration counts: every run measures the same path, rebuilds included.
 BENCHMARK(BM_ContactStep_SeedSize)->Unit(benchmark::kMillisecond)->Iterations(kStepsPerSway);
 BENCHMARK(BM_BulletPerNodeQuery_SeedSize)->Unit(benchmark::kMillisecond)->Iterations(kBulletSamples);
 BENCHMARK(BM_BulletPerNodeQuery_SeedSize_NonQuantized)->Unit(benchmark::kMillisecond)->Iterations(kBulletSamples);
 BENCHMARK(BM_F1Grinding_OneSecond)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
+BENCHMARK(BM_Sweep9_ParallelEfficiency)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
 }  // namespace
 }  // namespace quern

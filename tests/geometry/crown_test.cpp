@@ -1,8 +1,8 @@
 // Unit tests of engine/geometry/crown: the generated crown is a closed outward solid standing on
-// the tooth's cervical level, its top top_height above it along the occlusal direction, its rim
-// dome_depth lower, its footprint inside the tooth's projected convex hull shrunk by the inset;
-// for lower (+a), upper (-a), tilted and rotated teeth. toothHeight against the closed form of a
-// box.
+// the tooth's cervical level, its rim (the top) top_height above it along the occlusal direction,
+// its central fossa fossa_depth lower, its footprint inside the tooth's projected convex hull
+// shrunk by the inset; for lower (+a), upper (-a), tilted and rotated teeth. toothHeight against
+// the closed form of a box.
 #include "engine/geometry/crown.h"
 
 #include <gmock/gmock.h>
@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <ostream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -26,7 +27,7 @@ constexpr double kPi = 3.14159265358979323846;
 
 // Coordinates are at most ~30 mm; each arithmetic step rounds by ~1 ulp of 0.03 m (3.5e-18 m) and
 // a crown vertex is a few tens of steps from the tooth's vertices: 1e-14 m is ~100 times that
-// rounding and 1e8 times below the 0.2 mm inset or 1 mm dome the tests measure.
+// rounding and 1e8 times below the 0.2 mm inset or 1.5 mm fossa the tests measure.
 constexpr double kPosition_m = 1e-14;
 // toothHeight is a max minus a min of dot products of ~30 mm coordinates: the same rounding.
 constexpr double kHeight_m = 1e-14;
@@ -47,7 +48,7 @@ TriMesh molarBox() { return makeBox(Vec3(10e-3, -4e-3, 0.5e-3), Vec3(20.5e-3, 5e
 
 TriMesh transformedBox(const Iso3& X) { return transformed(molarBox(), X); }
 
-// The box's own axes after the transform (for its closed-form height).
+// A tooth, the occlusal direction its crown faces, and (for boxes) its face normals.
 struct ToothCase {
   std::string name;
   TriMesh tooth;
@@ -82,6 +83,9 @@ std::vector<ToothCase> toothCases() {
   return cases;
 }
 
+// Failure messages name the case instead of dumping its bytes.
+void PrintTo(const ToothCase& c, std::ostream* os) { *os << c.name; }
+
 class CrownOnTooth : public ::testing::TestWithParam<ToothCase> {};
 
 TEST_P(CrownOnTooth, IsAClosedOutwardSolid) {
@@ -102,26 +106,28 @@ TEST_P(CrownOnTooth, TopLiesTopHeightAboveTheToothsLowestPointAndBaseAtIt) {
   const Vec3 a = c.occlusal_dir.normalized();
   CrownSettings s;
   s.occlusal_dir = c.occlusal_dir;
+  s.rings = 4;
+  s.segments = 24;
   const double top_height = 6.25e-3;
   const TriMesh crown = makeCrown(c.tooth, top_height, s);
   const Extrema tooth = along(c.tooth, a), crown_e = along(crown, a);
   EXPECT_NEAR(crown_e.hi, tooth.lo + top_height, kPosition_m);
   EXPECT_NEAR(crown_e.lo, tooth.lo, kPosition_m);  // the base: the cervical level
   EXPECT_NEAR(toothHeight(crown, a), top_height, kHeight_m);
-  // One apex: only the centre of the occlusal table reaches the top.
+  // The rim (the outer ring of the occlusal table) is the top; the fossa lies below it.
   int at_top = 0;
   for (const Vec3& v : crown.vertices) at_top += v.dot(a) > crown_e.hi - kPosition_m;
-  EXPECT_EQ(at_top, 1);
+  EXPECT_EQ(at_top, s.segments);
 }
 
-TEST_P(CrownOnTooth, DomeHasItsDepthAndTheRelativeRadiusLaw) {
-  // z(r) = top - dome_depth r^2 on rings at r = i / rings: every occlusal vertex sits on one of
-  // those levels, ring i at the fraction i / rings of the way from the centre to the rim.
+TEST_P(CrownOnTooth, FossaHasItsDepthAndTheRelativeRadiusLaw) {
+  // z(r) = top - fossa_depth (1 - r^2) on rings at r = i / rings: every occlusal vertex sits on
+  // one of those levels, ring i at the fraction i / rings of the way from the centre to the rim.
   const ToothCase& c = GetParam();
   const Vec3 a = c.occlusal_dir.normalized();
   CrownSettings s;
   s.occlusal_dir = c.occlusal_dir;
-  s.dome_depth_m = 1.5e-3;
+  s.fossa_depth_m = 1.25e-3;
   s.rings = 6;
   s.segments = 32;
   const double top_height = 6e-3;
@@ -132,8 +138,8 @@ TEST_P(CrownOnTooth, DomeHasItsDepthAndTheRelativeRadiusLaw) {
   Vec3 centre = Vec3::Zero();
   std::vector<Vec3> rim;
   for (const Vec3& v : crown.vertices) {
-    if (std::abs(v.dot(a) - top) <= kPosition_m) centre = flat(v);
-    if (std::abs(v.dot(a) - (top - s.dome_depth_m)) <= kPosition_m) rim.push_back(flat(v));
+    if (std::abs(v.dot(a) - (top - s.fossa_depth_m)) <= kPosition_m) centre = flat(v);
+    if (std::abs(v.dot(a) - top) <= kPosition_m) rim.push_back(flat(v));
   }
   EXPECT_EQ(rim.size(), static_cast<std::size_t>(s.segments));
   int occlusal = 0;
@@ -142,9 +148,10 @@ TEST_P(CrownOnTooth, DomeHasItsDepthAndTheRelativeRadiusLaw) {
     if (h - base <= kPosition_m) continue;  // the base
     ++occlusal;
     // Its ring from its height, which must be a ring level.
-    const double r = std::sqrt(std::max(0.0, (top - h) / s.dome_depth_m));
+    const double r = std::sqrt(std::max(0.0, 1.0 - (top - h) / s.fossa_depth_m));
     const int ring = static_cast<int>(std::lround(r * s.rings));
-    EXPECT_NEAR(h, top - s.dome_depth_m * ring * ring / (s.rings * s.rings), kPosition_m) << "not on a ring level";
+    EXPECT_NEAR(h, top - s.fossa_depth_m * (1.0 - static_cast<double>(ring * ring) / (s.rings * s.rings)), kPosition_m)
+        << "not on a ring level";
     if (ring == 0) continue;
     // Scaled out to the rim it lands on a rim vertex.
     const Vec3 out = centre + (flat(v) - centre) * (static_cast<double>(s.rings) / ring);
@@ -201,10 +208,12 @@ TEST(Crown, FootprintReachesTheShrunkHullAlongTheBoxAxes) {
   EXPECT_NEAR(box.max.y(), 5e-3 - s.inset_m, kPosition_m);
 }
 
-TEST(Crown, FlatTableWithoutDome) {
+TEST(Crown, FlatTableWithoutFossa) {
   const TriMesh tooth = molarBox();
   CrownSettings s;
-  s.dome_depth_m = 0.0;
+  s.fossa_depth_m = 0.0;
+  s.rings = 3;
+  s.segments = 20;
   const double top_height = 5e-3;
   const TriMesh crown = makeCrown(tooth, top_height, s);
   const double base = 0.5e-3, top = base + top_height;

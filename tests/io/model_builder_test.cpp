@@ -46,6 +46,8 @@ constexpr double kPosition_m = 1e-15;
 // Gaps pass through the body-frame transform and back and one closest-point computation (see
 // tests/analysis/initial_penetration_test.cpp): 1e-14 m, 10^5 below the 1 nm contact onset.
 constexpr double kGap_m = 1e-14;
+// The crown's touching height is found by bisection down to 1e3 nm (model_builder.cpp).
+constexpr double kTouchResolution_m = 1e-6;
 // A scene turned by a random rotation adds one rotation (a few roundings) to every vertex.
 constexpr double kRotatedPosition_m = 10 * kPosition_m;
 // Seating: "the minimum gap becomes 0 within 1 nm" (the contact onset, core/tolerances.h).
@@ -395,7 +397,7 @@ TEST(ModelBuilder, CrownReplacesAPresentTooth) {
   lower.crown_height_offset_m = -0.3 * kMm;
   EditSettings upper = edit(EditSettings::Kind::kCrown, Jaw::kUpper, "T26");
   upper.crown_height_offset_m = 0.1 * kMm;
-  upper.crown_dome_depth_m = 0.5 * kMm;
+  upper.crown_fossa_depth_m = 0.5 * kMm;
   s.edits = {lower, upper};
   s.pairs = {pair("teeth", {"T*"}, {"T*"}, s)};
   const BuiltModel built = buildScene(teethAndJoint(), s);
@@ -459,13 +461,32 @@ TEST(ModelBuilder, CrownOnARemovedToothsFootprint) {
   EXPECT_NEAR(e.hi, -0.15 * kMm, kPosition_m);
 }
 
+TEST(ModelBuilder, CrownHeightFromTheTouchWithTheAntagonist) {
+  // height_from: touch counts the offset from the height at which the crown first touches the
+  // antagonist jaw: lower T36 (base at -8 mm) under the upper T26 (bottom at y = 0) touches at a
+  // rim height of 8 mm, whatever the original tooth's height.
+  Scenario s = scenario();
+  EditSettings crown = edit(EditSettings::Kind::kCrown, Jaw::kLower, "T36");
+  crown.crown_from_touch = true;
+  s.edits = {crown};
+  const BuiltModel touching = buildScene(teethAndJoint(), s);
+  const Extent e = along(findPart(touching.parts, "l36_crown")->mesh_W, Vec3::UnitY());
+  EXPECT_NEAR(e.lo, -8 * kMm, kPosition_m);
+  EXPECT_GE(e.hi, -kTouchResolution_m - kPosition_m);
+  EXPECT_LE(e.hi, kPosition_m);
+  // With an offset, that much below the touch.
+  s.edits[0].crown_height_offset_m = -0.1 * kMm;
+  const Extent below = along(findPart(buildScene(teethAndJoint(), s).parts, "l36_crown")->mesh_W, Vec3::UnitY());
+  EXPECT_NEAR(below.hi, e.hi - 0.1 * kMm, kPosition_m);
+}
+
 TEST(ModelBuilder, CrownErrors) {
   Scenario s = scenario();
   s.edits = {edit(EditSettings::Kind::kCrown, Jaw::kLower, "T37")};
   InputError e = expectInputError([&] { buildScene(teethAndJoint(), s); });
   EXPECT_EQ(e.key(), "edits.crown.tooth");
   EXPECT_THAT(e.what(), HasSubstr("no part labelled 'T37' on the lower jaw"));
-  // A crown lower than its own dome (7.8 mm tooth, -7 mm offset, 1 mm dome).
+  // A crown lower than its own fossa is deep (7.8 mm tooth, -7 mm offset, 1.5 mm fossa).
   EditSettings low = edit(EditSettings::Kind::kCrown, Jaw::kLower, "T36");
   low.crown_height_offset_m = -7 * kMm;
   s.edits = {low};

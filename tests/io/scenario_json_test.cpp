@@ -16,7 +16,7 @@ using quern::testing::TempDir;
 
 // Keys of dimensionless numbers (ratios, counts, unit vectors, flags).
 const std::set<std::string> kDimensionless = {"mu", "stick_stiffness_ratio", "dt_safety", "vtk_frames", "axis", "t_dimless",
-                                              "closed"};
+                                              "closed", "seat_upper_fraction"};
 const std::vector<std::string> kUnitSuffixes = {"_m", "_mm", "_um", "_s", "_N", "_N_per_m", "_N_per_m3", "_kg", "_kg_m2",
                                                 "_kg_per_m3", "_Hz", "_rad", "_deg", "_per_s", "_m_per_s2", "_m2"};
 
@@ -50,7 +50,10 @@ Scenario fullScenario(const TempDir& dir, const std::string& time_yaml) {
                                 "clench: {springs: [{node: NC}]}\n"
                                 "loads:\n  - node: NC\n    Fx: {law: sinusoid, amplitude_N: 2, frequency_Hz: 3, start_t_dimless: 0.5}\n"
                                 "    Fz: {law: table, t_s: [0, 0.2], F_N: [0, 1]}\n"
-                                "edits:\n  - move: {region: LDA, translate_mm: [0, 0.1, 0], rotate_deg: 1}\n" +
+                                "edits:\n  - move: {region: LDA, translate_mm: [0, 0.1, 0], rotate_deg: 1}\n"
+                                "  - remove: {region: T47}\n"
+                                "  - add_part: {name: c, region: T46, mesh: c.stl}\n"
+                                "  - crown: {tooth: T47, height_offset_mm: -0.2, height_from: touch, shape: mirror}\n" +
                                     time_yaml +
                                 "phases:\n  - {name: clench, end_t_dimless: 0.5}\n"));
 }
@@ -80,6 +83,15 @@ TEST(ScenarioJson, ValuesAreResolvedAndInSI) {
   EXPECT_EQ(j["loads"][0]["Fz"]["t_s"].size(), 2u);
   EXPECT_EQ(j["phases"][0]["end"]["t_dimless"], 0.5);
   EXPECT_NEAR(j["edits"][0]["move"]["rotate_deg"].get<double>(), 1.0, 1e-12);
+  // Every kind of edit is part of the effective scenario, with its defaults resolved.
+  ASSERT_EQ(j["edits"].size(), 4u);
+  EXPECT_EQ(j["edits"][1]["remove"]["region"], "T47");
+  EXPECT_EQ(j["edits"][2]["add_part"]["region"], "T46");
+  EXPECT_DOUBLE_EQ(j["edits"][2]["add_part"]["unit_m"].get<double>(), 1e-3);
+  EXPECT_NEAR(j["edits"][3]["crown"]["height_offset_mm"].get<double>(), -0.2, 1e-12);
+  EXPECT_EQ(j["edits"][3]["crown"]["height_from"], "touch");
+  EXPECT_EQ(j["edits"][3]["crown"]["shape"], "mirror");
+  EXPECT_NEAR(j["edits"][3]["crown"]["fossa_depth_mm"].get<double>(), 1.5, 1e-12);
 }
 
 TEST(ScenarioJson, GivenInertiaIsPartOfTheEffectiveScenario) {

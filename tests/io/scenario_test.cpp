@@ -25,6 +25,11 @@ namespace fs = std::filesystem;
 
 // Unit conversions are one multiplication: half an ulp.
 constexpr double kRelUnit = 1e-15;
+// A vector of lengths below 0.1 m converted to metres: one multiplication per component, each
+// within half an ulp of 0.1 m (7e-18 m).
+constexpr double kLengthVector_m = 1e-17;
+// A normalised direction: a norm and a division, a few ulps of 1.
+constexpr double kUnitVector = 1e-15;
 
 // Sets an environment variable for the scope of a test.
 class ScopedEnv {
@@ -60,6 +65,15 @@ TEST(Scenario, ResolvePathExpandsVariablesWithAndWithoutThemSet) {
     ScopedEnv env("QUERN_TEST_MESHES", "/scans/goat7");
     EXPECT_EQ(resolvePath("${QUERN_TEST_MESHES:-meshes}/jaw.stl", "/data/study"), "/scans/goat7/jaw.stl");
     EXPECT_EQ(resolvePath("${QUERN_TEST_MESHES}/jaw.stl", "/data/study"), "/scans/goat7/jaw.stl");
+  }
+  {
+    // A relative value from the environment is relative to where quern runs, as the user's shell
+    // meant it (QUERN_ANATOMY_DIR=../shared/anatomy quern run tests/validation/...).
+    ScopedEnv env("QUERN_TEST_MESHES", "../scans");
+    const std::string expected = (std::filesystem::current_path() / "../scans/jaw.stl").lexically_normal().string();
+    EXPECT_EQ(resolvePath("${QUERN_TEST_MESHES:-meshes}/jaw.stl", "/data/study"), expected);
+    // Inside a path the file wrote, it stays part of that path.
+    EXPECT_EQ(resolvePath("meshes/${QUERN_TEST_MESHES}/jaw.stl", "/data/study"), "/data/study/scans/jaw.stl");
   }
   {
     ScopedEnv env("QUERN_TEST_MESHES", "");  // set but empty counts as unset
@@ -334,6 +348,360 @@ TEST(Scenario, ContactSettingsAndModes) {
   // A pressure law without its modulus is an error naming the key.
   EXPECT_THAT(expectInputError([&] { loadScenario(dir.write("p.yaml", "contact: {law: pressure}\n")); }).key(),
               "contact.pressure_N_per_m3");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Part selection, sides, FDI frames, pair maps, reported regions, initial penetration, seating
+// and the remove / add_part / crown edits.
+
+TEST(Scenario, PartsSelectSideDepthAndFdiFrame) {
+  TempDir dir;
+  const Scenario s = loadScenario(dir.write("s.yaml",
+                                            "parts:\n"
+                                            "  - name: lower\n"
+                                            "    region: fdi\n"
+                                            "    mesh: scans/lower.stl\n"
+                                            "    closed: false\n"
+                                            "    side: back\n"
+                                            "    max_depth_mm: 1.5\n"
+                                            "    select:\n"
+                                            "      components: closed\n"
+                                            "      box: {min_mm: [-40, -30, -10], max_mm: [40, 30, 10]}\n"
+                                            "      half_spaces:\n"
+                                            "        - {point_mm: [0, 0, 1], normal: [0, 0, 2]}\n"
+                                            "        - {point_um: [5, 0, 0], normal: [-3, 4, 0]}\n"
+                                            "      vertices: [3, 4, 5]\n"
+                                            "    fdi: {left: [-2, 0, 0], anterior: [0, 0.5, 0]}\n"));
+  ASSERT_EQ(s.parts.size(), 1u);
+  const PartSettings& p = s.parts[0];
+  EXPECT_EQ(p.region, "fdi");
+  EXPECT_EQ(p.mesh_path, (dir.path() / "scans/lower.stl").string());
+  EXPECT_FALSE(p.closed);
+  EXPECT_TRUE(p.flip);
+  EXPECT_THAT(p.max_depth_m, IsRelNear(1.5e-3, kRelUnit));
+  const SelectSettings& q = p.select;
+  EXPECT_TRUE(q.any());
+  EXPECT_EQ(q.components, SelectSettings::Components::kClosed);
+  EXPECT_TRUE(q.component_indices.empty());
+  ASSERT_TRUE(q.box_min.has_value());
+  ASSERT_TRUE(q.box_max.has_value());
+  EXPECT_THAT(*q.box_min, IsNearVec(Vec3(-0.04, -0.03, -0.01), kLengthVector_m));
+  EXPECT_THAT(*q.box_max, IsNearVec(Vec3(0.04, 0.03, 0.01), kLengthVector_m));
+  ASSERT_EQ(q.half_spaces.size(), 2u);
+  EXPECT_THAT(q.half_spaces[0].first, IsNearVec(Vec3(0, 0, 1e-3), kLengthVector_m));
+  EXPECT_THAT(q.half_spaces[0].second, IsNearVec(Vec3::UnitZ(), kUnitVector));  // normalised
+  EXPECT_THAT(q.half_spaces[1].first, IsNearVec(Vec3(5e-6, 0, 0), kLengthVector_m));
+  EXPECT_THAT(q.half_spaces[1].second, IsNearVec(Vec3(-0.6, 0.8, 0), kUnitVector));
+  EXPECT_THAT(q.vertices, ::testing::ElementsAre(3, 4, 5));
+  EXPECT_THAT(p.fdi.left_W, IsNearVec(-Vec3::UnitX(), kUnitVector));  // normalised
+  EXPECT_THAT(p.fdi.anterior_W, IsNearVec(Vec3::UnitY(), kUnitVector));
+}
+
+TEST(Scenario, PartDefaultsSelectNothingSpecial) {
+  TempDir dir;
+  const PartSettings p = loadScenario(dir.write("s.yaml", "parts:\n  - {name: a, region: R, mesh: a.stl}\n")).parts[0];
+  EXPECT_FALSE(p.select.any());
+  EXPECT_FALSE(p.flip);
+  EXPECT_TRUE(p.closed);
+  EXPECT_EQ(p.max_depth_m, 2e-3);
+  EXPECT_EQ(p.fdi.left_W, Vec3::UnitX());        // the F1 frame: x the subject's left ...
+  EXPECT_EQ(p.fdi.anterior_W, -Vec3::UnitY());   // ... y posterior
+  EXPECT_EQ(p.line, 2);
+}
+
+TEST(Scenario, SelectComponentsByWordOrIndexList) {
+  TempDir dir;
+  auto read = [&](const std::string& components) {
+    return loadScenario(dir.write("c.yaml", "parts:\n  - name: a\n    region: R\n    mesh: a.stl\n    select:\n      components: " + components + "\n"))
+        .parts[0]
+        .select;
+  };
+  EXPECT_EQ(read("open").components, SelectSettings::Components::kOpen);
+  EXPECT_EQ(read("all").components, SelectSettings::Components::kAll);
+  const SelectSettings list = read("[0, 2, 5]");
+  EXPECT_EQ(list.components, SelectSettings::Components::kAll);
+  EXPECT_THAT(list.component_indices, ::testing::ElementsAre(0, 2, 5));
+  EXPECT_TRUE(list.any());
+  const InputError e = expectInputError([&] { read("shut"); });
+  EXPECT_EQ(e.key(), "parts[0].select.components");
+  EXPECT_EQ(e.line(), 6);
+}
+
+TEST(Scenario, ComponentAndVertexIndicesMustBeWholeNumbers) {
+  // Bad input stops with an InputError naming the key and the line (README: exit code 2), not
+  // with a YAML conversion exception from the reader.
+  TempDir dir;
+  const std::string head = "parts:\n  - name: a\n    region: R\n    mesh: a.stl\n    select:\n";
+  for (const std::string& bad : {std::string("      components: [0, first]\n"), std::string("      vertices: [1, 2.5]\n")}) {
+    const std::string path = dir.write("bad.yaml", head + bad);
+    try {
+      loadScenario(path);
+      ADD_FAILURE() << "accepted: " << bad;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), path);
+      EXPECT_THAT(e.key(), HasSubstr("parts[0].select."));
+      EXPECT_EQ(e.line(), 6);
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << "not an InputError for '" << bad << "': " << e.what();
+    }
+  }
+}
+
+TEST(Scenario, SelectionErrorsNameTheirKeys) {
+  TempDir dir;
+  const std::string head = "parts:\n  - name: a\n    region: R\n    mesh: a.stl\n";
+  {
+    const InputError e = expectInputError([&] { loadScenario(dir.write("b.yaml", head + "    select:\n      box: {min_mm: [0, 0, 0]}\n")); });
+    EXPECT_EQ(e.key(), "parts[0].select.box");
+    EXPECT_THAT(e.what(), HasSubstr("min_mm and max_mm"));
+  }
+  {
+    const InputError e = expectInputError(
+        [&] { loadScenario(dir.write("h.yaml", head + "    select:\n      half_spaces:\n        - {point_mm: [0, 0, 0], normal: [0, 0, 0]}\n")); });
+    EXPECT_EQ(e.key(), "parts[0].select.half_spaces[0]");
+    EXPECT_EQ(e.line(), 7);
+  }
+  {
+    // A point without its unit.
+    const InputError e = expectInputError(
+        [&] { loadScenario(dir.write("u.yaml", head + "    select:\n      half_spaces:\n        - {point: [0, 0, 0], normal: [0, 0, 1]}\n")); });
+    EXPECT_EQ(e.key(), "parts[0].select.half_spaces[0].point");
+  }
+  EXPECT_EQ(expectInputError([&] { loadScenario(dir.write("v.yaml", head + "    select:\n      vertices: 3\n")); }).key(), "parts[0].select.vertices");
+  EXPECT_EQ(expectInputError([&] { loadScenario(dir.write("k.yaml", head + "    select:\n      sphere_mm: 3\n")); }).key(), "parts[0].select.sphere_mm");
+  EXPECT_EQ(expectInputError([&] { loadScenario(dir.write("s.yaml", head + "    side: inside\n")); }).key(), "parts[0].side");
+  EXPECT_EQ(expectInputError([&] { loadScenario(dir.write("d.yaml", head + "    max_depth_mm: 0\n")); }).key(), "parts[0].max_depth_mm");
+  EXPECT_EQ(expectInputError([&] { loadScenario(dir.write("f.yaml", head + "    fdi: {left: [1, 0, 0], posterior: [0, 1, 0]}\n")).parts; }).key(),
+            "parts[0].fdi.posterior");
+}
+
+TEST(Scenario, FdiDirectionsMustBeNonZeroAndNotParallel) {
+  // Like the clench axis, an FDI direction of zero length is no direction: it is kept as the zero
+  // vector, every tooth gets the same coordinate along it, and the numbering silently puts every
+  // tooth on one side (or sorts them in no particular order).
+  TempDir dir;
+  const std::string path = dir.write("z.yaml", "parts:\n  - name: a\n    region: fdi\n    mesh: a.stl\n    fdi: {left: [0, 0, 0]}\n");
+  try {
+    const Scenario s = loadScenario(path);
+    ADD_FAILURE() << "accepted a zero 'left' direction: " << s.parts[0].fdi.left_W.transpose();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "parts[0].fdi.left");
+    EXPECT_EQ(e.line(), 5);
+  }
+  // Parallel directions leave the sides undefined.
+  const std::string parallel = dir.write("p.yaml", "parts:\n  - name: a\n    region: fdi\n    mesh: a.stl\n    fdi: {left: [0, 2, 0], anterior: [0, -1, 0]}\n");
+  try {
+    loadScenario(parallel);
+    ADD_FAILURE() << "accepted parallel 'left' and 'anterior' directions";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.key(), HasSubstr("parts[0].fdi."));
+    EXPECT_EQ(e.line(), 5);
+  }
+}
+
+TEST(Scenario, ContactPairsInMapFormWithPatterns) {
+  TempDir dir;
+  const Scenario s = loadScenario(dir.write("p.yaml",
+                                            "contact:\n"
+                                            "  friction: {mu: 0.05}\n"
+                                            "  pairs:\n"
+                                            "    - {name: teeth, upper: [\"T1?\", \"T2?\"], lower: [\"T3?\", \"T4?\"], friction: {mu: 0.1}}\n"
+                                            "    - {name: joints, upper: \"?J\", lower: [\"?J\"], mode: lower_nodes}\n"
+                                            "    - {region: LDA}\n"
+                                            "    - RDA\n"
+                                            "    - name: block\n"
+                                            "      upper:\n"
+                                            "        - T1?\n"  // a block list needs no quotes
+                                            "      lower: [T*]\n"));
+  ASSERT_EQ(s.pairs.size(), 5u);
+  EXPECT_EQ(s.pairs[0].name, "teeth");
+  EXPECT_THAT(s.pairs[0].upper, ::testing::ElementsAre("T1?", "T2?"));
+  EXPECT_THAT(s.pairs[0].lower, ::testing::ElementsAre("T3?", "T4?"));
+  EXPECT_EQ(s.pairs[0].law.friction.mu, 0.1);
+  EXPECT_EQ(s.pairs[0].mode, ContactMode::kTwoWay);
+  EXPECT_THAT(s.pairs[1].upper, ::testing::ElementsAre("?J"));  // a single pattern may be a scalar
+  EXPECT_THAT(s.pairs[1].lower, ::testing::ElementsAre("?J"));
+  EXPECT_EQ(s.pairs[1].law.friction.mu, 0.05);
+  EXPECT_EQ(s.pairs[1].mode, ContactMode::kLowerNodes);
+  EXPECT_EQ(s.pairs[2].name, "LDA");  // region form: both sides the region
+  EXPECT_THAT(s.pairs[2].upper, ::testing::ElementsAre("LDA"));
+  EXPECT_THAT(s.pairs[2].lower, ::testing::ElementsAre("LDA"));
+  EXPECT_THAT(s.pairs[3].upper, ::testing::ElementsAre("RDA"));
+  EXPECT_THAT(s.pairs[4].upper, ::testing::ElementsAre("T1?"));
+  EXPECT_THAT(s.pairs[4].lower, ::testing::ElementsAre("T*"));
+  // A map with neither name nor region is an error.
+  const InputError e = expectInputError([&] { loadScenario(dir.write("n.yaml", "contact:\n  pairs:\n    - {upper: [\"T*\"]}\n")); });
+  EXPECT_EQ(e.key(), "contact.pairs[0]");
+  EXPECT_EQ(e.line(), 3);
+}
+
+TEST(Scenario, UnquotedGlobInAFlowListIsAYamlSyntaxErrorNamingTheLine) {
+  // In a flow list `[T2?]` is not YAML that yaml-cpp reads ("unknown token"): patterns with ?
+  // must be quoted there, ["T2?"]. (`[T*]` happens to parse.)
+  TempDir dir;
+  const std::string path = dir.write("g.yaml",
+                                     "name: globs\n"
+                                     "contact:\n"
+                                     "  pairs:\n"
+                                     "    - {name: teeth, upper: [T2?], lower: [T3?]}\n");
+  const InputError e = expectInputError([&] { loadScenario(path); });
+  EXPECT_EQ(e.file(), path);
+  EXPECT_EQ(e.line(), 4);
+  EXPECT_THAT(e.what(), HasSubstr("YAML syntax error"));
+  EXPECT_THAT(e.what(), HasSubstr(path + ":4:"));
+  // The same in report_regions and in a flow map's value.
+  EXPECT_EQ(expectInputError([&] { loadScenario(dir.write("r.yaml", "name: x\nreport_regions:\n  left: [T2?]\n")); }).line(), 3);
+  EXPECT_EQ(expectInputError([&] { loadScenario(dir.write("e.yaml", "edits:\n  - remove: {region: T4?}\n")); }).line(), 2);
+  // Quoted, they read as patterns.
+  const Scenario q = loadScenario(dir.write("q.yaml", "contact:\n  pairs:\n    - {name: teeth, upper: [\"T2?\"], lower: ['T3?']}\n"));
+  EXPECT_THAT(q.pairs[0].upper, ::testing::ElementsAre("T2?"));
+  EXPECT_THAT(q.pairs[0].lower, ::testing::ElementsAre("T3?"));
+}
+
+TEST(Scenario, ReportRegionsMergeByName) {
+  TempDir dir;
+  dir.write("base.yaml", "report_regions:\n  left: [\"T2?\", \"T3?\"]\n  molars: \"T?6\"\n");
+  const Scenario b = loadScenario(dir.file("base.yaml"));
+  ASSERT_EQ(b.report_regions.size(), 2u);
+  EXPECT_EQ(b.report_regions[0].name, "left");
+  EXPECT_THAT(b.report_regions[0].labels, ::testing::ElementsAre("T2?", "T3?"));
+  EXPECT_THAT(b.report_regions[1].labels, ::testing::ElementsAre("T?6"));
+  const Scenario c = loadScenario(dir.write("c.yaml", "base: base.yaml\nreport_regions:\n  molars: [\"T?6\", \"T?7\"]\n  right: [\"T1?\", \"T4?\"]\n"));
+  ASSERT_EQ(c.report_regions.size(), 3u);
+  EXPECT_EQ(c.report_regions[0].name, "left");
+  EXPECT_EQ(c.report_regions[1].name, "molars");  // replaced, now after the base's others
+  EXPECT_THAT(c.report_regions[1].labels, ::testing::ElementsAre("T?6", "T?7"));
+  EXPECT_EQ(c.report_regions[2].name, "right");
+  const InputError e = expectInputError([&] { loadScenario(dir.write("e.yaml", "report_regions:\n  none: []\n")); });
+  EXPECT_EQ(e.key(), "report_regions.none");
+  EXPECT_EQ(e.line(), 2);
+}
+
+TEST(Scenario, InitialPenetrationActions) {
+  TempDir dir;
+  using Action = InitialPenetrationSettings::Action;
+  const Scenario d = loadScenario(dir.write("d.yaml", "name: x\n"));
+  EXPECT_EQ(d.initial_penetration.action, Action::kReport);
+  EXPECT_EQ(d.initial_penetration.tolerance_m, 1e-6);
+  const Scenario sep = loadScenario(dir.write("s.yaml", "initial_penetration: {action: separate, tolerance_um: 0.5}\n"));
+  EXPECT_EQ(sep.initial_penetration.action, Action::kSeparate);
+  EXPECT_THAT(sep.initial_penetration.tolerance_m, IsRelNear(5e-7, kRelUnit));
+  const Scenario open = loadScenario(dir.write("o.yaml", "initial_penetration: {action: open, open_mm: 1.5}\n"));
+  EXPECT_EQ(open.initial_penetration.action, Action::kOpen);
+  EXPECT_THAT(open.initial_penetration.open_m, IsRelNear(1.5e-3, kRelUnit));
+  EXPECT_EQ(loadScenario(dir.write("e.yaml", "initial_penetration: {action: error}\n")).initial_penetration.action, Action::kError);
+  EXPECT_EQ(loadScenario(dir.write("r.yaml", "initial_penetration: {action: report}\n")).initial_penetration.action, Action::kReport);
+  // Open needs its opening; an unknown action or a zero tolerance is an error.
+  const InputError e = expectInputError([&] { loadScenario(dir.write("n.yaml", "name: x\ninitial_penetration:\n  action: open\n")); });
+  EXPECT_EQ(e.key(), "initial_penetration.open_mm");
+  EXPECT_THAT(e.what(), HasSubstr("open_mm"));
+  EXPECT_EQ(expectInputError([&] { loadScenario(dir.write("a.yaml", "initial_penetration: {action: close}\n")); }).key(),
+            "initial_penetration.action");
+  EXPECT_EQ(expectInputError([&] { loadScenario(dir.write("t.yaml", "initial_penetration: {action: separate, tolerance_mm: 0}\n")); }).key(),
+            "initial_penetration.tolerance_mm");
+}
+
+TEST(Scenario, RegionsSeatAndItsUpperFraction) {
+  TempDir dir;
+  const Scenario s = loadScenario(dir.write("s.yaml", "regions:\n  LJ: {seat: true, seat_upper_fraction: 0.3}\n  RJ: {seat: true}\n  LDA: {offset_mm: 0.1}\n"));
+  ASSERT_EQ(s.regions.size(), 3u);
+  EXPECT_EQ(s.regions[0].name, "LJ");
+  EXPECT_TRUE(s.regions[0].seat);
+  EXPECT_EQ(s.regions[0].seat_upper_fraction, 0.3);
+  EXPECT_TRUE(s.regions[1].seat);
+  EXPECT_EQ(s.regions[1].seat_upper_fraction, 0.5);  // split evenly by default
+  EXPECT_FALSE(s.regions[2].seat);
+  EXPECT_EQ(expectInputError([&] { loadScenario(dir.write("f.yaml", "regions:\n  LJ: {seat: true, seat_upper_fraction: 1.5}\n")); }).key(),
+            "regions.LJ.seat_upper_fraction");
+}
+
+TEST(Scenario, SeatConflictsWithOffsets) {
+  TempDir dir;
+  {
+    const std::string path = dir.write("both.yaml", "name: x\nregions:\n  LJ:\n    offset_mm: 0.7\n    seat: true\n");
+    const InputError e = expectInputError([&] { loadScenario(path); });
+    EXPECT_EQ(e.key(), "regions.LJ.seat");
+    EXPECT_EQ(e.line(), 5);
+    EXPECT_THAT(e.what(), HasSubstr("not both"));
+  }
+  EXPECT_EQ(expectInputError([&] { loadScenario(dir.write("lower.yaml", "regions: {LJ: {offset_lower_um: 50, seat: true}}\n")); }).key(),
+            "regions.LJ.seat");
+  // A base's offsets conflict with a derived seat, unless the derived file clears them.
+  dir.write("base.yaml", "regions: {LJ: {offset_mm: 0.7}}\n");
+  EXPECT_EQ(expectInputError([&] { loadScenario(dir.write("c.yaml", "base: base.yaml\nregions: {LJ: {seat: true}}\n")); }).key(),
+            "regions.LJ.seat");
+  const Scenario cleared = loadScenario(dir.write("ok.yaml", "base: base.yaml\nregions: {LJ: {offset_mm: 0, seat: true}}\n"));
+  EXPECT_TRUE(cleared.regions[0].seat);
+  EXPECT_EQ(cleared.regions[0].offset_upper_m, 0.0);
+  EXPECT_EQ(cleared.regions[0].offset_lower_m, 0.0);
+}
+
+TEST(Scenario, EditsRemoveAddPartAndCrown) {
+  TempDir dir;
+  const std::string path = dir.write("study/e.yaml",
+                                     "edits:\n"
+                                     "  - remove: {jaw: upper, region: \"T1?\"}\n"
+                                     "  - add_part: {name: implant, jaw: lower, region: T36, mesh: meshes/implant.stl, unit: um}\n"
+                                     "  - crown: {tooth: T46, height_offset_mm: -0.2, fossa_depth_mm: 0.8, inset_um: 150, height_from: touch}\n"
+                                     "  - crown: {jaw: upper, tooth: T16}\n"
+                                     "  - remove: {region: T3*}\n");
+  const Scenario s = loadScenario(path);
+  ASSERT_EQ(s.edits.size(), 5u);
+  const EditSettings& remove = s.edits[0];
+  EXPECT_EQ(remove.kind, EditSettings::Kind::kRemove);
+  EXPECT_EQ(remove.jaw, Jaw::kUpper);
+  EXPECT_EQ(remove.region, "T1?");
+  EXPECT_EQ(remove.line, 2);
+  EXPECT_EQ(remove.file, path);
+  const EditSettings& add = s.edits[1];
+  EXPECT_EQ(add.kind, EditSettings::Kind::kAddPart);
+  ASSERT_TRUE(add.part.has_value());
+  EXPECT_EQ(add.part->name, "implant");
+  EXPECT_EQ(add.part->jaw, Jaw::kLower);
+  EXPECT_EQ(add.part->region, "T36");
+  EXPECT_EQ(add.part->mesh_path, (dir.path() / "study/meshes/implant.stl").string());
+  EXPECT_EQ(add.part->unit_m, 1e-6);
+  EXPECT_EQ(add.jaw, Jaw::kLower);
+  EXPECT_EQ(add.region, "T36");
+  EXPECT_EQ(add.line, 3);
+  const EditSettings& crown = s.edits[2];
+  EXPECT_EQ(crown.kind, EditSettings::Kind::kCrown);
+  EXPECT_EQ(crown.jaw, Jaw::kLower);  // lower by default
+  EXPECT_EQ(crown.region, "T46");
+  EXPECT_THAT(crown.crown_height_offset_m, IsRelNear(-2e-4, kRelUnit));
+  EXPECT_THAT(crown.crown_fossa_depth_m, IsRelNear(8e-4, kRelUnit));
+  EXPECT_TRUE(crown.crown_from_touch);
+  EXPECT_THAT(crown.crown_inset_m, IsRelNear(1.5e-4, kRelUnit));
+  const EditSettings& plain = s.edits[3];
+  EXPECT_EQ(plain.jaw, Jaw::kUpper);
+  EXPECT_EQ(plain.crown_height_offset_m, 0.0);  // the documented defaults
+  EXPECT_EQ(plain.crown_fossa_depth_m, 1.5e-3);
+  EXPECT_FALSE(plain.crown_from_touch);  // height_from: original
+  EXPECT_EQ(plain.crown_inset_m, 0.2e-3);
+  EXPECT_EQ(s.edits[4].jaw, Jaw::kLower);
+  EXPECT_EQ(s.edits[4].region, "T3*");
+}
+
+TEST(Scenario, EditErrorsNameTheirKeys) {
+  TempDir dir;
+  {
+    const InputError e = expectInputError([&] { loadScenario(dir.write("k.yaml", "name: x\nedits:\n  - extrude: {region: T36}\n")); });
+    EXPECT_EQ(e.key(), "edits[0]");
+    EXPECT_EQ(e.line(), 3);
+    EXPECT_THAT(e.what(), HasSubstr("move, remove, add_part, crown"));
+  }
+  EXPECT_EQ(expectInputError([&] { loadScenario(dir.write("t.yaml", "edits:\n  - crown: {jaw: lower}\n")); }).line(), 2);
+  EXPECT_EQ(expectInputError([&] { loadScenario(dir.write("d.yaml", "edits:\n  - crown: {tooth: T36, fossa_depth_mm: -1}\n")); }).key(),
+            "edits[0].crown.fossa_depth_mm");
+  EXPECT_EQ(expectInputError([&] { loadScenario(dir.write("f.yaml", "edits:\n  - crown: {tooth: T36, height_from: antagonist}\n")); }).key(),
+            "edits[0].crown.height_from");
+  EXPECT_EQ(expectInputError([&] { loadScenario(dir.write("h.yaml", "edits:\n  - crown: {tooth: T36, height_offset: 1}\n")); }).key(),
+            "edits[0].crown.height_offset");
+  EXPECT_EQ(expectInputError([&] { loadScenario(dir.write("a.yaml", "edits:\n  - add_part: {name: i, region: T36}\n")); }).line(), 2);
+  EXPECT_EQ(expectInputError([&] { loadScenario(dir.write("c.yaml", "edits:\n  - add_part: {name: i, region: T36, mesh: i.stl, closed: false}\n")); }).key(),
+            "edits[0].add_part.closed");
+  EXPECT_EQ(expectInputError([&] { loadScenario(dir.write("r.yaml", "edits:\n  - remove: {jaw: middle, region: T36}\n")); }).key(),
+            "edits[0].remove.jaw");
 }
 
 }  // namespace

@@ -111,7 +111,8 @@ TEST_F(HumanF1, RightExcursionLoadsTheWorkingSideAndNamesTheGuidingTeeth) {
   ASSERT_GT(left + right, 5.0);
   EXPECT_GE(right / (left + right), 0.70);  // the working (right) side carries most of the arch load
   EXPECT_LE(left / (left + right), 0.05);   // the balancing side loses contact or nearly so
-  const Guidance g = classifyGuidance(reduceOcclusion(grinding_.model(), p.regions));
+  const Guidance g = classifyGuidance(reduceOcclusion(grinding_.model(), p.regions), leftDirection(grinding_.model()),
+                                      p.control_displacement_W);
   EXPECT_EQ(g.working_side, "right");
   ASSERT_FALSE(g.guiding_teeth.empty());
   for (int fdi : g.guiding_teeth) EXPECT_EQ(fdi / 10, 4) << "T" << fdi << " is not a lower right tooth";

@@ -3,6 +3,7 @@
 
 #include <omp.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -42,9 +43,11 @@ inline RunResult runScenario(const io::Scenario& scenario, const std::string& ou
   auto built = std::make_shared<io::BuiltModel>(io::buildModel(scenario));
   io::RunRecorder recorder(*built, scenario, out_dir);
   Simulation sim(built->model, &recorder);
+  const auto start = std::chrono::steady_clock::now();
   while (!sim.done()) sim.step();
   sim.finish();
-  recorder.writeSummary(sim, {0.0, sim.stepIndex(), omp_get_max_threads()});
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  recorder.writeSummary(sim, {wall_s, sim.stepIndex(), omp_get_max_threads()});
   omp_set_num_threads(saved);
   return {out_dir, recorder.phases(), built};
 }

@@ -14,6 +14,13 @@ molars carry most, then an excursion to the right in which the left teeth drop o
 fig_occlusal_map.png, the per-tooth --times table, the map's orientation, tooth positions from a
 contacts/ frame and malformed teeth.csv/occlusion.csv are checked.
 
+The same run in the human F1 frame (clench axis +z) checks that fig 4's views and axis names and
+fig 6's clench-axis total follow summary.json's clench axis (the labels are read back from the
+matplotlib figures). A run with unions of teeth checks that the --times sum and fig 6(b) add up
+only the own regions. --compare is run on two goat-style cases (and a per-tooth third), --sweep on
+synthetic sweep folders (9 cases of one parameter, a 3 x 3 grid of two, a 2 x 2 x 2 grid of
+three); malformed case and sweep folders must give one error line.
+
 --keep DIR writes the synthetic runs and their PNGs into DIR and leaves them there, for looking at.
 """
 
@@ -87,16 +94,23 @@ def fmt(v):
     return "" if v is None or not np.isfinite(v) else f"{v:.6g}"
 
 
-def write_run(run_dir, extra_regions=0, steps=200):
-    """Write resultants.csv, pose.csv and summary.json; extra_regions adds per-tooth regions."""
+# The goat frame (x anterior, y up = the clench axis, z right) to F1's (x the subject's left,
+# y posterior, z superior = the clench axis): a proper rotation, so moments transform alike.
+GOAT_TO_F1 = np.array([[0, 0, -1], [-1, 0, 0], [0, 1, 0]], dtype=float)
+
+
+def write_run(run_dir, extra_regions=0, steps=200, frame="goat"):
+    """Write resultants.csv, pose.csv and summary.json; extra_regions adds per-tooth regions.
+    frame="F1" writes the same run in the human F1 frame (clench axis +z in summary.json)."""
     os.makedirs(run_dir, exist_ok=True)
+    R = GOAT_TO_F1 if frame == "F1" else np.eye(3)
     t = np.linspace(0.0, 1.0, steps + 1)
     shares, points, lateral, total_y, s = synthetic_series(t)
     rows, sum_F = [], np.zeros((3, len(t)))
     for r in STATIC_SHARES:
         Fy = shares[r] / 100 * total_y
-        F = np.vstack([lateral[r][0] * Fy, Fy, lateral[r][1] * Fy])
-        P = np.vstack(points[r])
+        F = R @ np.vstack([lateral[r][0] * Fy, Fy, lateral[r][1] * Fy])
+        P = R @ np.vstack(points[r])
         sum_F += F
         last_contact = np.flatnonzero(Fy > 1e-6)
         for i in range(len(t)):
@@ -147,13 +161,16 @@ def write_run(run_dir, extra_regions=0, steps=200):
     with open(os.path.join(run_dir, "pose.csv"), "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(pose_cols)
+        nc = R @ np.array([20.0, -30.0, 0.0])
+        d = R @ d
+        turn = R @ np.array([0.0, 1.0, 0.0])    # the jaw turns about the clench axis
         for i in range(len(t)):
-            row = [t[i] * DURATION_S, t[i], 20 + d[0, i], -30 + d[1, i], d[2, i], d[0, i], d[1, i],
-                   d[2, i], math.cos(angle[i] / 2), 0, math.sin(angle[i] / 2), 0, 0,
-                   math.degrees(angle[i]), 0]
+            q = math.sin(angle[i] / 2) * turn
+            row = [t[i] * DURATION_S, t[i], *(nc + d[:, i]), *d[:, i], math.cos(angle[i] / 2), *q,
+                   *(math.degrees(angle[i]) * turn)]
             for _ in springs:
-                row += [0, total_y[i] / 3, -8 * s[i]]
-            row += [0, 0, 40.0 if t[i] >= 0.5 else 0.0]
+                row += list(R @ np.array([0, total_y[i] / 3, -8 * s[i]]))
+            row += list(R @ np.array([0, 0, 40.0 if t[i] >= 0.5 else 0.0]))
             row += list(-sum_F[:, i]) + [1e-4 * math.exp(-t[i] / 0.05)]
             w.writerow([fmt(v) for v in row])
 
@@ -172,6 +189,8 @@ def write_run(run_dir, extra_regions=0, steps=200):
         ],
         "run": {"steps": 8000},
     }
+    if frame == "F1":
+        summary["scenario"].update(name="synthetic F1 side shift", clench={"axis": [0.0, 0.0, 1.0]})
     with open(os.path.join(run_dir, "summary.json"), "w") as f:
         json.dump(summary, f, indent=2)
     return run_dir
@@ -225,7 +244,7 @@ def human_shares(t):
 def write_human_run(run_dir, steps=200):
     """A human run folder: the goat-style resultants/pose of write_run (figs 4-6 only need them)
     plus teeth.csv, occlusion.csv and the human parts of summary.json."""
-    write_run(run_dir, steps=steps)
+    write_run(run_dir, steps=steps, frame="F1")
     t = np.linspace(0.0, 1.0, steps + 1)
     shares, s = human_shares(t)
     centroids = human_centroids()
@@ -558,6 +577,394 @@ def parse_table(stdout):
     return table
 
 
+# ----------------------------------------------------------------------------------------------
+# Frames, own regions, --compare and --sweep
+
+
+class FigureCatcher:
+    """Stands in for matplotlib.pyplot in the script's figure functions and keeps every figure
+    they close, so that their axis labels, titles and legends can be read back."""
+
+    def __init__(self):
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        self._plt = plt
+        self.figures = []
+
+    def __getattr__(self, name):
+        return getattr(self._plt, name)
+
+    def close(self, fig=None):
+        self.figures.append(fig)
+        self._plt.close(fig)
+
+
+def figure_texts(fig):
+    """Every title, axis label and legend text of a figure, as one list of strings."""
+    out = [t.get_text() for t in fig.texts]
+    if fig._suptitle is not None:
+        out.append(fig._suptitle.get_text())
+    for ax in fig.axes:
+        out += [ax.get_xlabel(), ax.get_ylabel(), ax.get_title(), ax.get_title("left")]
+        out += [t.get_text() for t in ax.texts]
+        legend = ax.get_legend()
+        if legend is not None:
+            out += [t.get_text() for t in legend.get_texts()]
+    for legend in fig.legends:
+        out += [t.get_text() for t in legend.get_texts()] + [legend.get_title().get_text()]
+    return out
+
+
+def check_frames(script, base):
+    """Fig 4's views and labels follow summary.json's clench axis; fig 6 sums F along it."""
+    module = load_plot_module(script)
+    f1 = write_run(os.path.join(base, "synthetic_f1"), frame="F1")
+    goat = os.path.join(base, "synthetic")   # written by main's step 1
+
+    # The whole single-run mode on the F1 run: figs 4-6, no warnings, no traceback.
+    proc = run_plot(script, f1)
+    check(proc.returncode == 0, f"plot of the F1-frame run failed ({proc.returncode}):\n{proc.stderr}")
+    check("Traceback" not in proc.stderr, f"traceback on the F1-frame run:\n{proc.stderr}")
+    check(not proc.stderr.strip(), f"warnings on a well-formed F1-frame run:\n{proc.stderr}")
+    check_figures(f1, "F1 frame")
+
+    expected = {
+        "goat": {"occlusal": ("x antero-posterior [mm]  (+ anterior)", "z lateral [mm]  (+ right)", "from below"),
+                 "frontal": ("z lateral [mm]  (+ right)", "y vertical [mm]  (+ clench direction)", "from behind"),
+                 "sum": "Σ F_y / clench", "rows": ["antero-post., + anterior", "vertical, + clench",
+                                                   "lateral, + right"]},
+        "F1": {"occlusal": ("y antero-posterior [mm]  (+ posterior)", "x lateral [mm]  (+ left)", "from below"),
+               "frontal": ("x lateral [mm]  (+ left)", "z vertical [mm]  (+ clench direction)", "from the front"),
+               "sum": "Σ F_z / clench", "rows": ["lateral, + left", "antero-post., + posterior",
+                                                 "vertical, + clench"]},
+    }
+    for label, run_dir in (("goat", goat), ("F1", f1)):
+        want = expected[label]
+        catcher = FigureCatcher()
+        with contextlib.redirect_stderr(io.StringIO()):
+            run = module.Run(run_dir)
+        regions = run.plotted_regions()
+        colours = module.region_colours(run.order)
+        scratch = os.path.join(base, f"frame_{label}")
+        os.makedirs(scratch, exist_ok=True)
+        module.fig4_action_points(run, catcher, colours, regions, os.path.join(scratch, "fig4.png"))
+        module.fig6_forces_and_points(run, catcher, colours, regions, os.path.join(scratch, "fig6.png"))
+        fig4, fig6 = catcher.figures
+        occlusal, frontal = fig4.axes[:2]
+        for view, ax in (("occlusal", occlusal), ("frontal", frontal)):
+            xlabel, ylabel, side = want[view]
+            check(ax.get_xlabel() == xlabel and ax.get_ylabel() == ylabel,
+                  f"{label} fig 4 {view} view: axes {ax.get_xlabel()!r} / {ax.get_ylabel()!r}, "
+                  f"expected {xlabel!r} / {ylabel!r}")
+            check(side in ax.get_title() and view in ax.get_title(),
+                  f"{label} fig 4 {view} view: title {ax.get_title()!r} should say {side!r}")
+        texts = figure_texts(fig6)
+        check(want["sum"] in texts, f"{label} fig 6(b): no {want['sum']!r} line in {texts}")
+        check(any("total over all regions" in t for t in texts),
+              f"{label} fig 6(b): the title should name the regions summed: {texts}")
+        ylabels = [ax.get_ylabel() for ax in fig6.axes]
+        for k, row in enumerate(want["rows"]):
+            check(any(f"a{'xyz'[k]}  [mm]\n{row}" == y for y in ylabels),
+                  f"{label} fig 6(c, d): no row labelled a{'xyz'[k]} / {row!r}: {ylabels}")
+        # The clench-axis sum is the clench force (plus the synthetic run's 3 % ripple) in the clench.
+        ax_b = next(ax for ax in fig6.axes if "(b)" in ax.get_title("left"))
+        line = next(ln for ln in ax_b.get_lines() if ln.get_label() == want["sum"])
+        x, y = line.get_data()
+        static = (np.asarray(x) > 0.2) & (np.asarray(x) < 0.5)
+        check(np.allclose(np.asarray(y)[static], 1.0, atol=0.01),
+              f"{label} fig 6(b): {want['sum']} should be 1 in the clench: {np.asarray(y)[static][:5]}")
+
+    # The frame comes from the regions' positions, so a mirrored model or an unknown vertical
+    # axis still gets the right names; without positions, the known frames by the clench axis.
+    Frame = module.Frame
+    f = Frame([0, 0, 1])
+    check((f.lateral, f.lateral_sign, f.ap, f.ap_sign) == (0, -1, 1, -1), "F1 convention without data")
+    f = Frame([0, 1, 0])
+    check((f.lateral, f.lateral_sign, f.ap, f.ap_sign) == (2, 1, 0, 1), "goat convention without data")
+    f = Frame([0, 0, 1], (np.array([-40.0, 30, 80]), np.array([40.0, 30, 80]),
+                          np.array([0.0, -10, 47]), np.array([0.0, 36, 80])))
+    check((f.lateral, f.lateral_sign, f.ap, f.ap_sign) == (0, 1, 1, -1),
+          f"mirrored F1 model: + x should be the subject's right: {f.label(0)}")
+    f = Frame([1, 0, 0], (np.array([0.0, 40, 5]), np.array([0.0, -40, 5]),
+                          np.array([0.0, 0, 50]), np.array([0.0, 0, 2])))
+    check(f.label(1) == "y lateral [mm]  (+ left)" and f.label(2) == "z antero-posterior [mm]  (+ anterior)"
+          and f.label(0) == "x vertical [mm]  (+ clench direction)",
+          f"x as the clench axis: {f.label(0)}, {f.label(1)}, {f.label(2)}")
+
+
+def check_own_regions(script, base):
+    """Per-tooth runs: unions of teeth (LDA, molars, ...) and the lower teeth (the same contacts
+    as the upper) are left out of the --times sum and of fig 6(b)'s total."""
+    module = load_plot_module(script)
+    own, note = module.own_regions(["LDA", "RDA", "LJ", "RJ"])
+    check(own == ["LDA", "RDA", "LJ", "RJ"] and note == "all regions", f"goat regions: {own}, {note}")
+    names = ["T16", "T26", "T36", "T46", "LJ", "RJ", "LDA", "RDA", "molars"]
+    own, note = module.own_regions(names)
+    check(own == ["T16", "T26", "LJ", "RJ"], f"own regions of a per-tooth model: {own}")
+    check("upper teeth" in note and "LDA, RDA, molars" in note, f"the note should say what is summed: {note}")
+    own, _ = module.own_regions(["T31", "T32", "LJ", "RJ", "LDA"])
+    check(own == ["T31", "T32", "LJ", "RJ"], f"lower teeth only: {own}")
+
+    # A run whose LDA and RDA are unions over antagonist teeth: T26/T36 carry LDA's contacts,
+    # T16/T46 RDA's, and 'molars' all four teeth's: the own regions still sum to 100 %.
+    run = write_run(os.path.join(base, "per_tooth"))
+    path = os.path.join(run, "resultants.csv")
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    extra = []
+    for row in rows:
+        for union, teeth in (("LDA", ("T26", "T36")), ("RDA", ("T16", "T46"))):
+            if row["region"] == union:
+                extra += [dict(row, region=n) for n in teeth]
+    molars = {}
+    for row in rows:
+        if row["region"] in ("LDA", "RDA"):
+            m = molars.setdefault(row["t_dimless"], dict(row, region="molars", resultant="none"))
+            m["vertical_share_pct"] = fmt(float(m["vertical_share_pct"]) + float(row["vertical_share_pct"])
+                                          if m is not row else float(row["vertical_share_pct"]))
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, RESULTANT_COLUMNS)
+        w.writeheader()
+        w.writerows(rows + extra + list(molars.values()))
+    proc = run_plot(script, run, "--out", os.path.join(base, "per_tooth_out"), "--times", "0.25,0.75")
+    check(proc.returncode == 0, f"per-tooth run failed:\n{proc.stderr}")
+    check("sum over own regions" in proc.stdout, f"the table should say what 'sum' adds up:\n{proc.stdout}")
+    table = parse_table(proc.stdout)
+    if check("sum" in table and "T46" in table and "molars" in table, f"per-tooth table:\n{proc.stdout}"):
+        check(all(abs(v - 100) < 0.5 for v in table["sum"]),
+              f"the own regions (upper teeth, LJ, RJ) should sum to 100 %: {table['sum']}")
+
+
+def write_compare_case(run_dir, name, lj_shift_mm=0.0, share_scale=None):
+    """A goat-style run (write_run) renamed, with LJ's action point moved and shares rescaled,
+    so that the cases differ."""
+    write_run(run_dir)
+    path = os.path.join(run_dir, "resultants.csv")
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    for row in rows:
+        if row["region"] == "LJ" and row["ax_mm"]:
+            row["ax_mm"] = fmt(float(row["ax_mm"]) + lj_shift_mm)
+        if share_scale and row["region"] in share_scale:
+            for c in ("vertical_share_pct", "F_over_clench"):
+                row[c] = fmt(float(row[c]) * share_scale[row["region"]])
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, RESULTANT_COLUMNS)
+        w.writeheader()
+        w.writerows(rows)
+    with open(os.path.join(run_dir, "summary.json")) as f:
+        summary = json.load(f)
+    summary["scenario"]["name"] = name
+    for phase in summary["phases"]:
+        for r, rec in phase["regions"].items():
+            rec["vertical_share_pct"] *= (share_scale or {}).get(r, 1.0)
+    # The stroke's end shares, so that both phases have bars.
+    summary["phases"][1]["regions"] = {r: {"vertical_share_pct": v * (share_scale or {}).get(r, 1.0)}
+                                       for r, v in {"LDA": 0.0, "RDA": 55.0, "LJ": 45.0, "RJ": 0.0}.items()}
+    with open(os.path.join(run_dir, "summary.json"), "w") as f:
+        json.dump(summary, f, indent=2)
+    return run_dir
+
+
+COMPARE_FIGURES = ["compare_fig5_vertical_shares.png", "compare_fig6_forces.png", "compare_shares_by_phase.png"]
+
+
+def check_compare(script, base, tmp):
+    a = write_compare_case(os.path.join(base, "compare_healthy"), "synthetic healthy")
+    b = write_compare_case(os.path.join(base, "compare_lowered"), "synthetic RDA lowered",
+                           lj_shift_mm=3.0, share_scale={"RDA": 0.5, "LJ": 1.2})
+    out = os.path.join(base, "compare_out")
+    proc = run_plot(script, "--compare", a, b, "--out", out)
+    check(proc.returncode == 0, f"--compare failed ({proc.returncode}):\n{proc.stderr}")
+    check("Traceback" not in proc.stderr, f"traceback in --compare:\n{proc.stderr}")
+    check(not proc.stderr.strip(), f"warnings in --compare of well-formed runs:\n{proc.stderr}")
+    for name in COMPARE_FIGURES:
+        check_png(os.path.join(out, name), "--compare")
+        check(name in proc.stdout, f"--compare: {name} is not among the files written:\n{proc.stdout}")
+    check(not any(os.path.exists(os.path.join(out, n)) for n in FIGURES),
+          "--compare should not write the single-run figures")
+
+    # In-process: legends name the cases by scenario name, line styles tell the cases apart.
+    module = load_plot_module(script)
+    catcher = FigureCatcher()
+    module.pyplot = lambda: catcher
+    module.compare_runs([a, b], os.path.join(base, "compare_out_inproc"), "action")
+    fig5, fig6, bars = catcher.figures
+    for label, fig in (("fig 5", fig5), ("fig 6", fig6), ("bars", bars)):
+        texts = " | ".join(figure_texts(fig))
+        check("synthetic healthy" in texts and "synthetic RDA lowered" in texts,
+              f"--compare {label}: the legend should name both cases: {texts}")
+    styles = {}
+    for line in fig5.axes[0].get_lines():
+        if line.get_label().startswith("_child") and len(line.get_xdata()) > 10:
+            styles.setdefault(line.get_color(), set()).add(line.get_linestyle())
+    check(len(styles) == 4 and all(v == {"-", "--"} for v in styles.values()),
+          f"--compare fig 5: four region colours, each solid (reference) and dashed: {styles}")
+    ylabels = [ax.get_ylabel() for ax in fig6.axes]
+    check(any(y.startswith("az  [mm]\nlateral") for y in ylabels), f"--compare fig 6 rows: {ylabels}")
+    panels = [ax for ax in bars.axes if ax.patches]
+    check(len(panels) == 2, f"--compare bars: one panel per phase, got {len(panels)}")
+    if panels:
+        heights = [p.get_height() for p in panels[0].patches]
+        check(len(heights) == 8, f"--compare bars: 4 regions x 2 cases in the clench: {len(heights)}")
+        # Bars case by case (the reference's four, then the other's): RDA 14 %, then 7 %.
+        check(abs(heights[1] - 14.0) < 0.5 and abs(heights[5] - 7.0) < 0.5,
+              f"--compare bars: RDA's shares should be 14 and 7 %: {heights}")
+
+    # More cases than two, and per-tooth models: only LDA, RDA, LJ, RJ are overlaid.
+    c = write_run(os.path.join(tmp, "compare_teeth"), extra_regions=8)
+    catcher = FigureCatcher()
+    module.pyplot = lambda: catcher
+    with contextlib.redirect_stderr(io.StringIO()):
+        module.compare_runs([a, b, c], os.path.join(tmp, "compare3"), "action")
+    regions = [t.get_text() for t in catcher.figures[2].axes[0].get_xticklabels()]
+    check(regions == ["LDA", "RDA", "LJ", "RJ"], f"--compare with a per-tooth case: bars for {regions}")
+    check_png(os.path.join(tmp, "compare3", "compare_fig5_vertical_shares.png"), "--compare 3 cases")
+
+    # Malformed: one line naming the file, exit code != 0, no traceback, nothing written.
+    no_summary = os.path.join(tmp, "compare_no_summary")
+    shutil.copytree(b, no_summary, ignore=shutil.ignore_patterns("*.png"))
+    os.remove(os.path.join(no_summary, "summary.json"))
+    bad_out = os.path.join(tmp, "compare_bad_out")
+    check_one_error(run_plot(script, "--compare", a, no_summary, "--out", bad_out),
+                    "--compare, a case without summary.json", ["compare_no_summary", "summary.json"])
+    check(not os.path.exists(bad_out), "--compare with a malformed case should write nothing")
+    no_resultants = os.path.join(tmp, "compare_no_resultants")
+    shutil.copytree(b, no_resultants, ignore=shutil.ignore_patterns("*.png"))
+    os.remove(os.path.join(no_resultants, "resultants.csv"))
+    check_one_error(run_plot(script, "--compare", a, no_resultants, "--out", bad_out),
+                    "--compare, a case without resultants.csv", ["compare_no_resultants", "resultants.csv"])
+    check_one_error(run_plot(script, "--compare", a, os.path.join(tmp, "nowhere"), "--out", bad_out),
+                    "--compare, a missing folder", ["nowhere"])
+    check_one_error(run_plot(script, "--compare", a, "--out", bad_out), "--compare, one case", ["two"])
+    check_one_error(run_plot(script, "--compare", a, b), "--compare without --out", ["--out"])
+    check_one_error(run_plot(script, a, "--compare", a, b, "--out", bad_out), "RUN_DIR and --compare",
+                    ["RUN_DIR", "--compare"])
+
+
+def write_sweep(sweep_dir, grid):
+    """A sweep folder as `quern sweep` collects it: sweep.json and the tidy sweep.csv.
+    grid: {parameter: values}; the first parameter is the one plotted along x."""
+    os.makedirs(sweep_dir, exist_ok=True)
+    names = list(grid)
+    combos = [()]
+    for n in names:
+        combos = [c + (v,) for c in combos for v in grid[n]]
+    cases, rows = [], []
+    for k, values in enumerate(combos):
+        p = dict(zip(names, values))
+        case = f"case_{k:03d}"
+        cases.append({"id": case, "dir": os.path.join(sweep_dir, "cases", case), "parameters": p})
+        lift = p[names[0]]
+        stiff = p[names[1]] / 60000.0 if len(names) > 1 else 1.0
+        rda = min(40.0, 5.0 * lift * stiff)
+        for phase, shares in (("static_clench", {"LDA": 22.0, "RDA": rda, "LJ": 34.0 - rda / 3, "RJ": 44.0 - 2 * rda / 3}),
+                              ("stroke", {"LDA": 0.0, "RDA": 44.0 + 5 * lift * stiff, "LJ": 44.0 - 2 * lift,
+                                          "RJ": 12.0 - 3 * lift * stiff + 2 * lift})):
+            for region, share in shares.items():
+                share = max(share, 0.0)
+                rows.append([case, *values, phase, region, share, share / 90.0, 0.1 * share, share, -0.2 * share,
+                             "" if share == 0 else 5.0, "" if share == 0 else 10.0, "" if share == 0 else 38.0,
+                             int(share * 3)])
+    with open(os.path.join(sweep_dir, "sweep.json"), "w") as f:
+        json.dump({"name": os.path.basename(sweep_dir), "parameters": names, "cases": cases}, f, indent=2)
+    with open(os.path.join(sweep_dir, "sweep.csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["case", *names, "phase", "region", "vertical_share_pct", "F_over_clench", "Fx_N",
+                    "Fy_N", "Fz_N", "ax_mm", "ay_mm", "az_mm", "contact_nodes"])
+        for row in rows:
+            w.writerow([c if isinstance(c, str) else fmt(c) for c in row])
+    return sweep_dir
+
+
+SWEEP_FIGURES = ["sweep_shares.png", "sweep_forces.png"]
+
+
+def check_sweep(script, base, tmp):
+    module = load_plot_module(script)
+    for label, grid in (("one parameter", {"lift_mm": [0.5 * k for k in range(9)]}),
+                        ("2-parameter grid", {"lift_mm": [0.0, 1.0, 2.0], "stiffness_N_per_m": [30000.0, 60000.0, 90000.0]}),
+                        ("3 parameters", {"lift_mm": [0.0, 2.0], "stiffness_N_per_m": [30000.0, 60000.0], "mu": [0.02, 0.1]})):
+        sweep = write_sweep(os.path.join(base, f"sweep_{len(grid)}"), grid)
+        proc = run_plot(script, "--sweep", sweep)
+        check(proc.returncode == 0, f"--sweep ({label}) failed ({proc.returncode}):\n{proc.stderr}")
+        check("Traceback" not in proc.stderr, f"traceback in --sweep ({label}):\n{proc.stderr}")
+        check(not proc.stderr.strip(), f"warnings in --sweep ({label}):\n{proc.stderr}")
+        for name in SWEEP_FIGURES:
+            check_png(os.path.join(sweep, name), f"--sweep ({label})")
+        # The axes: the first parameter as written, one panel per phase, one line per region
+        # (times the other parameters' combinations), a marker at every case.
+        catcher = FigureCatcher()
+        module.pyplot = lambda: catcher
+        module.plot_sweep(sweep, os.path.join(tmp, f"sweep_inproc_{len(grid)}"))
+        shares, forces = catcher.figures
+        panels = [ax for ax in shares.axes if ax.get_lines()]
+        check(len(panels) == 2 and all(ax.get_xlabel() == "lift_mm" for ax in panels),
+              f"--sweep ({label}): two panels with x labelled lift_mm: {[ax.get_xlabel() for ax in panels]}")
+        groups = math.prod(len(v) for v in list(grid.values())[1:])
+        # Data lines, not the zero line (axhline: x = [0, 1] in axes units).
+        lines = [ln for ln in panels[0].get_lines()
+                 if len(ln.get_xdata()) > 1 and list(ln.get_xdata()) != [0, 1]]
+        check(len(lines) == 4 * groups, f"--sweep ({label}): {4 * groups} lines a panel, got {len(lines)}")
+        check(all(ln.get_marker() not in (None, "None", "") for ln in lines), f"--sweep ({label}): no markers")
+        check(len({ln.get_linestyle() for ln in lines}) == min(groups, 8),
+              f"--sweep ({label}): one line style per value of the other parameters")
+        rda = next(ln for ln in lines if ln.get_color() == "#d62728")
+        check(list(rda.get_xdata()) == sorted(grid["lift_mm"]), f"--sweep ({label}): x = lift_mm, sorted")
+        texts = " | ".join(figure_texts(shares) + figure_texts(forces))
+        if len(grid) > 1:
+            check("stiffness_N_per_m = 60000" in texts, f"--sweep ({label}): the legend should name the "
+                                                        f"second parameter's values: {texts}")
+        check("|F| / clench force  [-]" in texts and "vertical share" in texts,
+              f"--sweep ({label}): y labels: {texts}")
+
+    # --out puts the PNGs elsewhere; a case without results is named in the title.
+    sweep = os.path.join(base, "sweep_1")
+    with open(os.path.join(sweep, "sweep.csv")) as f:
+        lines = [ln for ln in f.read().splitlines() if not ln.startswith("case_004,")]
+    partial = os.path.join(tmp, "sweep_partial")
+    os.makedirs(partial)
+    shutil.copy(os.path.join(sweep, "sweep.json"), partial)
+    with open(os.path.join(partial, "sweep.csv"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+    out = os.path.join(tmp, "sweep_partial_out")
+    proc = run_plot(script, "--sweep", partial, "--out", out)
+    check(proc.returncode == 0, f"--sweep with a missing case failed:\n{proc.stderr}")
+    for name in SWEEP_FIGURES:
+        check_png(os.path.join(out, name), "--sweep --out")
+    catcher = FigureCatcher()
+    module.pyplot = lambda: catcher
+    module.plot_sweep(partial, os.path.join(tmp, "sweep_partial_inproc"))
+    check("case_004" in catcher.figures[0]._suptitle.get_text(),
+          f"--sweep: the case without results should be named: {catcher.figures[0]._suptitle.get_text()}")
+
+    # Malformed sweep folders: one line naming the file (and the column).
+    empty = os.path.join(tmp, "sweep_empty")
+    os.makedirs(empty)
+    check_one_error(run_plot(script, "--sweep", empty), "--sweep without sweep.json", ["sweep.json"])
+    no_csv = os.path.join(tmp, "sweep_no_csv")
+    os.makedirs(no_csv)
+    shutil.copy(os.path.join(sweep, "sweep.json"), no_csv)
+    check_one_error(run_plot(script, "--sweep", no_csv), "--sweep without sweep.csv", ["sweep.csv"])
+    no_param = os.path.join(tmp, "sweep_no_param")
+    os.makedirs(no_param)
+    shutil.copy(os.path.join(sweep, "sweep.json"), no_param)
+    drop_column(os.path.join(sweep, "sweep.csv"), os.path.join(no_param, "sweep.csv"), "lift_mm")
+    check_one_error(run_plot(script, "--sweep", no_param), "--sweep, sweep.csv without the parameter",
+                    ["sweep.csv", "lift_mm"])
+    garbled = os.path.join(tmp, "sweep_garbled")
+    os.makedirs(garbled)
+    shutil.copy(os.path.join(sweep, "sweep.csv"), garbled)
+    with open(os.path.join(garbled, "sweep.json"), "w") as f:
+        f.write('{"name": "x", "parameters": ["lift_mm"], "cases": [')
+    check_one_error(run_plot(script, "--sweep", garbled), "--sweep, sweep.json not JSON", ["sweep.json", "JSON"])
+    with open(os.path.join(garbled, "sweep.json"), "w") as f:
+        json.dump({"name": "x", "parameters": [], "cases": []}, f)
+    check_one_error(run_plot(script, "--sweep", garbled), "--sweep without parameters", ["sweep.json", "parameters"])
+    check_one_error(run_plot(script, "--sweep", sweep, "--times", "0.5"), "--sweep with --times", ["--times"])
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("script", nargs="?", default=DEFAULT_SCRIPT)
@@ -645,6 +1052,12 @@ def main():
         # 5-8. The virtual T-Scan on a synthetic human run.
         check_orientation(script)
         check_human_run(script, base, tmp)
+
+        # 9-12. The frames (goat and F1), own regions, --compare and --sweep.
+        check_frames(script, base)
+        check_own_regions(script, base)
+        check_compare(script, base, tmp)
+        check_sweep(script, base, tmp)
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
 

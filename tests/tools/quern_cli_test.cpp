@@ -133,6 +133,37 @@ TEST(QuernCli, InfoDescribesTheModel) {
     EXPECT_THAT(r.out, HasSubstr(text));
 }
 
+TEST(QuernCli, InfoPrintsTheEffectiveScenarioAfterAllChanges) {
+  // A derived case: the base plus a moved arch, a removed part and a changed friction. info
+  // lists the changes and prints the resolved scenario they give (the same JSON as summary.json).
+  testing::TempDir dir;
+  const std::string derived = dir.write("derived.yaml", "base: " + sourcePath("tests/scenarios/data/goat_small.yaml") +
+                                                            "\nname: derived\n"
+                                                            "contact: {friction: {mu: 0.05}}\n"
+                                                            "edits:\n"
+                                                            "  - move: {region: RDA, translate_mm: [0, -4, 0]}\n");
+  const Result r = run("info " + derived, dir);
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_THAT(r.out, HasSubstr("derived from"));
+  EXPECT_THAT(r.out, HasSubstr("changes, in order:"));
+  EXPECT_THAT(r.out, HasSubstr("\"translate_mm\":[0.0,-4.0,0.0]"));
+  EXPECT_THAT(r.out, HasSubstr("Effective scenario"));
+  EXPECT_THAT(r.out, HasSubstr("\"name\": \"derived\""));
+  EXPECT_THAT(r.out, HasSubstr("\"mu\": 0.05"));
+}
+
+TEST(QuernCli, GenerateWritesEveryRegisteredJawAsMeshes) {
+  testing::TempDir dir;
+  const Result r = run("generate human_jaw --edge-mm 1.0 --format stl --out " + dir.file("human"), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  for (const char* part : {"T11", "T48", "lower_LJ", "upper_RJ"}) EXPECT_THAT(r.out, HasSubstr(part));
+  EXPECT_THAT(r.out, HasSubstr("landmark mandible_centre"));
+  const Result unknown = run("generate horse_jaw --out " + dir.file("x"), dir);
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_THAT(unknown.err, HasSubstr("goat_jaw"));
+  EXPECT_THAT(unknown.err, HasSubstr("human_jaw"));
+}
+
 TEST(QuernCli, AnUnknownKeyNamesFileKeyAndLine) {
   testing::TempDir dir;
   BoxScenario s(dir);

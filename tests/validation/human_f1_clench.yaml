@@ -74,6 +74,7 @@ contact:
     - RJ
 
 report_regions:             # label patterns (quoted: '?' is special in YAML flow lists)
+  teeth: ["T*"]             # the whole bite
   LDA: ["T2?", "T3?"]           # left dental arch (upper and lower left teeth)
   RDA: ["T1?", "T4?"]
   incisors: ["T?1", "T?2"]

@@ -7,7 +7,9 @@ namespace quern::generators {
 
 namespace {
 
-double logistic(double x) { return 1.0 / (1.0 + std::exp(-x)); }
+double logistic(double x) {
+  return 1.0 / (1.0 + std::exp(-x));
+}
 
 // 4-point Gauss-Legendre nodes and weights on [-1, 1].
 constexpr double kGaussX[4] = {-0.8611363115940526, -0.3399810435848563, 0.3399810435848563,
@@ -53,8 +55,7 @@ Eigen::Vector2d HumanArch::integrate(double s0, double s1) const {
 
 Eigen::Vector2d HumanArch::point(double s) const {
   const double clamped = std::clamp(s, 0.0, step_ * static_cast<double>(table_.size() - 1));
-  const std::size_t k =
-      std::min(static_cast<std::size_t>(clamped / step_), table_.size() - 1);
+  const std::size_t k = std::min(static_cast<std::size_t>(clamped / step_), table_.size() - 1);
   return table_[k] + integrate(static_cast<double>(k) * step_, clamped);
 }
 
@@ -74,10 +75,10 @@ double HumanArch::lowerParameterOfUpperArc(double upper_arc) const {
 }
 
 double CrownFootprint::jacobianDeterminant(double u, double v) const {
-  const Eigen::Vector2d du = (1.0 - v) * (distal_lingual - mesial_lingual) +
-                             v * (distal_buccal - mesial_buccal);
-  const Eigen::Vector2d dv = (1.0 - u) * (mesial_buccal - mesial_lingual) +
-                             u * (distal_buccal - distal_lingual);
+  const Eigen::Vector2d du =
+      (1.0 - v) * (distal_lingual - mesial_lingual) + v * (distal_buccal - mesial_buccal);
+  const Eigen::Vector2d dv =
+      (1.0 - u) * (mesial_buccal - mesial_lingual) + u * (distal_buccal - distal_lingual);
   return du.x() * dv.y() - du.y() * dv.x();
 }
 

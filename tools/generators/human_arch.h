@@ -4,15 +4,20 @@
 // The lower crowns' centre line L(s) is given by its tangent angle theta(s) along the arc length s
 // from the midline (theta = 0: along +x, labial face toward -y):
 //   L(s) = (0, arch_front_y) + integral_0^s (cos theta, sin theta) ds.
-// Its outward (buccal, labial) normal is n(s) = (sin theta, -cos theta). The upper crowns' centre
+// Its outward (buccal, labial) normal is n(s) = (sin theta, -cos theta). With theta rising along
+// a logistic step (human_jaw_recipe.h) the arch has a flat incisor segment, rounded canine corners
+// and straight, diverging posterior segments, like a catenary's; with the recipe's crown widths
+// it passes within 1.1 mm of F1's lower crown centroids, where the best parabola-like (hyperbolic)
+// arch misses them by up to 2.9 mm. The upper crowns' centre
 // line is the parallel curve U(s) = L(s) + D n(s) (D = upper_arch_offset); its arc length is
 // s + D theta(s), since d(arc)/ds = 1 + D dtheta/ds and theta(0) = 0.
 //
 // Each crown occupies its mesio-distal width along its centre line, from the midline on: its
 // footprint is the quadrilateral between the normals at its mesial and distal contact points,
 // its bucco-lingual width across the line (the lower incisors' labial faces flush with the
-// central incisor's, so that their incisal edges form one curve). Neighbouring crowns share the normal between them,
-// so footprints of one quadrant never overlap, and the central incisors meet at x = 0.
+// central incisor's, so that their incisal edges form one curve). Neighbouring crowns share the
+// normal between them, so footprints of one quadrant never overlap, and the central incisors meet
+// at x = 0.
 #pragma once
 
 #include <Eigen/Core>
@@ -36,8 +41,8 @@ class HumanArch {
 
  private:
   double theta_inf_, corner_arc_, corner_length_, front_y_, offset_, g0_;
-  double step_;                          // table spacing along s
-  std::vector<Eigen::Vector2d> table_;   // L at s = k step
+  double step_;                         // table spacing along s
+  std::vector<Eigen::Vector2d> table_;  // L at s = k step
   Eigen::Vector2d integrate(double s0, double s1) const;
 };
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <stdexcept>
 
 #include "engine/geometry/mass_properties.h"
 #include "tools/generators/human_arch.h"
@@ -66,15 +67,44 @@ struct Crown {
   std::unique_ptr<FacetPlan> surface;
 };
 
+double monsonZ(const Vec3& centre, double radius, double x, double y) {
+  const double dx = x - centre.x(), dy = y - centre.y();
+  return centre.z() - std::sqrt(radius * radius - dx * dx - dy * dy);
+}
+
+// The lower left first molar's occlusal-table centre and mesiobuccal cusp tip, template frame,
+// before seating.
+struct FirstMolar {
+  Vec3 centre, mesiobuccal;
+};
+
+FirstMolar lowerFirstMolar(const HumanJawRecipe& r, const Vec3& monson_centre) {
+  const HumanArch arch(r);
+  for (const ToothPlan& t : humanLeftCrowns(r, arch)) {
+    if (t.jaw != Jaw::kLower || t.number != 6) continue;
+    const CrownFootprint& f = t.footprint;
+    const CrownRelief relief(r, Jaw::kLower, 6, f.mesiodistal_m, f.buccolingual_m);
+    auto on = [&](double m, double d) {
+      const Eigen::Vector2d p = f.at(m / f.mesiodistal_m + 0.5, d / f.buccolingual_m + 0.5);
+      return Vec3(p.x(), p.y(),
+                  monsonZ(monson_centre, r.monson_radius_m, p.x(), p.y()) + relief(m, d));
+    };
+    const Cusp& mb = relief.cusps().front();
+    return {on(0.0, 0.0), on(mb.m, mb.d)};
+  }
+  throw std::logic_error("human jaw: no lower first molar");
+}
+
 }  // namespace
 
 HumanJawLayout humanJawLayout(const HumanJawRecipe& r) {
   HumanJawLayout l;
   const double R = r.monson_radius_m;
-  l.incisal_point_template = Vec3(0.0, r.arch_front_y_m - 0.5 * r.lower_buccolingual_m[0],
-                                  r.incisal_z_m);
+  l.incisal_point_template =
+      Vec3(0.0, r.arch_front_y_m - 0.5 * r.lower_buccolingual_m[0], r.incisal_z_m);
   const double dy = l.incisal_point_template.y() - r.monson_centre_y_m;
-  l.monson_centre_template = Vec3(0.0, r.monson_centre_y_m, r.incisal_z_m + std::sqrt(R * R - dy * dy));
+  l.monson_centre_template =
+      Vec3(0.0, r.monson_centre_y_m, r.incisal_z_m + std::sqrt(R * R - dy * dy));
   const JointFrame joint = leftJointFrame(r);
   const double a = joint.semi_axes.x(), b = joint.semi_axes.y(), alpha = r.condyle_axis_angle_rad;
   const double lateral = joint.centre.x() + std::hypot(a * std::cos(alpha), b * std::sin(alpha));
@@ -85,10 +115,15 @@ HumanJawLayout humanJawLayout(const HumanJawRecipe& r) {
   l.fixed_point = Vec3(0.0, joint.centre.y(), joint.centre.z());
   l.factor = Vec3(r.width_m / l.template_width_m, r.length_m / l.template_length_m,
                   r.height_m / l.template_height_m);
+  const Vec3 mb = lowerFirstMolar(r, l.monson_centre_template).mesiobuccal;
+  const Vec3& inc = l.incisal_point_template;
+  l.occlusal_tilt_rad = std::atan2(mb.z() - inc.z(), mb.y() - inc.y());
   return l;
 }
 
-PartSet generateHumanJaw(const HumanJawRecipe& recipe) { return generateHumanJaw(recipe, nullptr); }
+PartSet generateHumanJaw(const HumanJawRecipe& recipe) {
+  return generateHumanJaw(recipe, nullptr);
+}
 
 PartSet generateHumanJaw(const HumanJawRecipe& r, HumanJawReport* report) {
   validateHumanJawRecipe(r);
@@ -97,10 +132,7 @@ PartSet generateHumanJaw(const HumanJawRecipe& r, HumanJawReport* report) {
   const double back = r.back_edge_factor * h;
   const Vec3 c_m = layout.monson_centre_template;
   const double R = r.monson_radius_m;
-  auto sphere = [&c_m, R](double x, double y) {
-    const double dx = x - c_m.x(), dy = y - c_m.y();
-    return c_m.z() - std::sqrt(R * R - dx * dx - dy * dy);
-  };
+  auto sphere = [&c_m, R](double x, double y) { return monsonZ(c_m, R, x, y); };
   auto scaled = [&layout](const Vec3& p) { return layout.apply(p); };
   auto scaledPlan = [&layout](const Eigen::Vector2d& p) {
     return Eigen::Vector2d(layout.factor.x() * p.x(), layout.factor.y() * p.y());
@@ -112,16 +144,15 @@ PartSet generateHumanJaw(const HumanJawRecipe& r, HumanJawReport* report) {
   for (const ToothPlan& plan : humanLeftCrowns(r, arch)) {
     const CrownFootprint& f = plan.footprint;
     CrownGrid grid;
-    grid.cells_u = cellsFor(
-        (scaledPlan(f.at(1.0, 0.5)) - scaledPlan(f.at(0.0, 0.5))).norm(), h);
-    grid.cells_v = cellsFor(
-        (scaledPlan(f.at(0.5, 1.0)) - scaledPlan(f.at(0.5, 0.0))).norm(), h);
+    grid.cells_u = cellsFor((scaledPlan(f.at(1.0, 0.5)) - scaledPlan(f.at(0.0, 0.5))).norm(), h);
+    grid.cells_v = cellsFor((scaledPlan(f.at(0.5, 1.0)) - scaledPlan(f.at(0.5, 0.0))).norm(), h);
     grid.back_spacing_m = back;
     const CrownRelief relief(r, plan.jaw, plan.number, f.mesiodistal_m, f.buccolingual_m);
     TriMesh mesh = crownSolid(f, plan.jaw, sphere, relief, r.crown_depth_m, grid);
     for (Vec3& p : mesh.vertices) p = scaled(p);
     const std::string region = toothName(plan.jaw, true, plan.number);
-    Crown c{plan, {partName(plan.jaw, region), plan.jaw, region, std::move(mesh), true},
+    Crown c{plan,
+            {partName(plan.jaw, region), plan.jaw, region, std::move(mesh), true},
             static_cast<std::size_t>(grid.cells_u + 1) * static_cast<std::size_t>(grid.cells_v + 1),
             nullptr};
     (plan.jaw == Jaw::kUpper ? upper : lower).push_back(std::move(c));
@@ -129,8 +160,8 @@ PartSet generateHumanJaw(const HumanJawRecipe& r, HumanJawReport* report) {
   const std::size_t n = lower.size();
   for (std::size_t j = 0; j < n; ++j) {
     const std::string region = toothName(Jaw::kLower, false, lower[j].plan.number);
-    Crown c{lower[j].plan, mirrored(lower[j].part, partName(Jaw::kLower, region), region), lower[j].functional,
-            nullptr};
+    Crown c{lower[j].plan, mirrored(lower[j].part, partName(Jaw::kLower, region), region),
+            lower[j].functional, nullptr};
     lower.push_back(std::move(c));
   }
   for (std::vector<Crown>* set : {&upper, &lower})
@@ -174,19 +205,9 @@ PartSet generateHumanJaw(const HumanJawRecipe& r, HumanJawReport* report) {
 
   // 3. Joints. The occlusal plane runs through the incisal point and the lower first molars'
   // mesiobuccal cusp tips; its tilt (template, before seating) sets the eminence.
-  const CrownFootprint* m1 = nullptr;
-  for (const Crown& c : lower)
-    if (c.plan.number == 6) m1 = &c.plan.footprint;
-  const CrownRelief m1_relief(r, Jaw::kLower, 6, m1->mesiodistal_m, m1->buccolingual_m);
-  auto onLowerM1 = [&](double m, double d) {
-    const Eigen::Vector2d p = m1->at(m / m1->mesiodistal_m + 0.5, d / m1->buccolingual_m + 0.5);
-    return Vec3(p.x(), p.y(), sphere(p.x(), p.y()) + m1_relief(m, d));
-  };
-  const Vec3 bite_template = onLowerM1(0.0, 0.0);
-  const Cusp& mb = m1_relief.cusps().front();
-  const Vec3 mb_template = onLowerM1(mb.m, mb.d);
+  const FirstMolar m1 = lowerFirstMolar(r, c_m);
   const Vec3& inc = layout.incisal_point_template;
-  const double tilt = std::atan2(mb_template.z() - inc.z(), mb_template.y() - inc.y());
+  const double tilt = layout.occlusal_tilt_rad;
   const JointFrame joint = leftJointFrame(r);
   auto scaledLength = [&layout](const Vec3& axis, double length) {
     return layout.factor.cwiseProduct(axis).norm() * length;
@@ -211,14 +232,14 @@ PartSet generateHumanJaw(const HumanJawRecipe& r, HumanJawReport* report) {
   // The roof's height over the condyle's top bounds the closest approach from above; a closer
   // pair lies within that distance in plan too.
   const Vec3 pole = scaled(joint.pole());
-  double search = *fossa_plan.heightAt(pole.x(), pole.y(), false) - pole.z();
+  double search = fossa_plan.heightAt(pole.x(), pole.y(), false).value() - pole.z();
   Approach seat;
   double joint_shift = 0.0;
   for (int iteration = 0; iteration < 8; ++iteration) {
     seat = closestApproach(condyle_plan, fossa_plan, search);
+    if (std::abs(r.joint_gap_m - seat.distance_m) <= 1e-12) break;  // round-off of 0.1 m
     const Vec3 normal = (seat.on_upper - seat.on_lower).normalized();
     const double dz = (r.joint_gap_m - seat.distance_m) / normal.z();
-    if (std::abs(r.joint_gap_m - seat.distance_m) <= 1e-12) break;
     lift(fossa, dz);
     search = seat.distance_m + std::abs(dz);  // the same pair, moved, bounds the next one
     joint_shift += dz;
@@ -244,11 +265,11 @@ PartSet generateHumanJaw(const HumanJawRecipe& r, HumanJawReport* report) {
   const Vec3 top = scaled(joint.pole());
   const Vec3 menton = scaled(Vec3(0.0, r.menton_y_m, r.menton_z_m));
   const double posterior =
-      layout.fixed_point.y() + layout.factor.y() * (layout.template_length_m +
-                                                    inc.y() - layout.fixed_point.y());
+      layout.fixed_point.y() +
+      layout.factor.y() * (layout.template_length_m + inc.y() - layout.fixed_point.y());
   const Vec3 incisal = scaled(inc);
   // Bite point: midway between the lower and the upper first molar's occlusal-table centres.
-  Vec3 lower_m1 = scaled(bite_template), mb_cusp = scaled(mb_template), upper_m1 = lower_m1;
+  Vec3 lower_m1 = scaled(m1.centre), mb_cusp = scaled(m1.mesiobuccal), upper_m1 = lower_m1;
   for (std::size_t j = 0; j < n; ++j)
     if (lower[j].plan.number == 6) lower_m1.z() += lower_raise[j], mb_cusp.z() += lower_raise[j];
   for (std::size_t i = 0; i < upper.size(); ++i) {
@@ -280,7 +301,6 @@ PartSet generateHumanJaw(const HumanJawRecipe& r, HumanJawReport* report) {
 
   if (report) {
     report->layout = layout;
-    report->occlusal_tilt_rad = tilt;
     report->joint_gap_m = seat.distance_m;
     report->joint_shift_m = joint_shift;
     report->crown_shifts.clear();

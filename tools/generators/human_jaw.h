@@ -10,7 +10,8 @@
 // - arch form with a flat incisor segment, rounded canine corners and straight posterior segments
 //   (tools/generators/human_arch.h); typical adult crown sizes (Wheeler's Dental Anatomy); the
 //   upper arch larger by upper_arch_offset, so the upper incisors overlap the lower ones labially
-//   (overjet ~2.5 mm, overbite ~2.3 mm) and the upper buccal cusps lie outside the lower ones;
+//   (overbite 2.3 mm, overjet 2.3 mm from the upper incisal edge) and the upper buccal cusps lie
+//   outside the lower ones;
 // - crowns (tools/generators/human_tooth.h): incisal edges, canine cusps, premolars with buccal
 //   and lingual cusps, molars with four cusps (lower first molar five), all smooth;
 // - curves of Spee and Wilson: every crown's relief sits on one Monson sphere centred above the
@@ -55,13 +56,16 @@ struct HumanJawRecipe;  // defined in human_jaw_recipe.h
 
 // The template's measured size and the scaling that makes the subject (human_jaw_recipe.h).
 struct HumanJawLayout {
-  double template_width_m = 0.0;   // W0: outer borders of the condyles
-  double template_length_m = 0.0;  // L0: condyles' posterior border to the lower incisors
-  double template_height_m = 0.0;  // H0: condyle tops to the menton
+  double template_width_m = 0.0;    // W0: outer borders of the condyles
+  double template_length_m = 0.0;   // L0: condyles' posterior border to the lower incisors
+  double template_height_m = 0.0;   // H0: condyle tops to the menton
   Vec3 fixed_point = Vec3::Zero();  // midpoint of the condyle-head centres (template)
   Vec3 factor = Vec3::Ones();       // (width / W0, length / L0, height / H0)
   Vec3 incisal_point_template = Vec3::Zero();
   Vec3 monson_centre_template = Vec3::Zero();
+  // Template occlusal plane (incisal point, lower first molars' mesiobuccal cusp tips) to the
+  // x-y plane, rising posteriorly: the eminence slope is laid out from it.
+  double occlusal_tilt_rad = 0.0;
   Vec3 apply(const Vec3& p) const { return fixed_point + factor.cwiseProduct(p - fixed_point); }
 };
 
@@ -70,9 +74,8 @@ HumanJawLayout humanJawLayout(const HumanJawRecipe& recipe);
 // What generation measured and did to reach the rest pose.
 struct HumanJawReport {
   HumanJawLayout layout;
-  double occlusal_tilt_rad = 0.0;  // occlusal plane to the x-y plane, rising posteriorly
-  double joint_gap_m = 0.0;        // closest approach of the articular meshes after seating
-  double joint_shift_m = 0.0;      // vertical move of the fossae that made it joint_gap
+  double joint_gap_m = 0.0;    // closest approach of the articular meshes after seating
+  double joint_shift_m = 0.0;  // vertical move of the fossae that made it joint_gap
   // Left-side crowns (right: the same): upper ones' vertical seating shift, lower ones' rise.
   std::vector<std::pair<std::string, double>> crown_shifts;
 };

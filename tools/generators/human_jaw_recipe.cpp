@@ -99,13 +99,14 @@ void applyHumanJawRecipe(io::YamlMap& map, HumanJawRecipe& r) {
   readLength(map, "condyle_anteroposterior", r.condyle_anteroposterior_m, positive);
   readLength(map, "condyle_vertical", r.condyle_vertical_m, positive);
   readAngle(map, "condyle_axis_angle", r.condyle_axis_angle_rad, Range::closed(0.0, 30.0 * deg));
-  readLength(map, "joint_gap", r.joint_gap_m, Range::closed(0.0, 3.0 * mm));
+  readLength(map, "joint_gap", r.joint_gap_m, {0.0, 3.0 * mm, false});  // (0, 3] mm
   readAngle(map, "eminence_slope", r.eminence_slope_rad, Range::closed(25.0 * deg, 40.0 * deg));
   readLength(map, "eminence_height", r.eminence_height_m, positive);
   readLength(map, "fossa_anteroposterior_radius", r.fossa_anteroposterior_radius_m, positive);
   readLength(map, "fossa_mediolateral_radius", r.fossa_mediolateral_radius_m, positive);
   readLength(map, "eminence_crest_radius", r.eminence_crest_radius_m, positive);
-  readAngle(map, "postglenoid_slope", r.postglenoid_slope_rad, Range::closed(10.0 * deg, 70.0 * deg));
+  readAngle(map, "postglenoid_slope", r.postglenoid_slope_rad,
+            Range::closed(10.0 * deg, 70.0 * deg));
   readLength(map, "fossa_margin", r.fossa_margin_m, positive);
   readLength(map, "joint_block_depth", r.joint_block_depth_m, positive);
 
@@ -183,29 +184,28 @@ void validateHumanJawRecipe(const HumanJawRecipe& r, const std::string& file) {
   const Eigen::Matrix2d d_inv =
       Eigen::Vector2d(1.0 / layout.factor.x(), 1.0 / layout.factor.y()).asDiagonal();
   auto scaledCurvature = [&](double along_axis, double across_axis) {
-    const Eigen::Matrix2d k = axes * Eigen::Vector2d(along_axis, across_axis).asDiagonal() *
-                              axes.transpose();
+    const Eigen::Matrix2d k =
+        axes * Eigen::Vector2d(along_axis, across_axis).asDiagonal() * axes.transpose();
     return Eigen::Matrix2d(layout.factor.z() * d_inv * k * d_inv);
   };
-  const Eigen::Matrix2d k_condyle = scaledCurvature(s.z() / (s.x() * s.x()), s.z() / (s.y() * s.y()));
+  const Eigen::Matrix2d k_condyle =
+      scaledCurvature(s.z() / (s.x() * s.x()), s.z() / (s.y() * s.y()));
   const Eigen::Matrix2d k_roof =
       scaledCurvature(1.0 / r.fossa_mediolateral_radius_m, 1.0 / r.fossa_anteroposterior_radius_m);
   const Eigen::Matrix2d k_offset =
       k_condyle * (Eigen::Matrix2d::Identity() + r.joint_gap_m * k_condyle).inverse();
   const Eigen::Matrix2d margin = 0.5 * (k_offset - k_roof + (k_offset - k_roof).transpose());
   if (!(Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(margin).eigenvalues().minCoeff() > 0.0))
-    fail("the fossa roof curves as tightly as the condyle plus the joint gap (on this subject's "
-         "scaled jaw): raise fossa_anteroposterior_radius or fossa_mediolateral_radius");
-  const GlenoidSpec g = leftGlenoid(r, joint, 0.0);
+    fail(
+        "the fossa roof curves as tightly as the condyle plus the joint gap (on this subject's "
+        "scaled jaw): raise fossa_anteroposterior_radius or fossa_mediolateral_radius");
+  const GlenoidSpec g = leftGlenoid(r, joint, layout.occlusal_tilt_rad);
   if (!g.profile.valid())
     fail("eminence_height is too small for the fossa and crest radii: no straight slope is left");
   if (g.u_half_m >= std::sin(60.0 * units::kDegree) * r.fossa_mediolateral_radius_m)
     fail("fossa_mediolateral_radius is too small for the fossa's width");
   if (r.fossa_margin_m >= std::sin(60.0 * units::kDegree) * r.eminence_crest_radius_m)
     fail("fossa_margin must stay within the eminence crest's curve");
-  if (r.postglenoid_slope_rad <= 0.0 ||
-      g.t_posterior_m > r.fossa_anteroposterior_radius_m * 2.0 + r.fossa_margin_m)
-    fail("the fossa does not reach behind the condyle");
   if (joint.centre.x() - s.x() - r.fossa_margin_m <= 0.0)
     fail("the condyles reach the midsagittal plane");
 }

@@ -44,7 +44,7 @@ struct HumanJawRecipe {
   int teeth_per_jaw = 16;         // 16, or 14 without the third molars
 
   // Subject (seed, Table 5; the original model by default).
-  double length_m = 87.0 * mm;  // posterior border of the condyles to the anterior of the body
+  double length_m = 87.0 * mm;  // posterior border of the condyles to the lower incisors
   double width_m = 117.0 * mm;  // outer borders of the condyles
   double height_m = 71.0 * mm;  // condyle tops to the bottom of the body
 
@@ -60,13 +60,13 @@ struct HumanJawRecipe {
   double upper_arch_offset_m = 2.5 * mm;    // upper centre line outside the lower one
 
   // Crown sizes: mesio-distal (along the arch) and bucco-lingual (across it).
-  Teeth lower_mesiodistal_m{5.0 * mm, 5.5 * mm, 7.0 * mm, 7.0 * mm,
+  Teeth lower_mesiodistal_m{5.0 * mm, 5.5 * mm,  7.0 * mm,  7.0 * mm,
                             7.0 * mm, 11.0 * mm, 10.5 * mm, 10.0 * mm};
-  Teeth lower_buccolingual_m{6.0 * mm, 6.5 * mm, 7.5 * mm, 7.5 * mm,
+  Teeth lower_buccolingual_m{6.0 * mm, 6.5 * mm,  7.5 * mm,  7.5 * mm,
                              8.0 * mm, 10.5 * mm, 10.0 * mm, 9.5 * mm};
-  Teeth upper_mesiodistal_m{8.5 * mm, 6.5 * mm, 7.5 * mm, 7.0 * mm,
+  Teeth upper_mesiodistal_m{8.5 * mm, 6.5 * mm,  7.5 * mm, 7.0 * mm,
                             6.5 * mm, 10.0 * mm, 9.0 * mm, 8.5 * mm};
-  Teeth upper_buccolingual_m{7.0 * mm, 6.0 * mm, 8.0 * mm, 9.0 * mm,
+  Teeth upper_buccolingual_m{7.0 * mm, 6.0 * mm,  8.0 * mm,  9.0 * mm,
                              9.0 * mm, 11.0 * mm, 11.0 * mm, 10.0 * mm};
   double crown_depth_m = 4.0 * mm;  // crown block from the occlusal table to its back face
 
@@ -83,18 +83,19 @@ struct HumanJawRecipe {
   double crown_margin_drop_m = 0.6 * mm;   // how far the crown edge lies behind the table
 
   // Anterior crowns.
-  double incisal_guidance_rad = 55.0 * deg;  // upper incisors' lingual surface to the occlusal plane
-  double canine_guidance_rad = 45.0 * deg;   // upper canines' lingual slope
-  double upper_edge_inset_m = 0.7 * mm;      // upper incisal edge / canine tip from the labial face
+  double incisal_guidance_rad =
+      60.0 * deg;                           // upper incisors' lingual surface to the occlusal plane
+  double canine_guidance_rad = 45.0 * deg;  // upper canines' lingual slope
+  double upper_edge_inset_m = 0.7 * mm;     // upper incisal edge / canine tip from the labial face
   double lower_canine_tip_inset_m = 1.5 * mm;
-  double lingual_fossa_depth_m = 2.0 * mm;   // lower incisors: lingual surface below the edge
-  double lingual_fossa_width_m = 1.5 * mm;   // ... half of it this far behind the edge
-  double edge_rounding_m = 0.5 * mm;         // radius-like rounding of edges and cusp tips
-  double anterior_clearance_m = 0.3 * mm;    // incisors and canines: vertical gap at rest
+  double lingual_fossa_depth_m = 2.0 * mm;  // lower incisors: lingual surface below the edge
+  double lingual_fossa_width_m = 1.5 * mm;  // ... half of it this far behind the edge
+  double edge_rounding_m = 0.5 * mm;        // radius-like rounding of edges and cusp tips
+  double anterior_clearance_m = 0.3 * mm;   // incisors and canines: vertical gap at rest
 
   // Condyles (ellipsoidal heads) and glenoid fossae with articular eminences.
-  double condyle_centre_x_m = 48.75 * mm;  // |x| of the head centre: lateral poles at +-58.5 mm
-  double condyle_centre_y_m = 33.2 * mm;
+  double condyle_centre_x_m = 48.755 * mm;  // |x| of the head centre: lateral poles at +-58.5 mm
+  double condyle_centre_y_m = 33.22 * mm;
   double condyle_top_z_m = 84.1 * mm;
   double condyle_mediolateral_m = 20.0 * mm;
   double condyle_anteroposterior_m = 10.0 * mm;
@@ -107,7 +108,8 @@ struct HumanJawRecipe {
   double fossa_mediolateral_radius_m = 30.0 * mm;    // roof curvature along it
   double eminence_crest_radius_m = 5.0 * mm;
   double postglenoid_slope_rad = 45.0 * deg;
-  double fossa_margin_m = 2.5 * mm;  // roof beyond the condyle: medial, lateral, posterior, anterior
+  double fossa_margin_m =
+      2.5 * mm;  // roof beyond the condyle: medial, lateral, posterior, anterior
   double joint_block_depth_m = 3.0 * mm;
 
   int lastTooth() const { return teeth_per_jaw == 14 ? 7 : 8; }

@@ -34,10 +34,9 @@ JointFrame leftJointFrame(const HumanJawRecipe& r) {
   f.e_u = Vec3(std::cos(a), -std::sin(a), 0.0);   // toward the lateral pole, anteriorly
   f.e_t = Vec3(-std::sin(a), -std::cos(a), 0.0);  // anteriorly and medially
   f.e_z = Vec3::UnitZ();
-  f.semi_axes = 0.5 * Vec3(r.condyle_mediolateral_m, r.condyle_anteroposterior_m,
-                           r.condyle_vertical_m);
-  f.centre = Vec3(r.condyle_centre_x_m, r.condyle_centre_y_m,
-                  r.condyle_top_z_m - f.semi_axes.z());
+  f.semi_axes =
+      0.5 * Vec3(r.condyle_mediolateral_m, r.condyle_anteroposterior_m, r.condyle_vertical_m);
+  f.centre = Vec3(r.condyle_centre_x_m, r.condyle_centre_y_m, r.condyle_top_z_m - f.semi_axes.z());
   return f;
 }
 

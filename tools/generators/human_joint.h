@@ -59,7 +59,7 @@ struct GlenoidSpec {
   JointFrame frame;
   EminenceProfile profile;
   double mediolateral_radius_m;
-  double seat_z_m;  // roof height straight above the pole
+  double seat_z_m;                               // roof height straight above the pole
   double u_half_m, t_posterior_m, t_anterior_m;  // footprint in (u, t) about the seat
   double block_depth_m;
   double roofZ(double x, double y) const;

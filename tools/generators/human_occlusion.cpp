@@ -76,8 +76,7 @@ std::optional<double> FacetPlan::heightAt(double x, double y, bool top) const {
 
 void FacetPlan::near(double x, double y, double r, std::vector<std::size_t>& out) const {
   out.clear();
-  if (x + r < box_.min.x() || x - r > box_.max.x() || y + r < box_.min.y() ||
-      y - r > box_.max.y())
+  if (x + r < box_.min.x() || x - r > box_.max.x() || y + r < box_.min.y() || y - r > box_.max.y())
     return;
   for (int i = cellX(x - r); i <= cellX(x + r); ++i)
     for (int j = cellY(y - r); j <= cellY(y + r); ++j) {
@@ -113,10 +112,10 @@ Approach closestApproach(const FacetPlan& lower, const FacetPlan& upper, double 
       const Vec3& p = nodes.mesh().vertices[v];
       target.near(p.x(), p.y(), search_m, facets);
       for (std::size_t t : facets) {
-        const Vec3 q = closestPointOnTriangle(p, target.mesh().corner(t, 0),
-                                              target.mesh().corner(t, 1),
-                                              target.mesh().corner(t, 2))
-                           .point;
+        const Vec3 q =
+            closestPointOnTriangle(p, target.mesh().corner(t, 0), target.mesh().corner(t, 1),
+                                   target.mesh().corner(t, 2))
+                .point;
         const double d = (q - p).norm();
         if (d < best.distance_m) {
           best.distance_m = d;

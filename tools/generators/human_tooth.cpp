@@ -13,7 +13,7 @@ constexpr double kFwhmPerSigma = 2.3548200450309493;  // 2 sqrt(2 ln 2)
 constexpr double kLabialSlope = 3.7320508075688772;   // tan 75 deg: labial faces near the edge
 // Canine cusp ridges (mesial and distal arms of the cusp) at about 25 deg to the occlusal plane,
 // the lower canine's lingual slope at about 35 deg (Wheeler's Dental Anatomy, canine profiles).
-constexpr double kCanineRidgeSlope = 0.4663076581549986;   // tan 25 deg
+constexpr double kCanineRidgeSlope = 0.4663076581549986;         // tan 25 deg
 constexpr double kLowerCanineLingualSlope = 0.7002075382097097;  // tan 35 deg
 
 // Cusp tips as fractions of (mesio-distal, bucco-lingual) size from the crown centre, and their
@@ -26,18 +26,25 @@ struct CuspSpec {
 std::vector<CuspSpec> cuspSpecs(Jaw jaw, int number) {
   if (jaw == Jaw::kLower) {
     switch (number) {
-      case 4: return {{0.0, 0.22, 1.0}, {0.0, -0.25, 0.45}};  // small lingual cusp
-      case 5: return {{0.0, 0.22, 1.0}, {0.0, -0.25, 0.75}};
+      case 4:
+        return {{0.0, 0.22, 1.0}, {0.0, -0.25, 0.45}};  // small lingual cusp
+      case 5:
+        return {{0.0, 0.22, 1.0}, {0.0, -0.25, 0.75}};
       case 6:  // mesiobuccal, distobuccal, distal, mesiolingual, distolingual
-        return {{-0.30, 0.25, 1.0}, {0.02, 0.25, 1.0}, {0.33, 0.15, 0.8},
-                {-0.25, -0.25, 1.0}, {0.18, -0.25, 1.0}};
+        return {{-0.30, 0.25, 1.0},
+                {0.02, 0.25, 1.0},
+                {0.33, 0.15, 0.8},
+                {-0.25, -0.25, 1.0},
+                {0.18, -0.25, 1.0}};
       default:  // second and third molars: four cusps
         return {{-0.22, 0.25, 1.0}, {0.22, 0.25, 1.0}, {-0.22, -0.25, 1.0}, {0.22, -0.25, 1.0}};
     }
   }
   switch (number) {
-    case 4: return {{0.0, 0.25, 1.0}, {0.0, -0.25, 0.9}};
-    case 5: return {{0.0, 0.25, 1.0}, {0.0, -0.25, 1.0}};
+    case 4:
+      return {{0.0, 0.25, 1.0}, {0.0, -0.25, 0.9}};
+    case 5:
+      return {{0.0, 0.25, 1.0}, {0.0, -0.25, 1.0}};
     case 8:  // third molar: smaller distal cusps
       return {{-0.22, 0.25, 1.0}, {0.22, 0.25, 0.8}, {-0.12, -0.22, 1.0}, {0.28, -0.25, 0.5}};
     default:  // mesiobuccal, distobuccal, mesiopalatal (the largest), distopalatal
@@ -46,7 +53,9 @@ std::vector<CuspSpec> cuspSpecs(Jaw jaw, int number) {
 }
 
 // Rounded V: 0 with zero slope at x = 0, slope -> 1 for |x| >> rho.
-double roundedV(double x, double rho) { return std::sqrt(x * x + rho * rho) - rho; }
+double roundedV(double x, double rho) {
+  return std::sqrt(x * x + rho * rho) - rho;
+}
 
 }  // namespace
 
@@ -98,8 +107,7 @@ double CrownRelief::operator()(double m, double d) const {
       if (jaw_ == Jaw::kLower) {
         const double e = std::max(half_bl_ - d, 0.0);  // behind the edge
         const double s = e / fossa_sigma_;
-        return -fossa_depth_ * (1.0 - std::exp(-0.5 * s * s)) - md_margin -
-               margin(d + half_bl_);
+        return -fossa_depth_ * (1.0 - std::exp(-0.5 * s * s)) - md_margin - margin(d + half_bl_);
       }
       const double x = edge_d_ - d;  // lingual of the edge
       return -(x >= 0.0 ? lingual_k_ : labial_k_) * roundedV(x, rho_) - md_margin;
@@ -124,8 +132,8 @@ double CrownRelief::operator()(double m, double d) const {
 }
 
 TriMesh crownSolid(const CrownFootprint& f, Jaw jaw,
-                   const std::function<double(double, double)>& sphere_z,
-                   const CrownRelief& relief, double depth, const CrownGrid& grid) {
+                   const std::function<double(double, double)>& sphere_z, const CrownRelief& relief,
+                   double depth, const CrownGrid& grid) {
   const double md = f.mesiodistal_m, bl = f.buccolingual_m;
   const double toward = jaw == Jaw::kLower ? 1.0 : -1.0;  // +z faces the antagonist below
   // Height-field coordinates: X = u md, Z = v bl; the footprint map is applied afterwards.
@@ -140,8 +148,8 @@ TriMesh crownSolid(const CrownFootprint& f, Jaw jaw,
   s.cells_u = grid.cells_u;
   s.cells_v = grid.cells_v;
   s.back_spacing_m = grid.back_spacing_m;
-  s.facing = jaw == Jaw::kLower ? HeightFieldSolidSpec::Facing::kUp
-                                : HeightFieldSolidSpec::Facing::kDown;
+  s.facing =
+      jaw == Jaw::kLower ? HeightFieldSolidSpec::Facing::kUp : HeightFieldSolidSpec::Facing::kDown;
   s.surface_y = surface;
   s.back_y = [&](double X, double Z) { return surface(X, Z) - toward * depth; };
   TriMesh mesh = heightFieldSolid(s);

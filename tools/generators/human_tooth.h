@@ -34,7 +34,7 @@ namespace quern::generators {
 enum class ToothKind { kIncisor, kCanine, kPremolar, kMolar };
 
 inline ToothKind toothKind(int number) {
-  return number <= 2 ? ToothKind::kIncisor
+  return number <= 2   ? ToothKind::kIncisor
          : number == 3 ? ToothKind::kCanine
          : number <= 5 ? ToothKind::kPremolar
                        : ToothKind::kMolar;
@@ -58,10 +58,10 @@ class CrownRelief {
   ToothKind kind_;
   double half_md_, half_bl_;
   double margin_w_, margin_drop_, rho_;
-  double floor_, sigma_;          // posterior
-  double edge_d_;                 // incisors: edge / canines: tip, crown coordinate d
-  double lingual_k_, labial_k_;   // slopes of P on either side of the edge or tip
-  double ridge_k_;                // canine cusp ridges (mesial, distal)
+  double floor_, sigma_;              // posterior
+  double edge_d_;                     // incisors: edge / canines: tip, crown coordinate d
+  double lingual_k_, labial_k_;       // slopes of P on either side of the edge or tip
+  double ridge_k_;                    // canine cusp ridges (mesial, distal)
   double fossa_depth_, fossa_sigma_;  // lower incisors
   std::vector<Cusp> cusps_;
 };

@@ -3,6 +3,8 @@
 #include "engine/io/model_builder.h"
 #include "tools/generators/goat_jaw.h"
 #include "tools/generators/goat_jaw_recipe.h"
+#include "tools/generators/human_jaw.h"
+#include "tools/generators/human_jaw_recipe.h"
 
 namespace quern::generators {
 
@@ -15,6 +17,15 @@ void registerProjectGenerators() {
       overrides.rejectUnknown();
     }
     return generateGoatJaw(recipe);
+  });
+  io::registerGenerator("human_jaw", [](const io::GeneratorSettings& g) {
+    HumanJawRecipe recipe = readHumanJawRecipe(g.recipe_path);
+    if (g.overrides) {
+      io::YamlMap overrides(g.overrides, g.overrides_file, "geometry.recipe_overrides");
+      applyHumanJawRecipe(overrides, recipe);
+      overrides.rejectUnknown();
+    }
+    return generateHumanJaw(recipe);
   });
 }
 

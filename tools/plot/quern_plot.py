@@ -1,21 +1,33 @@
 #!/usr/bin/python3
-"""Turn a Quern run folder into PNG equivalents of the seed paper's Figs 4, 5 and 6.
+"""Turn a Quern run folder into PNG equivalents of the seed paper's Figs 4, 5 and 6; overlay
+cases; plot a parameter sweep.
 
     /usr/bin/python3 tools/plot/quern_plot.py RUN_DIR [--out OUT_DIR] [--times T1,T2 ...]
+    /usr/bin/python3 tools/plot/quern_plot.py --compare RUN_DIR RUN_DIR [...] --out OUT_DIR
+    /usr/bin/python3 tools/plot/quern_plot.py --sweep SWEEP_DIR [--out OUT_DIR]
 
 Reads RUN_DIR/resultants.csv (required), RUN_DIR/pose.csv and RUN_DIR/summary.json (optional),
 following docs/outputs.md, and writes
-    fig4_action_points.png      traces of the regions' action points with force arrows (Fig. 4)
+    fig4_action_points.png      traces of the regions' action points with force arrows (Fig. 4),
+                                in the occlusal and frontal views of the run's clench axis
     fig5_vertical_shares.png    vertical share of each region against t_dimless (Fig. 5)
-    fig6_forces_and_points.png  |F|/clench, totals, action point coordinates (Fig. 6)
+    fig6_forces_and_points.png  |F|/clench, totals over the own regions, action point
+                                coordinates (Fig. 6)
     fig_occlusal_map.png        per-tooth force shares on an occlusal view of both arches, a
                                 "virtual T-Scan" (only when RUN_DIR/teeth.csv exists)
-With --times, also prints each region's vertical share at those t_dimless values to stdout, and
-(with teeth.csv) each tooth's share of its jaw's bite; the occlusal map is then drawn at those
-times too (default: the end of each phase).
+With --times, also prints each region's vertical share at those t_dimless values to stdout (the
+sum over the own regions: no union of teeth on top of its teeth), and (with teeth.csv) each
+tooth's share of its jaw's bite; the occlusal map is then drawn at those times too (default: the
+end of each phase).
 
-Needs Debian's python3 (python3-matplotlib, numpy); no pandas. A malformed run folder gives
-exit code 1 and one error line on stderr naming the file and the column.
+--compare (`quern compare`) overlays cases, the first the reference, each needing resultants.csv
+and summary.json: OUT_DIR/compare_fig5_vertical_shares.png, compare_fig6_forces.png and
+compare_shares_by_phase.png. --sweep (`quern sweep`) reads SWEEP_DIR/sweep.json and sweep.csv and
+writes sweep_shares.png and sweep_forces.png (against the first swept parameter).
+
+Needs Debian's python3 (python3-matplotlib, numpy); no pandas. A malformed run or sweep folder
+gives exit code 1 and one error line on stderr naming the file (and the column); a command line
+asking for two modes at once, exit code 2 and one line.
 """
 
 import argparse
@@ -142,7 +154,9 @@ def as_float(value):
 class Run:
     """One run folder, reshaped from tidy rows into one time series per region."""
 
-    def __init__(self, run_dir, point="action"):
+    def __init__(self, run_dir, point="action", case=False):
+        """case=True: one case of --compare, which needs summary.json (the case's name and phases)
+        and neither pose.csv nor the T-Scan files."""
         self.dir = run_dir
         res_path = os.path.join(run_dir, "resultants.csv")
         # resultants.csv first: a malformed folder then fails before anything else is said.
@@ -156,7 +170,11 @@ class Run:
         teeth_path = os.path.join(run_dir, "teeth.csv")
         occlusion_path = os.path.join(run_dir, "occlusion.csv")
         teeth = occlusion = None
-        if os.path.isfile(teeth_path):
+        summary_path = os.path.join(run_dir, "summary.json")
+        if case and not os.path.isfile(summary_path):
+            raise RunFolderError(f"{summary_path}: file not found (--compare takes each case's name "
+                                 f"and phases from it)")
+        if os.path.isfile(teeth_path) and not case:
             teeth = read_teeth(teeth_path)
             if os.path.isfile(occlusion_path):
                 occlusion = read_occlusion(occlusion_path)
@@ -182,10 +200,12 @@ class Run:
         self.order = [r for r in MAIN_REGIONS if r in self.regions] + \
                      [r for r in order if r not in MAIN_REGIONS]
 
-        self.summary = read_summary(os.path.join(run_dir, "summary.json"))
+        self.summary = read_summary(summary_path)
         self.pose = None
         pose_path = os.path.join(run_dir, "pose.csv")
-        if os.path.isfile(pose_path):
+        if case:
+            pass
+        elif os.path.isfile(pose_path):
             self.pose = read_csv_columns(pose_path, POSE_REQUIRED, set())
         else:
             warn(f"{pose_path}: not found; no control-node panel")
@@ -258,6 +278,13 @@ class Run:
              f"plotting the first {MAX_PLOTTED_REGIONS}")
         return self.order[:MAX_PLOTTED_REGIONS]
 
+    @property
+    def frame(self):
+        """The run's anatomical Frame (computed once)."""
+        if getattr(self, "_frame", None) is None:
+            self._frame = run_frame(self)
+        return self._frame
+
     def point(self, region):
         """(x, y, z) of the plotted point of a region's resultant: action point or pierce point."""
         s = self.regions[region]
@@ -296,10 +323,10 @@ def own_regions(names):
     own = [r for r in names if r in jaw_teeth or r in joints]
     unions = [r for r in names if r not in teeth and r not in joints]
     note = f"{jaw} teeth" + (f", {', '.join(joints)}" if joints else "")
-    left_out = (["the lower teeth (the same contacts as the upper)"] if other and jaw == "upper" else []) + \
-               ([f"the unions {', '.join(unions)}"] if unions else [])
+    left_out = ([f"the {'lower' if jaw == 'upper' else 'upper'} teeth (the same contacts)"] if other else [])
+    left_out += [f"the unions {', '.join(unions)}"] if unions else []
     if left_out:
-        note += "; not " + " nor ".join(left_out)
+        note += "; leaving out " + " and ".join(left_out)
     return own, note
 
 
@@ -334,8 +361,8 @@ class Frame:
             d = np.asarray(left) - np.asarray(right)
             i, j = sorted(others, key=lambda k: -abs(d[k]))
             if abs(d[i]) > FRAME_MIN_SEPARATION_MM and abs(d[i]) > 2 * abs(d[j]):
-                if (i, j) != (lateral, ap):
-                    ap_sign = 0 if ap != j else ap_sign
+                if i != lateral:    # not the known frame: its antero-posterior sign does not hold
+                    ap_sign = 0
                 lateral, ap = i, j
                 lateral_sign = -1 if d[i] > 0 else 1
                 self.from_data.append("lateral")
@@ -494,20 +521,21 @@ def fig4_action_points(run, plt, colours, regions, out_path):
         if ok.any():
             extent_pts.append(np.vstack([x[ok], y[ok], z[ok]]))
             fmax = max(fmax, float(np.max(np.linalg.norm(F[:, ok], axis=0))))
+    # Views from the clench axis: the occlusal plane (perpendicular to it) and the frontal plane
+    # (the clench axis and the lateral axis), each a true projection without flipped axes.
+    frame = run.frame
+    occ_h, occ_v, occ_title = frame.occlusal_view()
+    front_h, front_v, front_title = frame.frontal_view()
     if extent_pts:
         pts = np.hstack(extent_pts)
-        extent = float(max(np.ptp(pts[0]), np.ptp(pts[2]), 20.0))
+        extent = float(max(np.ptp(pts[occ_h]), np.ptp(pts[occ_v]), 20.0))
     else:
         extent = 20.0
     n_per_mm = fmax / (0.3 * extent) if fmax > 0 else 1.0
     key_N = nice_round(0.5 * fmax) if fmax > 0 else 1.0
 
-    # Top view: x right, z up = the upper jaw seen from below (its occlusal view), a true
-    # projection without flipped axes. Frontal: z right, y up = seen from behind.
-    views = [(ax_top, 0, 2, "x antero-posterior [mm]  (+ anterior)", "z lateral [mm]  (+ right)",
-              "x–z plane (occlusal view, from below)"),
-             (ax_front, 2, 1, "z lateral [mm]  (+ right)", "y vertical [mm]  (+ clench direction)",
-              "z–y plane (frontal view, from behind)")]
+    views = [(ax_top, occ_h, occ_v, frame.label(occ_h), frame.label(occ_v), occ_title),
+             (ax_front, front_h, front_v, frame.label(front_h), frame.label(front_v), front_title)]
     for ax, i, j, xlabel, ylabel, title in views:
         lim_u, lim_v = [], []
         for r in regions:
@@ -549,7 +577,8 @@ def fig4_action_points(run, plt, colours, regions, out_path):
         ax.set_title(title, fontsize=11)
         ax.grid(True, alpha=0.3)
         if fmax > 0:
-            ax.quiverkey(q, 0.84, 0.05, key_N, f"{key_N:g} N", labelpos="E", coordinates="axes",
+            kx, ky = free_corner(ax, lim_u, lim_v)
+            ax.quiverkey(q, kx, ky, key_N, f"{key_N:g} N", labelpos="E", coordinates="axes",
                          color="k", fontproperties={"size": 9})
 
     handles = [Line2D([], [], color=colours[r], lw=1.8,
@@ -567,6 +596,23 @@ def fig4_action_points(run, plt, colours, regions, out_path):
     fig.tight_layout(rect=(0, 0.06, 1, 0.98))
     fig.savefig(out_path)
     plt.close(fig)
+
+
+def free_corner(ax, us, vs):
+    """The axes corner (for the arrow key) with the fewest plotted points near it."""
+    u = np.concatenate([np.ravel(a) for a in us]) if us else np.array([])
+    v = np.concatenate([np.ravel(a) for a in vs]) if vs else np.array([])
+    ok = np.isfinite(u) & np.isfinite(v)
+    (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
+    fu, fv = (u[ok] - x0) / (x1 - x0), (v[ok] - y0) / (y1 - y0)
+    # Key positions (the arrow's centre) and the box the arrow and its label take.
+    corners = [((0.84, 0.05), (0.74, 1.0, 0.0, 0.11)), ((0.84, 0.95), (0.74, 1.0, 0.89, 1.0)),
+               ((0.1, 0.05), (0.0, 0.3, 0.0, 0.11)), ((0.1, 0.95), (0.0, 0.3, 0.89, 1.0))]
+
+    def crowd(box):
+        a, b, c, d = box
+        return int(np.count_nonzero((fu >= a) & (fu <= b) & (fv >= c) & (fv <= d)))
+    return min(corners, key=lambda corner: crowd(corner[1]))[0]
 
 
 def fig5_vertical_shares(run, plt, colours, regions, out_path):
@@ -620,21 +666,25 @@ def fig6_forces_and_points(run, plt, colours, regions, out_path):
     ax_a.set_title("(a) resultant contact force per region", fontsize=11, loc="left")
     ax_a.legend(fontsize=9, ncol=2)
 
-    # (b) totals over the plotted regions: the sum of magnitudes and the vertical sum; with
-    # pose.csv also |sum F|, which shows how much the regions' lateral components cancel.
+    # (b) totals over the own regions (no union of teeth counted on top of its teeth): the sum
+    # of magnitudes and the sum along the clench axis; with pose.csv also |sum F|, which shows
+    # how much the regions' lateral components cancel.
+    frame = run.frame
     ax_b = fig.add_subplot(gs[0, 1], sharex=ax_a)
-    t, mag, vert = summed_over_regions(run, regions)
+    own, own_note = own_regions(run.order)
+    t, mag, vert = summed_over_regions(run, own, frame.axis)
     ax_b.plot(t, mag, color="k", lw=2, label="Σ |F| / clench")
     if run.clench_N:
-        ax_b.plot(t, vert / run.clench_N, color="k", lw=1.5, ls="--", label="Σ F_y / clench")
+        ax_b.plot(t, vert / run.clench_N, color="k", lw=1.5, ls="--",
+                  label=f"Σ {frame.vertical_name()} / clench")
         if run.pose is not None and all(f"contact_F{c}_N" in run.pose for c in "xyz"):
             p = run.pose
             total = np.sqrt(p["contact_Fx_N"] ** 2 + p["contact_Fy_N"] ** 2 + p["contact_Fz_N"] ** 2)
             ax_b.plot(p["t_dimless"], total / run.clench_N, color="tab:green", lw=1.5, ls=":",
                       label="|Σ F| / clench (pose.csv)")
     ax_b.set_ylabel("total / clench force  [-]")
-    where = "all regions" if len(regions) == len(run.order) else f"{', '.join(regions)}"
     clench = f", clench {run.clench_N:.0f} N" if run.clench_N else ""
+    where = "all regions" if own_note == "all regions" else f"own regions ({own_note.split(';')[0]})"
     ax_b.set_title(f"(b) total over {where}{clench}", fontsize=11, loc="left")
     ax_b.legend(fontsize=9)
     for ax in (ax_a, ax_b):
@@ -655,7 +705,7 @@ def fig6_forces_and_points(run, plt, colours, regions, out_path):
             for r in group:
                 s = run.regions[r]
                 ax.plot(s["t_dimless"], s[f"{prefix}{coord}_mm"], color=colours[r], lw=2, label=r)
-            ax.set_ylabel(f"{prefix}{coord}  [mm]")
+            ax.set_ylabel(f"{prefix}{coord}  [mm]\n{frame.short(row)}", fontsize=9.5)
             if row == 0:
                 ax.set_title(f"({letter}) {point_name} coordinates, {what}", fontsize=11, loc="left")
                 if group:
@@ -669,10 +719,12 @@ def fig6_forces_and_points(run, plt, colours, regions, out_path):
     if have_pose:
         ax_e = fig.add_subplot(gs[len(rows) - 1, :], sharex=ax_a)
         p = run.pose
-        for c, style in (("z", "-"), ("x", "--"), ("y", ":")):
+        # Lateral solid (the side shift), antero-posterior dashed, vertical dotted.
+        for i, style in ((frame.lateral, "-"), (frame.ap, "--"), (frame.vertical, ":")):
+            c = COORDS[i]
             if f"dNC{c}_mm" in p:
                 ax_e.plot(p["t_dimless"], p[f"dNC{c}_mm"], color="k", ls=style, lw=1.6,
-                          label=f"dNC{c}")
+                          label=f"dNC{c} ({frame.short(i)})")
         ax_e.axhline(0, color="0.5", lw=0.6)
         ax_e.set_ylabel("displacement  [mm]")
         ax_e.set_title("(e) control node NC displacement (pose.csv)", fontsize=11, loc="left")
@@ -703,8 +755,9 @@ def fig6_forces_and_points(run, plt, colours, regions, out_path):
     plt.close(fig)
 
 
-def summed_over_regions(run, regions):
-    """Per output time: sum of |F|/clench and of F_y over the regions (NaN fields count as 0)."""
+def summed_over_regions(run, regions, axis=(0.0, 1.0, 0.0)):
+    """Per output time: sum of |F|/clench and of F along the clench axis over the regions (NaN
+    fields count as 0)."""
     times = np.unique(np.concatenate([run.regions[r]["t_dimless"] for r in regions]))
     times = times[np.isfinite(times)]
     mag, vert = np.zeros_like(times), np.zeros_like(times)
@@ -713,7 +766,8 @@ def summed_over_regions(run, regions):
         i = np.searchsorted(times, s["t_dimless"])
         ok = np.isfinite(s["t_dimless"])
         np.add.at(mag, i[ok], np.nan_to_num(s["F_over_clench"][ok]))
-        np.add.at(vert, i[ok], np.nan_to_num(s["Fy_N"][ok]))
+        along = axis[0] * s["Fx_N"] + axis[1] * s["Fy_N"] + axis[2] * s["Fz_N"]
+        np.add.at(vert, i[ok], np.nan_to_num(along[ok]))
     return times, mag, vert
 
 
@@ -1306,6 +1360,503 @@ def print_tooth_shares(run, times):
 
 
 # ----------------------------------------------------------------------------------------------
+# --compare: cases overlaid (quern compare)
+
+# One line style per case (the first, the reference, solid) and, where colour means the case
+# (the bar chart), one colour per case: greys and earth tones, apart from the regions' colours.
+CASE_STYLES = ["-", "--", ":", "-.", (0, (6, 1.5, 1, 1.5, 1, 1.5)), (0, (9, 3)), (0, (1, 3)),
+               (0, (4, 1.5, 1, 1.5))]
+CASE_COLOURS = ["#4a4a4a", "#2a9d8f", "#e9a23b", "#7b5ea7", "#8ab17d", "#c8553d", "#5fa8d3", "#b5838d"]
+MARKERS = ["o", "s", "^", "D", "v", "P", "X", "<"]
+
+
+def case_style(k):
+    return CASE_STYLES[k % len(CASE_STYLES)]
+
+
+def case_colour(k):
+    return CASE_COLOURS[k % len(CASE_COLOURS)]
+
+
+def case_names(runs):
+    """Legend names: summary.json's scenario names; where two cases share one, their folders too."""
+    names = [r.name for r in runs]
+    out = []
+    for k, (run, name) in enumerate(zip(runs, names)):
+        if names.count(name) > 1:
+            name = f"{name} ({os.path.normpath(run.dir)})"
+        out.append(name if name not in out else f"{name} #{k + 1}")
+    return out
+
+
+def compare_regions(runs):
+    """The regions to overlay: all of them, the reference's order first; with per-tooth models
+    (over MAX_PLOTTED_REGIONS regions) those of LDA, RDA, LJ, RJ that every case has."""
+    names = []
+    for run in runs:
+        names += [n for n in run.order if n not in names]
+    if len(names) <= MAX_PLOTTED_REGIONS:
+        return names
+    common = [m for m in MAIN_REGIONS if all(m in run.regions for run in runs)]
+    if common:
+        return common
+    everywhere = [n for n in runs[0].order if all(n in run.regions for run in runs)]
+    warn(f"{len(names)} regions and none of {', '.join(MAIN_REGIONS)} in every case: "
+         f"overlaying the first {min(len(everywhere), MAX_PLOTTED_REGIONS)} that every case has")
+    return everywhere[:MAX_PLOTTED_REGIONS]
+
+
+def legend_size(title, handles, ncol):
+    """(width, height) in inches of one legend, estimated (9.5 pt labels, 3.2 em handles)."""
+    ncol = max(1, min(ncol, len(handles)))
+    widest = max([len(h.get_label()) for h in handles] + [1])
+    width = max(ncol * (0.075 * widest + 0.75), 0.08 * len(title))
+    return width, 0.38 + 0.25 * math.ceil(len(handles) / ncol)
+
+
+def legend_layout(groups, fig_width):
+    """'row' (side by side) when the legends fit across the figure, else 'stack'; and the
+    inches the legends take at the bottom of the figure."""
+    sizes = [legend_size(*g) for g in groups]
+    if sum(w for w, _ in sizes) + 0.5 * len(sizes) <= 0.95 * fig_width:
+        return "row", 0.15 + max(h for _, h in sizes)
+    return "stack", 0.15 + sum(h + 0.05 for _, h in sizes)
+
+
+def legend_height(groups, fig_width):
+    return legend_layout(groups, fig_width)[1]
+
+
+def legend_row(fig, groups):
+    """Legends along the bottom of the figure, side by side if they fit, else one above the
+    other: [(title, handles, ncol)]."""
+    H = fig.get_figheight()
+    mode, height = legend_layout(groups, fig.get_figwidth())
+    n = len(groups)
+    top = height - 0.05
+    for k, (title, handles, ncol) in enumerate(groups):
+        x = (k + 0.5) / n if mode == "row" else 0.5
+        fig.legend(handles=handles, title=title, loc="upper center", bbox_to_anchor=(x, top / H),
+                   ncol=ncol, frameon=False, fontsize=9.5, title_fontsize=10, handlelength=3.2)
+        if mode == "stack":
+            top -= legend_size(title, handles, ncol)[1] + 0.05
+
+
+def bottom_margin(fig, groups, below_axes=0.62):
+    """subplots' bottom (figure fraction): the legends plus the x tick labels and axis label."""
+    return (legend_height(groups, fig.get_figwidth()) + below_axes) / fig.get_figheight()
+
+
+def label_phase_ends(ax, run):
+    """' clench ends' at the top of a panel, inside it (the panel's title stays clear)."""
+    for name, end in run.phases:
+        if 0 < end < 0.999:
+            ax.text(end, 0.98, f" {name.replace('_', ' ')} ends", transform=ax.get_xaxis_transform(),
+                    ha="left", va="top", fontsize=8, color="0.3")
+
+
+def region_handles(colours, regions):
+    from matplotlib.lines import Line2D
+    return [Line2D([], [], color=colours[r], lw=2.4, label=r) for r in regions]
+
+
+def case_handles(names, lw=1.8):
+    from matplotlib.lines import Line2D
+    return [Line2D([], [], color="k", lw=lw, ls=case_style(k),
+                   label=f"{n}  (reference)" if k == 0 else n) for k, n in enumerate(names)]
+
+
+def other_phase_ends(runs):
+    """[(case index, phase name, end)] of the other cases' phase ends where the reference has none."""
+    ref_ends = [end for _, end in runs[0].phases]
+    return [(k, name, end) for k, run in enumerate(runs[1:], start=1) for name, end in run.phases
+            if 0.0 < end < 0.999 and all(abs(end - e) > 1e-3 for e in ref_ends)]
+
+
+def draw_case_phase_lines(ax, runs, names, label=True):
+    """The reference's phase ends (named over their spans with label), then the other cases'
+    where they differ, in the case's line style (with label: named at the top, inside)."""
+    draw_phase_lines(ax, runs[0], label=label)
+    for k, name, end in other_phase_ends(runs):
+        ax.axvline(end, color="0.5", ls=case_style(k), lw=1.1, zorder=1)
+        if label:
+            ax.text(end, 0.98, f" {name.replace('_', ' ')} ends ({names[k]})",
+                    transform=ax.get_xaxis_transform(), ha="left", va="top", fontsize=8, color="0.3")
+
+
+def check_frames(runs):
+    ref = runs[0].frame
+    for run in runs[1:]:
+        f = run.frame
+        if (f.vertical, f.lateral, f.ap, f.vertical_sign, f.lateral_sign, f.ap_sign) != \
+                (ref.vertical, ref.lateral, ref.ap, ref.vertical_sign, ref.lateral_sign, ref.ap_sign):
+            warn(f"{run.dir}: not in the frame of {runs[0].dir}; coordinates are labelled in the "
+                 f"reference's frame")
+
+
+def compare_fig5_vertical_shares(runs, names, plt, colours, regions, out_path):
+    from matplotlib.ticker import PercentFormatter
+
+    legends = [("region (colour)", region_handles(colours, regions), len(regions)),
+               ("case (line style)", case_handles(names), 1)]
+    fig = plt.figure(figsize=(12, 6.6 + legend_height(legends, 12)), dpi=110)
+    fig.subplots_adjust(left=0.08, right=0.97, top=1 - 0.75 / fig.get_figheight(),
+                        bottom=bottom_margin(fig, legends))
+    ax = fig.add_subplot()
+    for k, run in enumerate(runs):
+        for r in regions:
+            s = run.regions.get(r)
+            if s is not None:
+                ax.plot(s["t_dimless"], s["vertical_share_pct"], color=colours[r], ls=case_style(k),
+                        lw=2.1 if k == 0 else 1.8, zorder=3 if k == 0 else 2)
+    draw_case_phase_lines(ax, runs, names)
+    ax.set_xlim(0, 1)
+    lo, hi = ax.get_ylim()
+    ax.set_ylim(min(lo, -2), max(hi, 60))
+    ax.axhline(0, color="k", lw=0.6)
+    ax.yaxis.set_major_formatter(PercentFormatter(decimals=0))
+    ax.set_xlabel("dimensionless time t / T  [-]")
+    ax.set_ylabel("vertical share of the resultant contact force  [%]")
+    ax.grid(True, alpha=0.3)
+    ax.set_title(f"{len(runs)} cases: percentage distribution of the vertical components "
+                 f"(seed Fig. 5)", fontsize=12, pad=22)
+    legend_row(fig, legends)
+    fig.savefig(out_path)
+    plt.close(fig)
+
+
+def compare_fig6_forces(runs, names, plt, colours, regions, out_path):
+    ref = runs[0]
+    frame = ref.frame
+    check_frames(runs)
+    joints = []
+    for run in runs:
+        joints += [r for r in run.order if is_joint(r) and r not in joints]
+    prefix = ref.point_prefix
+    point_name = "action point" if prefix == "a" else "pierce point"
+    shown = regions + [j for j in joints if j not in regions]
+    legends = [("region (colour)", region_handles(colours, shown), len(shown)),
+               ("case (line style)", case_handles(names), 1)]
+    fig = plt.figure(figsize=(12, 11.4 + legend_height(legends, 12)), dpi=100)
+    gs = fig.add_gridspec(2, 1, height_ratios=[3.6, 6.6], hspace=0.16, left=0.09, right=0.97,
+                          top=1 - 0.8 / fig.get_figheight(), bottom=bottom_margin(fig, legends))
+
+    ax_a = fig.add_subplot(gs[0])
+    for k, run in enumerate(runs):
+        for r in regions:
+            s = run.regions.get(r)
+            if s is not None:
+                ax_a.plot(s["t_dimless"], s["F_over_clench"], color=colours[r], ls=case_style(k),
+                          lw=2.1 if k == 0 else 1.8, zorder=3 if k == 0 else 2)
+    ax_a.set_ylabel("|F| / clench force  [-]")
+    ax_a.set_title("(a) resultant contact force per region", fontsize=11, loc="left")
+    lo, hi = ax_a.get_ylim()
+    ax_a.set_ylim(min(lo, 0), hi * 1.08)
+
+    block = gs[1].subgridspec(3, 1, hspace=0.1)
+    axes = [ax_a]
+    for row, coord in enumerate(COORDS):
+        ax = fig.add_subplot(block[row], sharex=ax_a)
+        axes.append(ax)
+        for k, run in enumerate(runs):
+            for r in joints:
+                s = run.regions.get(r)
+                if s is not None:
+                    ax.plot(s["t_dimless"], s[f"{prefix}{coord}_mm"], color=colours[r],
+                            ls=case_style(k), lw=2.1 if k == 0 else 1.8, zorder=3 if k == 0 else 2)
+        ax.set_ylabel(f"{prefix}{coord}  [mm]\n{frame.short(row)}", fontsize=9.5)
+        if row == 0:
+            ax.set_title(f"(b) {point_name} coordinates, joints", fontsize=11, loc="left")
+            if not joints:
+                ax.text(0.5, 0.5, "no joint regions", transform=ax.transAxes, ha="center",
+                        va="center", color="0.4")
+        if row < 2:
+            ax.tick_params(labelbottom=False)
+        else:
+            ax.set_xlabel("dimensionless time t / T  [-]")
+    for ax in axes:
+        draw_case_phase_lines(ax, runs, names, label=False)
+        ax.grid(True, alpha=0.3)
+        ax.set_xlim(0, 1)
+    label_phase_ends(ax_a, ref)
+    for k, name, end in other_phase_ends(runs):
+        ax_a.text(end, 0.98, f" {name.replace('_', ' ')} ends ({names[k]})",
+                  transform=ax_a.get_xaxis_transform(), ha="left", va="top", fontsize=8, color="0.3")
+    legend_row(fig, legends)
+    fig.suptitle(f"{len(runs)} cases: dimensionless resultant contact forces and the joints' "
+                 f"{point_name}s (seed Fig. 6)", fontsize=13)
+    fig.savefig(out_path)
+    plt.close(fig)
+
+
+def phase_share(run, phase, region):
+    """summary.json phases[name].regions[region].vertical_share_pct, or None."""
+    for name, _, record in run.phase_records:
+        if name == phase:
+            return as_float(dig(record, "regions", region, "vertical_share_pct"))
+    return None
+
+
+def compare_shares_by_phase(runs, names, plt, regions, out_path):
+    """Grouped bars: each region's share at the end of each phase, one colour per case."""
+    from matplotlib.patches import Patch
+    from matplotlib.ticker import PercentFormatter
+
+    phases = []
+    for run in runs:
+        phases += [name for name, _, _ in run.phase_records if name not in phases]
+    if not phases:
+        warn("no case has phases in its summary.json: the bar chart of shares by phase is empty")
+    n = max(len(phases), 1)
+    ncols = min(n, 3)
+    nrows = math.ceil(n / ncols)
+    K = len(runs)
+    panel_w = max(4.6, 0.9 + len(regions) * (0.32 * K + 0.45))
+    handles = [Patch(facecolor=case_colour(k), edgecolor="0.2", lw=0.5,
+                     label=f"{nm}  (reference)" if k == 0 else nm) for k, nm in enumerate(names)]
+    legends = [("case (colour)", handles, 1 if K <= 3 else 2)]
+    fig_w = max(9.0, ncols * panel_w + 1.0)
+    fig = plt.figure(figsize=(fig_w, nrows * 4.4 + legend_height(legends, fig_w) + 1.3), dpi=110)
+    # Panel titles get a second line naming the cases without the phase.
+    two_lines = any(all(name != phase for name, _, _ in run.phase_records) for run in runs for phase in phases)
+    gs = fig.add_gridspec(nrows, ncols, hspace=0.5 if two_lines else 0.4, wspace=0.12, left=0.07,
+                          right=0.98, top=1 - (1.0 if two_lines else 0.8) / fig.get_figheight(),
+                          bottom=bottom_margin(fig, legends, below_axes=0.45))
+    width = 0.8 / K
+    x = np.arange(len(regions))
+    values = {(p, k, r): phase_share(run, p, r)
+              for p in phases for k, run in enumerate(runs) for r in regions}
+    finite = [v for v in values.values() if v is not None]
+    top = max(finite + [10.0])
+    bottom = min(finite + [0.0])
+    axes = []
+    for i, phase in enumerate(phases):
+        ax = fig.add_subplot(gs[i // ncols, i % ncols], sharey=axes[0] if axes else None)
+        axes.append(ax)
+        missing = []
+        for k, run in enumerate(runs):
+            if all(name != phase for name, _, _ in run.phase_records):
+                missing.append(names[k])
+                continue
+            v = np.array([values[(phase, k, r)] if values[(phase, k, r)] is not None else math.nan
+                          for r in regions])
+            bars = ax.bar(x + (k - (K - 1) / 2) * width, np.nan_to_num(v), width * 0.92,
+                          color=case_colour(k), edgecolor="0.2", lw=0.5, zorder=3)
+            if len(regions) * K <= 24:
+                labels = [f"{u:.0f}" if math.isfinite(u) else "–" for u in v]
+                ax.bar_label(bars, labels=labels, padding=2, fontsize=8, color="0.2")
+        ends = [run.phase_end(phase) for run in runs]
+        known = ordered_unique([f"{e:.2f}" for e in ends if e is not None])
+        title = phase.replace("_", " ")
+        if len(known) == 1:
+            title += f"  (end, t/T = {known[0]})"
+        elif known:   # case by case, in the legend's order
+            title += f"  (ends at t/T = {' / '.join(f'{e:.2f}' if e is not None else '–' for e in ends)})"
+        if missing:
+            title += "\nnot in " + ", ".join(missing)
+        ax.set_title(title, fontsize=11)
+        ax.set_xticks(x, regions)
+        ax.set_xlim(-0.5, len(regions) - 0.5)
+        ax.axhline(0, color="k", lw=0.6)
+        ax.grid(True, axis="y", alpha=0.3, zorder=0)
+        ax.yaxis.set_major_formatter(PercentFormatter(decimals=0))
+        if i % ncols == 0:
+            ax.set_ylabel("vertical share at the end of the phase  [%]")
+        else:
+            ax.tick_params(labelleft=False)
+    if axes:
+        axes[0].set_ylim(min(bottom * 1.15, 0), top * 1.15)
+    else:
+        ax = fig.add_subplot(gs[0, 0])
+        ax.axis("off")
+        ax.text(0.5, 0.5, "no phases in the cases' summary.json", ha="center", va="center",
+                color="0.4", transform=ax.transAxes)
+    legend_row(fig, legends)
+    fig.suptitle(f"{K} cases: each region's share of the vertical contact force at the end of each "
+                 f"phase (summary.json)", fontsize=12.5)
+    fig.savefig(out_path)
+    plt.close(fig)
+
+
+def compare_runs(run_dirs, out_dir, point):
+    """--compare: read every case first (a malformed one stops before anything is written)."""
+    runs = []
+    for d in run_dirs:
+        if not os.path.isdir(d):
+            raise RunFolderError(f"{d}: not a directory")
+        runs.append(Run(d, point=point, case=True))
+    os.makedirs(out_dir, exist_ok=True)
+    plt = pyplot()
+    names = case_names(runs)
+    regions = compare_regions(runs)
+    everything = []
+    for run in runs:
+        everything += [n for n in run.order if n not in everything]
+    colours = region_colours(everything)
+    written = []
+    for name, draw in (("compare_fig5_vertical_shares.png", compare_fig5_vertical_shares),
+                       ("compare_fig6_forces.png", compare_fig6_forces)):
+        path = os.path.join(out_dir, name)
+        draw(runs, names, plt, colours, regions, path)
+        written.append(path)
+    path = os.path.join(out_dir, "compare_shares_by_phase.png")
+    compare_shares_by_phase(runs, names, plt, regions, path)
+    written.append(path)
+    return written
+
+
+# ----------------------------------------------------------------------------------------------
+# --sweep: results against the swept parameters (quern sweep)
+
+SWEEP_REQUIRED = ["case", "phase", "region", "vertical_share_pct", "F_over_clench"]
+SWEEP_TEXT_COLUMNS = {"case", "phase", "region"}
+
+
+def read_sweep(sweep_dir):
+    """sweep.json (name, parameters, cases) and sweep.csv (tidy: case, parameters, phase, region, ...)."""
+    json_path = os.path.join(sweep_dir, "sweep.json")
+    if not os.path.isfile(json_path):
+        raise RunFolderError(f"{json_path}: file not found (not a sweep folder)")
+    try:
+        with open(json_path, encoding="utf-8") as f:
+            index = json.load(f)
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as e:
+        raise RunFolderError(f"{json_path}: not valid JSON: {e}") from None
+    if not isinstance(index, dict):
+        raise RunFolderError(f"{json_path}: expected a JSON object at the top level")
+    params = index.get("parameters")
+    if not isinstance(params, list) or not params or \
+            not all(isinstance(p, str) and p.strip() for p in params):
+        raise RunFolderError(f"{json_path}: 'parameters' should be a non-empty list of names")
+    cases = index.get("cases", [])
+    if not isinstance(cases, list):
+        raise RunFolderError(f"{json_path}: 'cases' should be a list")
+    csv_path = os.path.join(sweep_dir, "sweep.csv")
+    cols = read_csv_columns(csv_path, ["case"] + params + SWEEP_REQUIRED[1:], SWEEP_TEXT_COLUMNS)
+    for p in params:
+        bad = np.flatnonzero(~np.isfinite(cols[p]))
+        if bad.size:
+            raise RunFolderError(f"{csv_path}: column '{p}', line {bad[0] + 2}: empty")
+    ids = [str(c.get("id")) for c in cases if isinstance(c, dict) and "id" in c]
+    present = set(cols["case"])
+    return {"name": str(index.get("name") or os.path.basename(os.path.normpath(sweep_dir))),
+            "parameters": params, "cols": cols, "path": csv_path,
+            "cases": len(ids) or len(present), "missing": [i for i in ids if i not in present]}
+
+
+def ordered_unique(values):
+    out = []
+    for v in values:
+        if v not in out:
+            out.append(v)
+    return out
+
+
+def sweep_figure(sweep, plt, metric, what, ylabel, out_path, percent):
+    from matplotlib.lines import Line2D
+    from matplotlib.ticker import PercentFormatter
+
+    cols, params = sweep["cols"], sweep["parameters"]
+    first, rest = params[0], params[1:]
+    phases = ordered_unique(cols["phase"])
+    names = ordered_unique(cols["region"])
+    order = [r for r in MAIN_REGIONS if r in names] + [r for r in names if r not in MAIN_REGIONS]
+    regions = order
+    if len(order) > MAX_PLOTTED_REGIONS:
+        regions = [r for r in MAIN_REGIONS if r in names] or order[:MAX_PLOTTED_REGIONS]
+    colours = region_colours(order)
+    # Lines: one per region and per combination of the other parameters' values.
+    keys = np.array([tuple(cols[p][i] for p in rest) for i in range(len(cols["case"]))], dtype=object) \
+        if rest else None
+    groups = sorted(set(map(tuple, keys))) if rest else [()]
+    xs = np.unique(cols[first])
+
+    n = len(phases)
+    ncols = min(n, 3)
+    nrows = math.ceil(n / ncols)
+    legends = [("region (colour)", [Line2D([], [], color=colours[r], lw=2.2, marker="o", ms=5.5,
+                                           mec="white", label=r) for r in regions], len(regions))]
+    if rest:
+        handles = [Line2D([], [], color="k", lw=1.6, ls=case_style(g), marker=MARKERS[g % len(MARKERS)],
+                          ms=5.5, mec="white" if g == 0 else "k",
+                          label=", ".join(f"{p} = {v:g}" for p, v in zip(rest, key)))
+                   for g, key in enumerate(groups)]
+        legends.append((", ".join(rest) + " (line style)", handles, min(3, len(handles))))
+    width = max(9.0, 5.4 * ncols + 1.0)
+    fig = plt.figure(figsize=(width, 4.4 * nrows + legend_height(legends, width) + 1.5), dpi=110)
+    gs = fig.add_gridspec(nrows, ncols, hspace=0.42, wspace=0.1, left=0.08, right=0.98,
+                          top=1 - 0.8 / fig.get_figheight(), bottom=bottom_margin(fig, legends))
+    axes = []
+    for i, phase in enumerate(phases):
+        ax = fig.add_subplot(gs[i // ncols, i % ncols], sharey=axes[0] if axes else None)
+        axes.append(ax)
+        in_phase = cols["phase"] == phase
+        for r in regions:
+            for g, key in enumerate(groups):
+                sel = in_phase & (cols["region"] == r)
+                if rest:
+                    sel &= np.array([k == key for k in map(tuple, keys)])
+                if not sel.any():
+                    continue
+                x, y = cols[first][sel], cols[metric][sel]
+                o = np.argsort(x, kind="stable")
+                ax.plot(x[o], y[o], color=colours[r], ls=case_style(g), marker=MARKERS[g % len(MARKERS)],
+                        ms=5.5, lw=1.8, mec="white" if g == 0 else colours[r], mew=0.8)
+        ax.set_title(phase.replace("_", " ") + " (end)", fontsize=11)
+        ax.set_xlabel(first)
+        if len(xs) <= 12:
+            ax.set_xticks(xs)
+            ax.set_xticklabels([f"{v:g}" for v in xs])
+        ax.grid(True, alpha=0.3)
+        ax.axhline(0, color="k", lw=0.6)
+        if percent:
+            ax.yaxis.set_major_formatter(PercentFormatter(decimals=0))
+        if i % ncols == 0:
+            ax.set_ylabel(ylabel)
+        else:
+            ax.tick_params(labelleft=False)
+    if axes:
+        lo, hi = axes[0].get_ylim()
+        axes[0].set_ylim(min(lo, 0), hi + 0.04 * (hi - min(lo, 0)))
+    legend_row(fig, legends)
+    cases = f"{sweep['cases']} cases"
+    if sweep["missing"]:
+        m = sweep["missing"]
+        cases += f", {len(m)} without results ({', '.join(m[:6])}{', ...' if len(m) > 6 else ''})"
+    fig.suptitle(f"{sweep['name']}: {what} at the end of each phase against {first}  ({cases})",
+                 fontsize=12.5)
+    fig.savefig(out_path)
+    plt.close(fig)
+
+
+def plot_sweep(sweep_dir, out_dir):
+    if not os.path.isdir(sweep_dir):
+        raise RunFolderError(f"{sweep_dir}: not a directory")
+    sweep = read_sweep(sweep_dir)
+    os.makedirs(out_dir, exist_ok=True)
+    plt = pyplot()
+    written = []
+    for name, metric, what, ylabel, percent in (
+            ("sweep_shares.png", "vertical_share_pct", "each region's vertical share",
+             "vertical share of the resultant contact force  [%]", True),
+            ("sweep_forces.png", "F_over_clench", "each region's resultant contact force",
+             "|F| / clench force  [-]", False)):
+        path = os.path.join(out_dir, name)
+        sweep_figure(sweep, plt, metric, what, ylabel, path, percent)
+        written.append(path)
+    return written
+
+
+def pyplot():
+    """matplotlib only once the inputs are read: a malformed folder is reported without its
+    import-time chatter."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    return plt
+
+
+# ----------------------------------------------------------------------------------------------
 # --times table
 
 
@@ -1331,12 +1882,14 @@ def print_shares(run, times):
     def fmt(v, spec):
         return f"{v:{spec}}".rjust(col_w) if math.isfinite(v) else "-".rjust(col_w)
 
+    own, note = own_regions(run.order)
     print(f"# {run.name}: vertical share [%] at the output time nearest each requested t_dimless")
+    print(f"# sum: sum over own regions ({note})")
     print("t_req".ljust(name_w) + "".join(fmt(t, ".3f") for t in times))
     print("t_used".ljust(name_w) + "".join(fmt(t, ".3f") for t in used))
     for r in run.order:
         print(r.ljust(name_w) + "".join(fmt(v, ".1f") for v in table[r]))
-    sums = [sum(v for v in (table[r][k] for r in run.order) if math.isfinite(v)) for k in range(len(times))]
+    sums = [sum(v for v in (table[r][k] for r in own) if math.isfinite(v)) for k in range(len(times))]
     print("sum".ljust(name_w) + "".join(fmt(v, ".1f") for v in sums))
 
 
@@ -1360,11 +1913,25 @@ def parse_times(text):
 # ----------------------------------------------------------------------------------------------
 
 
+class UsageError(Exception):
+    """A command line that asks for two things at once, or for nothing: one line, exit code 2."""
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(
-        prog="quern_plot", description="Plot a Quern run folder as the seed paper's Figs 4, 5 and 6.")
-    parser.add_argument("run_dir", metavar="RUN_DIR", help="folder written by `quern run --out`")
-    parser.add_argument("--out", metavar="OUT_DIR", help="where to write the PNGs (default RUN_DIR)")
+        prog="quern_plot",
+        description="Plot a Quern run folder as the seed paper's Figs 4, 5 and 6; overlay cases "
+                    "(--compare) or plot a parameter sweep (--sweep).")
+    parser.add_argument("run_dir", metavar="RUN_DIR", nargs="?",
+                        help="folder written by `quern run --out`")
+    parser.add_argument("--compare", metavar="RUN_DIR", nargs="+",
+                        help="overlay these run folders (the first is the reference) into "
+                             "OUT_DIR/compare_*.png; needs --out")
+    parser.add_argument("--sweep", metavar="SWEEP_DIR",
+                        help="plot a sweep folder (sweep.json, sweep.csv) into "
+                             "SWEEP_DIR/sweep_shares.png and sweep_forces.png")
+    parser.add_argument("--out", metavar="OUT_DIR",
+                        help="where to write the PNGs (default RUN_DIR or SWEEP_DIR)")
     parser.add_argument("--times", metavar="T1,T2", type=parse_times, nargs="+",
                         help="print the regions' vertical shares (and, with teeth.csv, the teeth's "
                              "shares) at these t_dimless values, and draw the occlusal map at them "
@@ -1377,38 +1944,29 @@ def main(argv=None):
     times = [t for group in args.times or [] for t in group]
 
     try:
-        if not os.path.isdir(args.run_dir):
-            raise RunFolderError(f"{args.run_dir}: not a directory")
-        run = Run(args.run_dir, point=args.point)
-        out_dir = args.out or args.run_dir
-        os.makedirs(out_dir, exist_ok=True)
-
-        # matplotlib only now: a malformed folder is reported without its import-time chatter.
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-
-        regions = run.plotted_regions()
-        colours = region_colours(run.order)
-        written = []
-        for name, draw in (("fig4_action_points.png", fig4_action_points),
-                           ("fig5_vertical_shares.png", fig5_vertical_shares),
-                           ("fig6_forces_and_points.png", fig6_forces_and_points)):
-            path = os.path.join(out_dir, name)
-            draw(run, plt, colours, regions, path)
-            written.append(path)
-        # The virtual T-Scan needs teeth: goat runs have no teeth.csv and get no occlusal map.
-        if run.teeth is not None:
-            path = os.path.join(out_dir, "fig_occlusal_map.png")
-            if fig_occlusal_map(run, plt, path, times):
-                written.append(path)
-        if times:
-            print_shares(run, times)
-            if run.teeth is not None:
-                print_tooth_shares(run, times)
+        modes = [m for m, given in (("RUN_DIR", args.run_dir), ("--compare", args.compare),
+                                    ("--sweep", args.sweep)) if given]
+        if len(modes) != 1:
+            raise UsageError("give one of RUN_DIR, --compare RUN_DIR RUN_DIR ... or --sweep SWEEP_DIR"
+                             + (f", not {' and '.join(modes)}" if modes else ""))
+        if times and not args.run_dir:
+            raise UsageError(f"--times applies to a single run folder, not to {modes[0]}")
+        if args.compare is not None:
+            if len(args.compare) < 2:
+                raise UsageError("--compare needs at least two run folders")
+            if not args.out:
+                raise UsageError("--compare needs --out OUT_DIR")
+            written = compare_runs(args.compare, args.out, args.point)
+        elif args.sweep is not None:
+            written = plot_sweep(args.sweep, args.out or args.sweep)
+        else:
+            written = plot_run(args.run_dir, args.out or args.run_dir, args.point, times)
         # With a table on stdout, the list of files goes to stderr to keep stdout parseable.
         for path in written:
             print(f"wrote {path}", file=sys.stderr if times else sys.stdout)
+    except UsageError as e:
+        print(f"quern_plot: error: {e}", file=sys.stderr)
+        return 2
     except RunFolderError as e:
         print(f"quern_plot: error: {e}", file=sys.stderr)
         return 1
@@ -1416,6 +1974,35 @@ def main(argv=None):
         print(f"quern_plot: error: {e.filename or ''}: {e.strerror or e}", file=sys.stderr)
         return 1
     return 0
+
+
+def plot_run(run_dir, out_dir, point, times):
+    """The single-run mode: figs 4-6, the occlusal map (with teeth.csv) and the --times tables."""
+    if not os.path.isdir(run_dir):
+        raise RunFolderError(f"{run_dir}: not a directory")
+    run = Run(run_dir, point=point)
+    os.makedirs(out_dir, exist_ok=True)
+    plt = pyplot()
+
+    regions = run.plotted_regions()
+    colours = region_colours(run.order)
+    written = []
+    for name, draw in (("fig4_action_points.png", fig4_action_points),
+                       ("fig5_vertical_shares.png", fig5_vertical_shares),
+                       ("fig6_forces_and_points.png", fig6_forces_and_points)):
+        path = os.path.join(out_dir, name)
+        draw(run, plt, colours, regions, path)
+        written.append(path)
+    # The virtual T-Scan needs teeth: goat runs have no teeth.csv and get no occlusal map.
+    if run.teeth is not None:
+        path = os.path.join(out_dir, "fig_occlusal_map.png")
+        if fig_occlusal_map(run, plt, path, times):
+            written.append(path)
+    if times:
+        print_shares(run, times)
+        if run.teeth is not None:
+            print_tooth_shares(run, times)
+    return written
 
 
 if __name__ == "__main__":

@@ -35,6 +35,7 @@ struct SweepOptions {
   std::string study;
   std::string out_dir;
   int jobs = 0;              // cases at a time (0: one per core)
+  int threads = 0;           // threads per case (0: the cores shared among the jobs)
   bool slurm = false;        // submit a Slurm job array instead of running locally
   bool wait = false;         // with --slurm: wait for the array, then collect
   int slurm_cpus = 1;

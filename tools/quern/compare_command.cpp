@@ -1,5 +1,6 @@
 // quern compare: cases side by side, phase by phase (the goat seed's healthy vs displaced-arch
 // comparison, and rehabilitation cases generally).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -25,12 +26,17 @@ struct FirstLoad {
 };
 
 // Regions that are unions of others (LDA of teeth, "molars", ...) would count twice as zones; the
-// zones are the regions whose contact is their own.
+// zones are the regions whose contact is their own. The load counts each contact once: over the
+// lower teeth (an upper tooth carries the same contacts as its antagonists) and the joints.
+bool isTooth(const std::string& r) { return r.size() == 3 && r[0] == 'T'; }
+bool isUpperTooth(const std::string& r) { return isTooth(r) && (r[1] == '1' || r[1] == '2'); }
+
 FirstLoad firstLoad(const io::RunFolder& run, const std::vector<std::string>& zones) {
   FirstLoad f;
   for (std::size_t k = 0; k < run.times_s.size(); ++k) {
     double total = 0;
-    for (const std::string& r : zones) total += run.force_series.at(r)[k];
+    for (const std::string& r : zones)
+      if (!isUpperTooth(r)) total += run.force_series.at(r)[k];
     if (total < 0.5) continue;
     f.time_s = run.times_s[k];
     for (const std::string& r : zones)
@@ -66,16 +72,20 @@ int compareCommand(const CompareOptions& options) {
   if (runs.size() < 2) throw InputError("", "compare", -1, "give at least two run folders or scenarios");
   const io::RunFolder& ref = runs.front();
 
-  // Zones: the regions that are labels of their own (not unions such as LDA over teeth): those
-  // named in every run, of which no other region is a superset... simply the pair-level labels:
-  // regions without '?'/'*' patterns cannot be told apart here, so use the region list up to the
-  // first union the scenario added (those come last) when teeth exist, else all.
+  // Two cases of the same name (one scenario run twice, say) are told apart by a suffix.
+  for (std::size_t k = 1; k < runs.size(); ++k) {
+    int copies = 1;
+    for (std::size_t i = 0; i < k; ++i) copies += runs[i].name == runs[k].name || runs[i].name.rfind(runs[k].name + "#", 0) == 0;
+    if (copies > 1) runs[k].name += "#" + std::to_string(copies);
+  }
+
+  // Zones: with teeth, the teeth and the joints (the arches and groups are unions of teeth);
+  // without, every region (the goat's LDA, RDA, LJ, RJ are labels of their own).
   auto zonesOf = [](const io::RunFolder& run) {
     std::vector<std::string> z;
-    bool teeth = false;
-    for (const std::string& r : run.regions) teeth |= r.size() == 3 && r[0] == 'T';
+    const bool teeth = std::any_of(run.regions.begin(), run.regions.end(), isTooth);
     for (const std::string& r : run.regions)
-      if (!teeth || (r.size() == 3 && r[0] == 'T') || r == "LJ" || r == "RJ") z.push_back(r);
+      if (!teeth || isTooth(r) || r == "LJ" || r == "RJ") z.push_back(r);
     return z;
   };
 
@@ -112,7 +122,7 @@ int compareCommand(const CompareOptions& options) {
     std::printf("\nPhase %s (shares of the vertical contact force; shifts of the action points against %s)\n", phase.name.c_str(),
                 ref.name.c_str());
     md << "\n## Phase " << phase.name << "\n\n| region |";
-    for (const io::RunFolder& r : runs) md << " " << r.name << " share % | |F| N |";
+    for (const io::RunFolder& r : runs) md << " " << r.name << " share % | " << r.name << " F_N |";
     for (std::size_t k = 1; k < runs.size(); ++k) md << " shift vs " << ref.name << " mm |";
     md << "\n|---|";
     for (std::size_t k = 0; k < 2 * runs.size() + runs.size() - 1; ++k) md << "---|";

@@ -3,21 +3,35 @@
 
 #include "engine/core/error.h"
 #include "engine/io/mesh_io.h"
-#include "tools/generators/goat_jaw.h"
-#include "tools/generators/goat_jaw_recipe.h"
+#include "engine/io/model_builder.h"
+#include "tools/generators/registry.h"
 #include "tools/quern/commands.h"
 
 namespace quern::cli {
 
+namespace {
+
+namespace fs = std::filesystem;
+
+// A generator's default recipe: assets/<any>/<generator>.yaml (goat_jaw: assets/goat/goat_jaw.yaml).
+std::string defaultRecipe(const std::string& generator) {
+  const fs::path assets = fs::path(QUERN_SOURCE_DIR) / "assets";
+  for (const auto& entry : fs::directory_iterator(assets))
+    if (entry.is_directory() && fs::exists(entry.path() / (generator + ".yaml"))) return (entry.path() / (generator + ".yaml")).string();
+  throw InputError("", "--recipe", -1, "no recipe for '" + generator + "' under " + assets.string() + ": give --recipe");
+}
+
+}  // namespace
+
 int generateCommand(const GenerateOptions& options) {
-  namespace fs = std::filesystem;
-  if (options.generator != "goat_jaw") throw InputError("", "generator", -1, "unknown generator '" + options.generator + "' (known: goat_jaw)");
-  const std::string recipe_path = options.recipe.empty()
-                                      ? (fs::path(QUERN_SOURCE_DIR) / "assets" / "goat" / "goat_jaw.yaml").string()
-                                      : options.recipe;
-  generators::GoatJawRecipe recipe = generators::readGoatJawRecipe(recipe_path);
-  if (options.edge_mm > 0) recipe.edge_m = options.edge_mm * 1e-3;
-  const PartSet set = generators::generateGoatJaw(recipe);
+  generators::registerProjectGenerators();
+  io::GeneratorSettings settings;
+  settings.name = options.generator;
+  if (!io::hasGenerator(settings.name)) io::runGenerator(settings, "quern generate");  // throws, naming the known ones
+  settings.recipe_path = options.recipe.empty() ? defaultRecipe(options.generator) : options.recipe;
+  settings.overrides_file = "quern generate --edge-mm";
+  if (options.edge_mm > 0) settings.overrides["edge_mm"] = options.edge_mm;
+  const PartSet set = io::runGenerator(settings, settings.recipe_path);
   std::error_code ec;
   fs::create_directories(options.out_dir, ec);
   if (ec) throw InputError(options.out_dir, "--out", -1, "cannot create the folder: " + ec.message());

@@ -5,6 +5,7 @@
 #include "engine/analysis/functional_surface.h"
 #include "engine/geometry/mesh_topology.h"
 #include "engine/io/model_builder.h"
+#include "engine/io/scenario_json.h"
 #include "tools/quern/commands.h"
 
 namespace quern::cli {
@@ -32,6 +33,11 @@ int infoCommand(const std::string& path) {
   const Model& model = built.model;
   std::printf("Scenario %s (%s)\n", scenario.name.c_str(), scenario.file.c_str());
   for (const std::string& b : scenario.bases) std::printf("  derived from %s\n", b.c_str());
+  const nlohmann::json effective = io::toJson(scenario);
+  if (effective.contains("edits")) {
+    std::printf("  changes, in order:\n");
+    for (const nlohmann::json& e : effective["edits"]) std::printf("    %s\n", e.dump().c_str());
+  }
 
   std::printf("\nParts\n  %-14s %-6s %-8s %9s %10s %8s %12s\n", "name", "jaw", "region", "nodes", "triangles", "closed", "volume_mm3");
   std::size_t nodes = 0, triangles = 0;
@@ -111,6 +117,8 @@ int infoCommand(const std::string& path) {
   if (present({"T1?"}) && present({"T2?"})) printSphere("occlusal (upper teeth)", fitFunctionalSphere(model, Jaw::kUpper, {"T1?", "T2?"}, kFunctionalBand_m));
   if (present({"LJ"}) && present({"RJ"})) printSphere("articular (LJ+RJ lower)", fitFunctionalSphere(model, Jaw::kLower, {"LJ", "RJ"}, kFunctionalBand_m));
 
+  std::printf("\nEffective scenario (every base and change applied, every default resolved; as in summary.json)\n%s\n",
+              effective.dump(2).c_str());
   for (const std::string& w : built.warnings) std::printf("\nwarning: %s\n", w.c_str());
   return 0;
 }

@@ -38,6 +38,7 @@ int main(int argc, char** argv) {
   sweep_cmd->add_option("study", sweep.study, "Sweep study YAML");
   sweep_cmd->add_option("--out,-o", sweep.out_dir, "Sweep folder (default: runs/<study name>)");
   sweep_cmd->add_option("--jobs,-j", sweep.jobs, "Cases at a time (default: one per core)")->check(CLI::NonNegativeNumber);
+  sweep_cmd->add_option("--threads", sweep.threads, "Threads per case (default: the cores shared among the jobs)")->check(CLI::NonNegativeNumber);
   sweep_cmd->add_flag("--slurm", sweep.slurm, "Write and submit an sbatch job array (one case per task)");
   sweep_cmd->add_flag("--wait", sweep.wait, "With --slurm: wait for the array to finish, then collect");
   sweep_cmd->add_option("--cpus-per-task", sweep.slurm_cpus, "With --slurm: CPUs per task")->check(CLI::PositiveNumber);
@@ -52,7 +53,7 @@ int main(int argc, char** argv) {
 
   quern::cli::GenerateOptions gen;
   CLI::App* gen_cmd = app.add_subcommand("generate", "Write a generated jaw's parts as mesh files");
-  gen_cmd->add_option("generator", gen.generator, "Generator name (goat_jaw)")->required();
+  gen_cmd->add_option("generator", gen.generator, "Generator name (goat_jaw, human_jaw)")->required();
   gen_cmd->add_option("--recipe", gen.recipe, "Recipe YAML (default: the generator's in assets/)");
   gen_cmd->add_option("--edge-mm", gen.edge_mm, "Mesh spacing in mm (default: the recipe's)")->check(CLI::PositiveNumber);
   gen_cmd->add_option("--out,-o", gen.out_dir, "Output folder")->required();

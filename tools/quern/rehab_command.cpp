@@ -41,19 +41,45 @@ Shares sharesOf(const std::vector<io::PhaseSnapshot>& phases, const Model& model
   return out;
 }
 
+// The shares a finished run recorded in its summary.json (a healthy case run before).
+Shares sharesOfRun(const std::string& dir, bool teeth, const std::string& study_file) {
+  const fs::path file = fs::path(dir) / "summary.json";
+  std::ifstream in(file);
+  if (!in) throw InputError(study_file, "target.run", -1, file.string() + " is missing: is " + dir + " a run folder?");
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(file.string(), "", -1, std::string("not a summary.json: ") + e.what());
+  }
+  Shares out;
+  const nlohmann::json phases = j.value("phases", nlohmann::json::array());
+  for (const nlohmann::json& p : phases) {
+    const std::string phase = p.value("name", "");
+    const nlohmann::json records = p.value(teeth ? "teeth" : "regions", nlohmann::json::object());
+    if (teeth && records.empty()) throw InputError(file.string(), "phases.teeth", -1, "the run has no teeth to target");
+    for (const auto& [name, r] : records.items()) out[{phase, name}] = r.value(teeth ? "share_pct" : "vertical_share_pct", 0.0);
+  }
+  if (out.empty()) throw InputError(file.string(), "phases", -1, "the run recorded no phase to target");
+  return out;
+}
+
 Shares runCase(const io::Scenario& scenario, const std::string& dir, bool teeth) {
   const io::BuiltModel built = io::buildModel(scenario);
   io::RunRecorder recorder(built, scenario, dir);
   Simulation sim(built.model, &recorder);
+  const auto start = std::chrono::steady_clock::now();
   while (!sim.done()) sim.step();
   sim.finish();
-  recorder.writeSummary(sim, {0.0, sim.stepIndex(), omp_get_max_threads()});
+  recorder.writeSummary(sim, {std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), sim.stepIndex(),
+                              omp_get_max_threads()});
   return sharesOf(recorder.phases(), built.model, teeth);
 }
 
 struct Evaluation {
   std::vector<double> x;
   double residual_pp;
+  Shares shares;
   double wall_s;
   std::string failure;  // the case could not be run (e.g. it overlaps so deeply that it blows up)
 };
@@ -69,8 +95,19 @@ struct Context {
   std::string failure;
 };
 
-// RMS difference in percentage points over the target's phases and regions (or teeth).
-double residual(const Shares& now, const Shares& target, const io::RehabTarget& t) {
+// Below this a share is no load (rounding of forces that vanish).
+constexpr double kUnloaded_pp = 0.01;
+
+// Differences in percentage points over the target's phases and regions (or teeth) that are
+// loaded in the target or in the case: their RMS (the objective) and the largest.
+struct Difference {
+  double rms_pp = 0;
+  double largest_pp = 0;
+  std::pair<std::string, std::string> largest_at;  // (phase, region)
+};
+
+Difference difference(const Shares& now, const Shares& target, const io::RehabTarget& t) {
+  Difference d;
   double sum = 0;
   int n = 0;
   for (const auto& [key, want] : target) {
@@ -78,33 +115,44 @@ double residual(const Shares& now, const Shares& target, const io::RehabTarget& 
     if (!t.regions.empty() && std::find(t.regions.begin(), t.regions.end(), key.second) == t.regions.end()) continue;
     auto it = now.find(key);
     const double have = it == now.end() ? 0.0 : it->second;
+    // A region (or tooth) unloaded in both says nothing: counting it would dilute the rest.
+    if (std::abs(have) < kUnloaded_pp && std::abs(want) < kUnloaded_pp) continue;
     sum += (have - want) * (have - want);
     ++n;
+    if (std::abs(have - want) > d.largest_pp) d.largest_pp = std::abs(have - want), d.largest_at = key;
   }
-  return n ? std::sqrt(sum / n) : 0.0;
+  d.rms_pp = n ? std::sqrt(sum / n) : 0.0;
+  return d;
+}
+
+std::string evaluationId(std::size_t k) {
+  char id[32];
+  std::snprintf(id, sizeof id, "eval_%03zu", k);
+  return id;
 }
 
 double objective(unsigned n, const double* x, double*, void* data) {
   auto& c = *static_cast<Context*>(data);
   io::ParameterValues values;
   for (unsigned i = 0; i < n; ++i) values[c.study->parameters[i].name] = x[i];
-  char id[32];
-  std::snprintf(id, sizeof id, "eval_%03zu", c.path.size());
+  const std::string id = evaluationId(c.path.size());
   const auto start = std::chrono::steady_clock::now();
   double r;
+  Shares shares;
   std::string failure;
   try {
-    r = residual(runCase(io::makeCase(c.study->cases, values), (c.out / id).string(), c.study->target.teeth), c.target, c.study->target);
+    shares = runCase(io::makeCase(c.study->cases, values), (c.out / id).string(), c.study->target.teeth);
+    r = difference(shares, c.target, c.study->target).rms_pp;
   } catch (const InputError& e) {
-    c.failure = std::string(id) + ": " + e.what();
+    c.failure = id + ": " + e.what();
     throw nlopt::forced_stop();  // a mistake in the study: stop
   } catch (const std::exception& e) {
     r = kFailedResidual_pp;      // an infeasible restoration: score it, go on
     failure = e.what();
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  c.path.push_back({std::vector<double>(x, x + n), r, wall, failure});
-  std::printf("  %s", id);
+  c.path.push_back({std::vector<double>(x, x + n), r, shares, wall, failure});
+  std::printf("  %s", id.c_str());
   for (unsigned i = 0; i < n; ++i) std::printf("  %s = %.4f", c.study->parameters[i].name.c_str(), x[i]);
   std::printf("  residual %.3f pp  (%.1f s)%s\n", r, wall, failure.empty() ? "" : "  failed: the case became unstable");
   std::fflush(stdout);
@@ -113,6 +161,7 @@ double objective(unsigned n, const double* x, double*, void* data) {
 
 nlopt::algorithm algorithmOf(const std::string& name, std::size_t n) {
   // BOBYQA needs at least two variables; with one, COBYLA takes its place.
+  if (name == "direct") return nlopt::GN_DIRECT_L;
   if (name == "bobyqa") return n >= 2 ? nlopt::LN_BOBYQA : nlopt::LN_COBYLA;
   if (name == "cobyla") return nlopt::LN_COBYLA;
   if (name == "neldermead") return nlopt::LN_NELDERMEAD;
@@ -127,13 +176,16 @@ int rehabCommand(const RehabOptions& options) {
   fs::create_directories(out);
   Context c{&study, {}, out, {}, {}};
 
+  io::ParameterValues initial;
+  for (const io::RehabParameter& p : study.parameters) initial[p.name] = p.initial;
   // The target distribution.
   if (!study.target.shares.empty()) {
-    io::Scenario probe = io::makeCase(study.cases, {});
+    io::Scenario probe = io::makeCase(study.cases, initial);  // its phases
     for (const auto& [region, share] : study.target.shares)
       for (const auto& p : probe.phases) c.target[{p.name, region}] = share;
   } else if (!study.target.run_dir.empty()) {
-    throw InputError(study.file, "target.run", -1, "give the target as a scenario (it is run at the study's settings)");
+    std::printf("Target: the run in %s\n", study.target.run_dir.c_str());
+    c.target = sharesOfRun(study.target.run_dir, study.target.teeth, study.file);
   } else {
     io::Scenario target = io::loadScenario(study.target.scenario);
     io::applyScenarioKeys(target, study.target.changes, study.file, fs::path(study.file).parent_path().string());
@@ -142,7 +194,6 @@ int rehabCommand(const RehabOptions& options) {
   }
 
   const std::size_t n = study.parameters.size();
-  nlopt::opt opt(algorithmOf(study.algorithm, n), static_cast<unsigned>(n));
   std::vector<double> lower, upper, x, step;
   for (const io::RehabParameter& p : study.parameters) {
     lower.push_back(p.lower);
@@ -151,40 +202,63 @@ int rehabCommand(const RehabOptions& options) {
     const double range = p.upper - p.lower;
     step.push_back(p.step > 0 ? p.step : std::isfinite(range) ? 0.25 * range : 1.0);
   }
-  opt.set_lower_bounds(lower);
-  opt.set_upper_bounds(upper);
-  opt.set_initial_step(step);
-  opt.set_maxeval(study.max_evaluations);
-  opt.set_xtol_abs(study.x_tolerance);
-  opt.set_ftol_abs(study.f_tolerance);
-  opt.set_min_objective(objective, &c);
-  std::printf("Optimising %zu parameter%s with NLopt %s (at most %d evaluations)\n", n, n == 1 ? "" : "s", opt.get_algorithm_name(),
-              study.max_evaluations);
-  double best = 0;
-  nlopt::result result = nlopt::FAILURE;
+  // One optimiser run; a global search is followed by a local polish from its best point.
+  std::vector<std::string> used;  // NLopt's names of the algorithms that ran
+  auto optimise = [&](const std::string& algorithm, int budget, std::vector<double>& at, double& value) {
+    nlopt::opt opt(algorithmOf(algorithm, n), static_cast<unsigned>(n));
+    opt.set_lower_bounds(lower);
+    opt.set_upper_bounds(upper);
+    if (algorithm != "direct") opt.set_initial_step(step);
+    opt.set_maxeval(budget);
+    opt.set_xtol_abs(study.x_tolerance);
+    opt.set_ftol_abs(study.f_tolerance);
+    opt.set_min_objective(objective, &c);
+    std::printf("Optimising %zu parameter%s with NLopt %s (at most %d evaluations)\n", n, n == 1 ? "" : "s", opt.get_algorithm_name(),
+                budget);
+    used.push_back(nlopt::algorithm_name(opt.get_algorithm()));
+    try {
+      return opt.optimize(at, value);
+    } catch (const nlopt::forced_stop&) {
+      throw std::runtime_error("an evaluation failed: " + c.failure);
+    } catch (const nlopt::roundoff_limited&) {
+      return nlopt::ROUNDOFF_LIMITED;
+    }
+  };
+  double best = std::numeric_limits<double>::infinity();
   const auto start = std::chrono::steady_clock::now();
-  try {
-    result = opt.optimize(x, best);
-  } catch (const nlopt::forced_stop&) {
-    throw std::runtime_error("an evaluation failed: " + c.failure);
-  } catch (const nlopt::roundoff_limited&) {
-    result = nlopt::ROUNDOFF_LIMITED;
-    best = c.path.empty() ? 0 : c.path.back().residual_pp;
+  std::string algorithms = study.algorithm;
+  nlopt::result result;
+  if (study.algorithm == "direct" && !study.polish.empty()) {
+    const int global = std::max(1, static_cast<int>(study.global_share * study.max_evaluations));
+    result = optimise("direct", global, x, best);
+    for (const Evaluation& e : c.path)
+      if (e.failure.empty() && e.residual_pp < best) best = e.residual_pp, x = e.x;
+    const int left = study.max_evaluations - static_cast<int>(c.path.size());
+    if (left > 0) result = optimise(study.polish, left, x, best);
+    algorithms += " then " + study.polish;
+  } else {
+    result = optimise(study.algorithm, study.max_evaluations, x, best);
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   // The best evaluation of the path (a local optimiser may end on a neighbour of it when the
   // contact makes the residual rough at the finest scale).
-  for (const Evaluation& e : c.path)
-    if (e.failure.empty() && e.residual_pp < best) best = e.residual_pp, x = e.x;
+  if (c.path.empty()) throw std::runtime_error("the optimiser evaluated no case");
+  std::size_t best_k = 0;
+  for (std::size_t k = 0; k < c.path.size(); ++k)
+    if (c.path[k].failure.empty() && c.path[k].residual_pp <= best) best = c.path[k].residual_pp, x = c.path[k].x, best_k = k;
+  const Difference at_best = difference(c.path[best_k].shares, c.target, study.target);
 
   nlohmann::json j;
   j["study"] = study.file;
-  j["algorithm"] = opt.get_algorithm_name();
+  j["algorithm"] = algorithms;   // as the study asked
+  j["nlopt_algorithms"] = used;  // what ran (BOBYQA needs two parameters: with one, COBYLA)
   j["nlopt_result"] = static_cast<int>(result);
   j["evaluations"] = c.path.size();
   j["wall_s"] = wall;
   j["wall_s_per_evaluation"] = c.path.empty() ? 0.0 : wall / static_cast<double>(c.path.size());
   j["residual_pp"] = best;
+  j["optimum_evaluation"] = best_k;
+  j["largest_difference"] = {{"pp", at_best.largest_pp}, {"phase", at_best.largest_at.first}, {"region", at_best.largest_at.second}};
   std::vector<std::string> columns{"evaluation"};
   for (std::size_t i = 0; i < n; ++i) {
     j["optimum"][study.parameters[i].name] = x[i];
@@ -208,7 +282,10 @@ int rehabCommand(const RehabOptions& options) {
   std::ofstream(out / "rehab.json") << j.dump(2) << "\n";
   std::printf("\nOptimum after %zu evaluations (%.1f s, %.1f s each):", c.path.size(), wall, j["wall_s_per_evaluation"].get<double>());
   for (std::size_t i = 0; i < n; ++i) std::printf("  %s = %.4f", study.parameters[i].name.c_str(), x[i]);
-  std::printf("\nResidual %.3f percentage points (RMS over the target's phases and %s)\n", best, study.target.teeth ? "teeth" : "regions");
+  std::printf("\nResidual %.3f percentage points (RMS over the target's phases and %s); the largest difference %.3f pp (%s, %s)\n",
+              best, study.target.teeth ? "teeth" : "regions", at_best.largest_pp, at_best.largest_at.second.c_str(),
+              at_best.largest_at.first.c_str());
+  std::printf("The optimum's run: %s\n", (out / evaluationId(best_k)).string().c_str());
   std::printf("Path in %s, summary in %s\n", (out / "rehab_path.csv").string().c_str(), (out / "rehab.json").string().c_str());
   return 0;
 }

@@ -33,6 +33,11 @@ int runCommand(const RunOptions& options) {
   if (options.threads > 0) omp_set_num_threads(options.threads);
   const io::BuiltModel built = io::buildModel(scenario);
   for (const std::string& w : built.warnings) std::fprintf(stderr, "quern: warning: %s\n", w.c_str());
+  if (const PenetrationReport& p = built.penetration_at_start; p.nodes > 0)
+    std::fprintf(stderr,
+                 "quern: warning: %zu nodes overlap at the start, the deepest by %.3f mm (%s): expect a force spike "
+                 "(initial_penetration: {action: open | separate | error} in the scenario)\n",
+                 p.nodes, p.deepest_m * 1e3, p.deepest_label.c_str());
 
   ProgressBar bar(!options.quiet);
   io::RunRecorder recorder(built, scenario, options.out_dir, [&](double t, double T) { bar.update(t, T); });

@@ -93,7 +93,7 @@ int collect(const fs::path& out) {
 int runLocal(const nlohmann::json& index, const SweepOptions& options) {
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const int jobs = options.jobs > 0 ? options.jobs : cores;
-  const int threads = std::max(1, cores / jobs);
+  const int threads = options.threads > 0 ? options.threads : std::max(1, cores / jobs);
   std::vector<Job> work;
   for (const auto& c : index["cases"]) {
     const std::string dir = c["dir"].get<std::string>();
