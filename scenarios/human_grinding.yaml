@@ -1,8 +1,9 @@
 # Human grinding on the project's parametric jaw (assets/human/human_jaw.yaml: 32 FDI-numbered
 # crowns, condyles in fossae with articular eminences, the human FE seed's original size 87 x 117
 # x 71 mm): a static clench on three pre-strained springs, then a lateral force at the mandible's
-# centre toward the subject's right that makes the right the working side and the left the
-# balancing side. The frame is the F1 anatomy's: x the subject's left, y posterior, z superior.
+# centre toward the subject's right, with the balancing condyle pulled forward, that makes the
+# right the working side and the left the balancing side. The frame is the F1 anatomy's: x the
+# subject's left, y posterior, z superior.
 name: human_grinding
 description: Parametric human jaw, clench then a lateral excursion to the right
 
@@ -50,9 +51,19 @@ clench:
     - {node: NL, stiffness_N_per_m: 10000, prestrain_mm: 10}
     - {node: NR, stiffness_N_per_m: 10000, prestrain_mm: 10}
 
-loads:                      # toward the subject's right (-x), after the clench
-  - node: NC
+# Laterotrusion to the right, after the clench. A lateral force at the mandible's centre alone
+# slides the whole jaw sideways (both condyles ~2.5 mm, a Bennett shift far beyond the normal
+# 0-1.5 mm): the balancing condyle never moves forward, never descends its eminence, and the
+# balancing molars stay in the bite whatever the cusps. In the body the excursion is driven by the
+# balancing side's inferior lateral pterygoid, which pulls that condyle forward (and medially) down
+# the eminence while the working condyle rotates (Okeson, Management of Temporomandibular
+# Disorders and Occlusion, ch. 1 and 5); with canine guidance this disoccludes the posterior
+# teeth. Its pull is applied at the left condyle, anteriorly; ~80 N is within that muscle's force.
+loads:
+  - node: NC                # toward the subject's right (-x)
     Fx: {law: ramp, from_N: 0, to_N: -200, t0_t_dimless: 0.3, t1_t_dimless: 0.8}
+  - node: NL                # left (balancing) inferior lateral pterygoid: anteriorly (-y)
+    Fy: {law: ramp, from_N: 0, to_N: -80, t0_t_dimless: 0.3, t1_t_dimless: 0.8}
 
 time:
   duration_s: 0.6

@@ -13,8 +13,8 @@
 #   size: 87.0 x 117.0 x 71.0 mm (the scaling factors are 1.0000); landmarks near F1: incisal point
 #   (0, -48.3, 44.8), condyle tops z 84.1, bite points (+-23.0, -21.7, 45.9) (F1 +-24.8, -20.4,
 #   47.0), condyle-head centres (+-48.8, 33.2, 79.6) (F1's TMJ points +-51.8, 31.5, 79.6)
-#   lower occlusal nodes' least-squares sphere: centre (0, -32.3, 142.9) mm, radius 101.2 mm
-#   (rms 0.8 mm; edge 1.0: 99.7 mm); curve of Spee 2.3 mm deep (first molar below the chord from
+#   lower occlusal nodes' least-squares sphere: centre (0, -32.4, 143.6) mm, radius 101.8 mm
+#   (rms under 1 mm; edge 1.0: 100.5 mm); curve of Spee 2.3 mm deep (first molar below the chord from
 #   the canine tip to the third molar); lower molars' buccal cusps above the lingual ones (Wilson)
 #   centric occlusion: every premolar and molar touches (smallest vertical gap 0, nowhere
 #   negative); incisors and canines 0.30 mm apart vertically, 0.17 mm in closest approach;
@@ -84,7 +84,14 @@ crown_margin_drop_mm: 0.6  # ... by 0.6 mm: embrasures between neighbours take t
 
 # --- anterior crowns ---------------------------------------------------------------------------
 incisal_guidance_deg: 60   # upper incisors' lingual surface, 50-65 deg to the occlusal plane: overbite ~2.4 mm
-canine_guidance_deg: 45    # upper canines' lingual slope (lateral guidance 40-50 deg)
+canine_guidance_deg: 55    # upper canines' lingual slope (the lower canines' labial face follows it).
+                           # At the arch corner the laterotrusive path crosses this slope obliquely (~37 deg
+                           # from the bucco-lingual direction), so its frontal-plane lateral guidance is
+                           # flatter (estimated, not measured: near the clinical 40-50 deg). Canine guidance must disclude the
+                           # posterior teeth in laterotrusion (Okeson, Management of Temporomandibular
+                           # Disorders and Occlusion, ch. 5): with 45 deg, in scenarios/human_grinding.yaml
+                           # the canines met late or the lower one slid past the upper tip, and the
+                           # balancing molars (T38, T37) took the load
 upper_edge_inset_mm: 0.7   # upper incisal edge / canine tip 0.7 mm inside the labial face: overjet ~2.5 mm
 lower_canine_tip_inset_mm: 1.5  # lower canine cusp tip 1.5 mm inside its labial face
 lingual_fossa_depth_mm: 2.0     # lower incisors' lingual fossa 2 mm below the incisal edge ...

@@ -17,12 +17,8 @@ using testing::RunResult;
 using testing::runScenarioFile;
 using testing::sourcePath;
 
-const RegionResult& region(const io::PhaseSnapshot& phase, const std::string& name) {
-  for (const RegionResult& r : phase.regions)
-    if (r.region == name) return r;
-  throw std::runtime_error("no region " + name);
-}
-double share(const io::PhaseSnapshot& p, const std::string& name) { return region(p, name).vertical_share_pct; }
+using testing::region;
+using testing::share;
 
 class GoatStudy : public ::testing::Test {
  protected:

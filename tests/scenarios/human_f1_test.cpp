@@ -7,8 +7,10 @@
 #include <filesystem>
 #include <memory>
 
+#include "engine/analysis/functional_surface.h"
 #include "engine/analysis/occlusion_report.h"
 #include "engine/io/model_builder.h"
+#include "tests/support/bite_pattern.h"
 #include "tests/support/run_scenario.h"
 #include "tests/support/temp_dir.h"
 
@@ -22,12 +24,8 @@ using testing::sourcePath;
 const char* kClench = "tests/validation/human_f1_clench.yaml";
 const char* kGrinding = "tests/validation/human_f1_grinding.yaml";
 
-const RegionResult& region(const io::PhaseSnapshot& p, const std::string& name) {
-  for (const RegionResult& r : p.regions)
-    if (r.region == name) return r;
-  throw std::runtime_error("no region " + name);
-}
-double share(const io::PhaseSnapshot& p, const std::string& name) { return region(p, name).vertical_share_pct; }
+using testing::region;
+using testing::share;
 
 class HumanF1 : public ::testing::Test {
  protected:
@@ -91,18 +89,27 @@ TEST_F(HumanF1, TheInitialOverlapIsFoundAndCleared) {
   EXPECT_EQ(built.penetration_at_start.nodes, 0u);
 }
 
+TEST_F(HumanF1, OcclusalSurfacesAndCondylesLieOnMonsonsSphereAboveTheJaw) {
+  // Monson (1920): the lower occlusal surfaces and the condyles lie on one sphere of about four
+  // inches (101.6 mm) centred above the occlusal plane; adult measurements span 90-110 mm. The
+  // goat seed (its Fig. 7) finds its joint surfaces on a sphere too, so the two can be compared.
+  const Model& model = clench_.model();
+  constexpr double kFunctionalBand_m = 2e-3;  // nodes this close to the antagonist, as quern info
+  const SphereFit teeth = fitFunctionalSphere(model, Jaw::kLower, {"T3?", "T4?"}, kFunctionalBand_m);
+  const SphereFit monson = fitFunctionalSphere(model, Jaw::kLower, {"T3?", "T4?", "LJ", "RJ"}, kFunctionalBand_m);
+  ASSERT_TRUE(teeth.valid && monson.valid);
+  EXPECT_GE(monson.radius_m, 90e-3);
+  EXPECT_LE(monson.radius_m, 110e-3);
+  // Above the jaw (z superior): higher than the condyles' tops (~85 mm), over the midline.
+  EXPECT_GT(monson.centre.z(), 100e-3);
+  EXPECT_NEAR(monson.centre.x(), 0.0, 5e-3);
+  RecordProperty("monson_radius_mm", std::to_string(monson.radius_m * 1e3));
+}
+
 TEST_F(HumanF1, StaticClenchIsCarriedByThePosteriorTeeth) {
-  // The individualized seed's T-Scan: premolars and molars carry the bite, incisors about none.
-  const io::PhaseSnapshot& p = clench_.phase("clench");
-  const double teeth = share(p, "incisors") + share(p, "canines") + share(p, "premolars") + share(p, "molars");
-  ASSERT_GT(teeth, 5.0);
-  EXPECT_GE((share(p, "premolars") + share(p, "molars")) / teeth, 0.85);
-  EXPECT_LE(share(p, "incisors") / teeth, 0.01);
-  // Left and right within 20 % of each other; both joints loaded.
-  const double left = share(p, "LDA"), right = share(p, "RDA");
-  EXPECT_LE(std::abs(left - right), 0.20 * 0.5 * (left + right)) << left << " vs " << right;
-  EXPECT_GT(share(p, "LJ"), 10.0);
-  EXPECT_GT(share(p, "RJ"), 10.0);
+  // The individualized seed's T-Scan: premolars and molars carry the bite, incisors about none;
+  // left and right within 20 % of each other (the bound for a real, asymmetric jaw).
+  testing::expectPosteriorClench(clench_.phase("clench"), 0.20);
 }
 
 TEST_F(HumanF1, RightExcursionLoadsTheWorkingSideAndNamesTheGuidingTeeth) {

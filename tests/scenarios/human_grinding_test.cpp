@@ -7,9 +7,11 @@
 #include <cmath>
 #include <map>
 #include <memory>
+#include <vector>
 #include <nlohmann/json.hpp>
 
 #include "engine/analysis/occlusion_report.h"
+#include "tests/support/bite_pattern.h"
 #include "tests/support/run_scenario.h"
 #include "tests/support/temp_dir.h"
 
@@ -19,12 +21,8 @@ namespace {
 using testing::RunResult;
 using testing::sourcePath;
 
-const RegionResult& region(const io::PhaseSnapshot& p, const std::string& name) {
-  for (const RegionResult& r : p.regions)
-    if (r.region == name) return r;
-  throw std::runtime_error("no region " + name);
-}
-double share(const io::PhaseSnapshot& p, const std::string& name) { return region(p, name).vertical_share_pct; }
+using testing::region;
+using testing::share;
 
 class HumanGrinding : public ::testing::Test {
  protected:
@@ -40,17 +38,9 @@ std::unique_ptr<testing::TempDir> HumanGrinding::dir_;
 RunResult HumanGrinding::run_;
 
 TEST_F(HumanGrinding, StaticClenchIsCarriedByThePosteriorTeethAndBothJoints) {
-  const io::PhaseSnapshot& p = run_.phase("clench");
-  const double teeth = share(p, "incisors") + share(p, "canines") + share(p, "premolars") + share(p, "molars");
-  ASSERT_GT(teeth, 5.0);
-  EXPECT_GE((share(p, "premolars") + share(p, "molars")) / teeth, 0.85);
-  EXPECT_LE(share(p, "incisors") / teeth, 0.01);
   // The generated jaw is an exact mirror image: left and right agree to the solver's symmetry
   // (1 % of their mean covers the summation order of the forces).
-  const double left = share(p, "LDA"), right = share(p, "RDA");
-  EXPECT_NEAR(left, right, 0.01 * 0.5 * (left + right));
-  EXPECT_GT(share(p, "LJ"), 10.0);
-  EXPECT_GT(share(p, "RJ"), 10.0);
+  testing::expectPosteriorClench(run_.phase("clench"), 0.01);
 }
 
 TEST_F(HumanGrinding, ClenchIsInStaticEquilibriumWithTheSprings) {
@@ -65,19 +55,22 @@ TEST_F(HumanGrinding, ClenchIsInStaticEquilibriumWithTheSprings) {
   EXPECT_NEAR(contact_N, run_.model().initialClenchForce_N(), 0.01 * run_.model().initialClenchForce_N());
 }
 
-TEST_F(HumanGrinding, ExcursionToTheRightMakesItTheWorkingSideAndNamesItsGuidance) {
+TEST_F(HumanGrinding, ExcursionToTheRightIsCanineGuidedAndDiscludesTheBalancingSide) {
+  // Laterotrusion with canine guidance (Okeson, Management of Temporomandibular Disorders and
+  // Occlusion, ch. 5): the working canine carries the excursion and lifts the posterior teeth
+  // apart, the balancing side most of all. 5 % allows a grazing contact.
   const io::PhaseSnapshot& p = run_.phase("excursion");
-  const Guidance g = classifyGuidance(reduceOcclusion(run_.model(), p.regions), leftDirection(run_.model()), p.control_displacement_W);
+  const OcclusionReport o = reduceOcclusion(run_.model(), p.regions);
+  const Guidance g = classifyGuidance(o, leftDirection(run_.model()), p.control_displacement_W);
   EXPECT_EQ(g.working_side, "right");
-  ASSERT_FALSE(g.guiding_teeth.empty());
-  for (int fdi : g.guiding_teeth) EXPECT_EQ(fdi / 10, 4) << "T" << fdi << " is not a lower right tooth";
-  // The right joint, on the working side, carries more than the left.
+  EXPECT_EQ(g.kind, "canine guidance");
+  EXPECT_EQ(g.guiding_teeth, std::vector<int>{43});
+  EXPECT_TRUE(g.balancing_contacts.empty());
+  ASSERT_GT(o.lower.total_vertical_N, 1.0);
+  EXPECT_LE(o.lower.left_pct, 5.0);  // the balancing side loses contact or nearly so
+  EXPECT_GE(o.lower.right_pct, 95.0);
+  // The working joint carries more than the balancing one.
   EXPECT_GT(share(p, "RJ"), share(p, "LJ"));
-  // Every balancing contact the report names is a loaded lower-left tooth.
-  for (int fdi : g.balancing_contacts) {
-    EXPECT_EQ(fdi / 10, 3) << "T" << fdi;
-    EXPECT_GT(share(p, "T" + std::to_string(fdi)), 0.0) << "T" << fdi;
-  }
 }
 
 TEST_F(HumanGrinding, TeethCsvIsTheVirtualTScan) {

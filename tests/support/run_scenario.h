@@ -35,6 +35,14 @@ struct RunResult {
   }
 };
 
+// A region's result in a phase snapshot, and its share of the vertical contact force.
+inline const RegionResult& region(const io::PhaseSnapshot& phase, const std::string& name) {
+  for (const RegionResult& r : phase.regions)
+    if (r.region == name) return r;
+  throw std::runtime_error("no region " + name);
+}
+inline double share(const io::PhaseSnapshot& phase, const std::string& name) { return region(phase, name).vertical_share_pct; }
+
 // threads = 0 leaves OpenMP's default.
 inline RunResult runScenario(const io::Scenario& scenario, const std::string& out_dir, int threads = 0) {
   generators::registerProjectGenerators();

@@ -3,7 +3,6 @@
 // the key and the line, a non-zero exit, and no crash.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <filesystem>
 #include <fstream>
@@ -12,6 +11,7 @@
 
 #include "engine/geometry/primitives.h"
 #include "engine/io/mesh_io.h"
+#include "tests/support/cli.h"
 #include "tests/support/run_scenario.h"
 #include "tests/support/temp_dir.h"
 
@@ -28,16 +28,8 @@ struct Result {
 };
 
 Result run(const std::string& args, const testing::TempDir& dir) {
-  const std::string err_file = dir.file("stderr.txt");
-  const std::string command = std::string(QUERN_BINARY_DIR) + "/quern " + args + " 2>" + err_file;
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string out;
-  char buffer[4096];
-  while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe)) out.append(buffer, n);
-  const int status = pclose(pipe);
-  Result r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, out, testing::readFile(err_file)};
-  r.out += r.err;
-  return r;
+  const testing::CliResult c = testing::runQuern(args, dir);
+  return {c.exit_code, c.out + c.err, c.err};
 }
 
 int lines(const std::string& text) {

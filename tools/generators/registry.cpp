@@ -8,25 +8,28 @@
 
 namespace quern::generators {
 
+namespace {
+
+// A generator read from its recipe file, with a scenario's inline overrides applied over it.
+template <class Recipe, class Generated>
+void registerRecipeGenerator(const std::string& name, Recipe (*read)(const std::string&), void (*apply)(io::YamlMap&, Recipe&),
+                             Generated (*generate)(const Recipe&)) {
+  io::registerGenerator(name, [read, apply, generate](const io::GeneratorSettings& g) {
+    Recipe recipe = read(g.recipe_path);
+    if (g.overrides) {
+      io::YamlMap overrides(g.overrides, g.overrides_file, "geometry.recipe_overrides");
+      apply(overrides, recipe);
+      overrides.rejectUnknown();
+    }
+    return PartSet(generate(recipe));
+  });
+}
+
+}  // namespace
+
 void registerProjectGenerators() {
-  io::registerGenerator("goat_jaw", [](const io::GeneratorSettings& g) {
-    GoatJawRecipe recipe = readGoatJawRecipe(g.recipe_path);
-    if (g.overrides) {
-      io::YamlMap overrides(g.overrides, g.overrides_file, "geometry.recipe_overrides");
-      applyGoatJawRecipe(overrides, recipe);
-      overrides.rejectUnknown();
-    }
-    return generateGoatJaw(recipe);
-  });
-  io::registerGenerator("human_jaw", [](const io::GeneratorSettings& g) {
-    HumanJawRecipe recipe = readHumanJawRecipe(g.recipe_path);
-    if (g.overrides) {
-      io::YamlMap overrides(g.overrides, g.overrides_file, "geometry.recipe_overrides");
-      applyHumanJawRecipe(overrides, recipe);
-      overrides.rejectUnknown();
-    }
-    return generateHumanJaw(recipe);
-  });
+  registerRecipeGenerator<GoatJawRecipe, GeneratedJaw>("goat_jaw", readGoatJawRecipe, applyGoatJawRecipe, generateGoatJaw);
+  registerRecipeGenerator<HumanJawRecipe, PartSet>("human_jaw", readHumanJawRecipe, applyHumanJawRecipe, generateHumanJaw);
 }
 
 }  // namespace quern::generators

@@ -615,6 +615,19 @@ def free_corner(ax, us, vs):
     return min(corners, key=lambda corner: crowd(corner[1]))[0]
 
 
+
+def style_share_axes(ax):
+    """Axes of a seed Fig. 5 panel: vertical shares in % against t/T."""
+    from matplotlib.ticker import PercentFormatter
+    ax.set_xlim(0, 1)
+    lo, hi = ax.get_ylim()
+    ax.set_ylim(min(lo, -2), max(hi, 60))
+    ax.axhline(0, color="k", lw=0.6)
+    ax.yaxis.set_major_formatter(PercentFormatter(decimals=0))
+    ax.set_xlabel("dimensionless time t / T  [-]")
+    ax.set_ylabel("vertical share of the resultant contact force  [%]")
+    ax.grid(True, alpha=0.3)
+
 def fig5_vertical_shares(run, plt, colours, regions, out_path):
     from matplotlib.ticker import PercentFormatter
 
@@ -631,14 +644,7 @@ def fig5_vertical_shares(run, plt, colours, regions, out_path):
                         f"{np.mean(s['vertical_share_pct'][in_static]):.0f} %)"
         ax.plot(s["t_dimless"], s["vertical_share_pct"], color=colours[r], lw=2, label=label)
     draw_phase_lines(ax, run)
-    ax.set_xlim(0, 1)
-    lo, hi = ax.get_ylim()
-    ax.set_ylim(min(lo, -2), max(hi, 60))
-    ax.axhline(0, color="k", lw=0.6)
-    ax.yaxis.set_major_formatter(PercentFormatter(decimals=0))
-    ax.set_xlabel("dimensionless time t / T  [-]")
-    ax.set_ylabel("vertical share of the resultant contact force  [%]")
-    ax.grid(True, alpha=0.3)
+    style_share_axes(ax)
     ax.legend(loc="best", fontsize=10)
     ax.set_title(f"{run.name}: percentage distribution of the vertical components (seed Fig. 5)",
                  fontsize=12, pad=22)
@@ -1510,14 +1516,7 @@ def compare_fig5_vertical_shares(runs, names, plt, colours, regions, out_path):
                 ax.plot(s["t_dimless"], s["vertical_share_pct"], color=colours[r], ls=case_style(k),
                         lw=2.1 if k == 0 else 1.8, zorder=3 if k == 0 else 2)
     draw_case_phase_lines(ax, runs, names)
-    ax.set_xlim(0, 1)
-    lo, hi = ax.get_ylim()
-    ax.set_ylim(min(lo, -2), max(hi, 60))
-    ax.axhline(0, color="k", lw=0.6)
-    ax.yaxis.set_major_formatter(PercentFormatter(decimals=0))
-    ax.set_xlabel("dimensionless time t / T  [-]")
-    ax.set_ylabel("vertical share of the resultant contact force  [%]")
-    ax.grid(True, alpha=0.3)
+    style_share_axes(ax)
     ax.set_title(f"{len(runs)} cases: percentage distribution of the vertical components "
                  f"(seed Fig. 5)", fontsize=12, pad=22)
     legend_row(fig, legends)
@@ -1770,6 +1769,19 @@ def sweep_figure(sweep, plt, metric, what, ylabel, out_path, percent):
         if rest else None
     groups = sorted(set(map(tuple, keys))) if rest else [()]
     xs = np.unique(cols[first])
+    # Zipped parameters (each value of the first comes with one set of the others, as subjects
+    # with their sizes) are one line: the others go into the tick labels, not into line styles.
+    zipped = {}
+    if rest:
+        for x, key in zip(cols[first], map(tuple, keys)):
+            zipped.setdefault(x, set()).add(key)
+    tick_extra = {}
+    if rest and len(groups) > 1 and all(len(v) == 1 for v in zipped.values()):
+        tick_extra = {x: "\n".join(f"{v:g}" for v in next(iter(k))) for x, k in zipped.items()}
+        first_label = first + " (" + ", ".join(rest) + ")"
+        rest, keys, groups = [], None, [()]
+    else:
+        first_label = first
 
     n = len(phases)
     ncols = min(n, 3)
@@ -1803,10 +1815,11 @@ def sweep_figure(sweep, plt, metric, what, ylabel, out_path, percent):
                 ax.plot(x[o], y[o], color=colours[r], ls=case_style(g), marker=MARKERS[g % len(MARKERS)],
                         ms=5.5, lw=1.8, mec="white" if g == 0 else colours[r], mew=0.8)
         ax.set_title(phase.replace("_", " ") + " (end)", fontsize=11)
-        ax.set_xlabel(first)
+        ax.set_xlabel(first_label)
         if len(xs) <= 12:
             ax.set_xticks(xs)
-            ax.set_xticklabels([f"{v:g}" for v in xs])
+            ax.set_xticklabels([f"{v:g}" + ("\n" + tick_extra[v] if v in tick_extra else "") for v in xs],
+                               fontsize=8 if tick_extra else None)
         ax.grid(True, alpha=0.3)
         ax.axhline(0, color="k", lw=0.6)
         if percent:

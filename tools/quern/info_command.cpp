@@ -116,6 +116,9 @@ int infoCommand(const std::string& path) {
   if (present({"T3?"}) && present({"T4?"})) printSphere("occlusal (lower teeth)", fitFunctionalSphere(model, Jaw::kLower, {"T3?", "T4?"}, kFunctionalBand_m));
   if (present({"T1?"}) && present({"T2?"})) printSphere("occlusal (upper teeth)", fitFunctionalSphere(model, Jaw::kUpper, {"T1?", "T2?"}, kFunctionalBand_m));
   if (present({"LJ"}) && present({"RJ"})) printSphere("articular (LJ+RJ lower)", fitFunctionalSphere(model, Jaw::kLower, {"LJ", "RJ"}, kFunctionalBand_m));
+  // Monson's sphere (1920): the lower occlusal surfaces and the condyles on one sphere above them.
+  if (present({"T3?"}) && present({"T4?"}) && present({"LJ"}) && present({"RJ"}))
+    printSphere("Monson (lower teeth+LJ+RJ)", fitFunctionalSphere(model, Jaw::kLower, {"T3?", "T4?", "LJ", "RJ"}, kFunctionalBand_m));
 
   std::printf("\nEffective scenario (every base and change applied, every default resolved; as in summary.json)\n%s\n",
               effective.dump(2).c_str());

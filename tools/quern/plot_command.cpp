@@ -18,8 +18,12 @@ int plotCommand(const PlotOptions& options) {
   const std::string script = (fs::path(QUERN_SOURCE_DIR) / "tools" / "plot" / "quern_plot.py").string();
   if (!fs::exists(script)) throw InputError(script, "", -1, "the plotting script is missing");
   std::vector<std::string> args{python, script};
-  if (!options.sweep_dir.empty()) {
-    args.insert(args.end(), {"--sweep", options.sweep_dir});
+  // A sweep folder (its sweep.csv) is drawn as shares against the swept parameter.
+  const std::string sweep_dir =
+      !options.sweep_dir.empty() ? options.sweep_dir
+      : !options.run_dir.empty() && fs::exists(fs::path(options.run_dir) / "sweep.csv") ? options.run_dir : "";
+  if (!sweep_dir.empty()) {
+    args.insert(args.end(), {"--sweep", sweep_dir});
   } else if (options.compare.empty()) {
     args.push_back(options.run_dir);
   } else {

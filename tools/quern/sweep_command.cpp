@@ -152,7 +152,15 @@ int submitSlurm(const nlohmann::json& index, const fs::path& out, const SweepOpt
 }  // namespace
 
 int sweepCommand(const SweepOptions& options) {
-  if (!options.collect_dir.empty()) return collect(options.collect_dir);
+  if (!options.collect_dir.empty()) {
+    const int collected = collect(options.collect_dir);
+    if (collected == 0) {
+      PlotOptions plot;
+      plot.sweep_dir = options.collect_dir;
+      plotCommand(plot);
+    }
+    return collected;
+  }
   if (options.study.empty()) throw InputError("", "sweep", -1, "give a study file, or --collect DIR");
   const io::SweepStudy study = io::loadSweepStudy(options.study);
   const fs::path out = options.out_dir.empty() ? fs::path("runs") / study.name : fs::path(options.out_dir);
