@@ -58,7 +58,7 @@ void flipOrientation(TriMesh& mesh) {
   for (Tri& t : mesh.triangles) std::swap(t[1], t[2]);
 }
 
-void weldVertices(TriMesh& mesh, double weld_m) {
+std::vector<int> weldVertices(TriMesh& mesh, double weld_m) {
   // Sort vertices along x and merge within weld_m; exact for the clusters a mesh importer leaves.
   const std::size_t n = mesh.vertexCount();
   std::vector<int> order(n);
@@ -93,14 +93,17 @@ void weldVertices(TriMesh& mesh, double weld_m) {
     }
   }
   std::vector<Tri> triangles;
+  std::vector<int> kept;
   triangles.reserve(mesh.triangleCount());
-  for (const Tri& t : mesh.triangles) {
+  for (std::size_t i = 0; i < mesh.triangleCount(); ++i) {
+    const Tri& t = mesh.triangles[i];
     const Tri r(new_index[representative[t[0]]], new_index[representative[t[1]]],
                 new_index[representative[t[2]]]);
-    if (r[0] != r[1] && r[1] != r[2] && r[0] != r[2]) triangles.push_back(r);
+    if (r[0] != r[1] && r[1] != r[2] && r[0] != r[2]) triangles.push_back(r), kept.push_back(static_cast<int>(i));
   }
   mesh.vertices = std::move(vertices);
   mesh.triangles = std::move(triangles);
+  return kept;
 }
 
 }  // namespace quern

@@ -51,7 +51,8 @@ TriMesh transformed(const TriMesh& mesh, const Iso3& X_AB);
 void scale(TriMesh& mesh, double factor);
 // Reverses the winding of every triangle (turns the surface inside out).
 void flipOrientation(TriMesh& mesh);
-// Merges vertices closer than weld_m and drops triangles that become degenerate.
-void weldVertices(TriMesh& mesh, double weld_m);
+// Merges vertices closer than weld_m and drops triangles that become degenerate; returns the
+// original indices of the triangles kept, in order.
+std::vector<int> weldVertices(TriMesh& mesh, double weld_m);
 
 }  // namespace quern

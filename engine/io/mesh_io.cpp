@@ -12,16 +12,29 @@
 
 namespace quern::io {
 
-TriMesh loadMesh(const std::string& path, double unit_m) {
+GroupedMesh loadGroupedMesh(const std::string& path, double unit_m) {
   if (!std::filesystem::exists(path)) throw InputError(path, "", -1, "mesh file not found");
   Assimp::Importer importer;
   // JoinIdenticalVertices: STL stores three separate vertices per triangle.
   const aiScene* scene = importer.ReadFile(
       path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_DropNormals);
   if (!scene || !scene->mRootNode) throw InputError(path, "", -1, std::string("cannot read mesh: ") + importer.GetErrorString());
-  TriMesh mesh;
+  // The node that holds each mesh names it where the mesh has no name of its own.
+  std::vector<std::string> node_name(scene->mNumMeshes);
+  std::vector<const aiNode*> stack{scene->mRootNode};
+  while (!stack.empty()) {
+    const aiNode* node = stack.back();
+    stack.pop_back();
+    for (unsigned i = 0; i < node->mNumMeshes; ++i)
+      if (node_name[node->mMeshes[i]].empty()) node_name[node->mMeshes[i]] = node->mName.C_Str();
+    for (unsigned c = 0; c < node->mNumChildren; ++c) stack.push_back(node->mChildren[c]);
+  }
+  GroupedMesh out;
+  TriMesh& mesh = out.mesh;
+  std::vector<std::string> group;
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
     const aiMesh* am = scene->mMeshes[m];
+    const std::string name = am->mName.length > 0 ? am->mName.C_Str() : node_name[m];
     const int base = static_cast<int>(mesh.vertices.size());
     for (unsigned v = 0; v < am->mNumVertices; ++v)
       mesh.vertices.emplace_back(Vec3(am->mVertices[v].x, am->mVertices[v].y, am->mVertices[v].z) * unit_m);
@@ -30,13 +43,16 @@ TriMesh loadMesh(const std::string& path, double unit_m) {
       if (face.mNumIndices != 3) continue;  // points and lines
       mesh.triangles.emplace_back(base + static_cast<int>(face.mIndices[0]), base + static_cast<int>(face.mIndices[1]),
                                   base + static_cast<int>(face.mIndices[2]));
+      group.push_back(name);
     }
   }
   if (mesh.triangles.empty()) throw InputError(path, "", -1, "the file holds no triangles");
   // Meshes split into groups repeat their seam vertices; join them (1 um in any sane unit).
-  weldVertices(mesh, tol::kWeld_m);
-  return mesh;
+  for (int t : weldVertices(mesh, tol::kWeld_m)) out.triangle_group.push_back(group[t]);
+  return out;
 }
+
+TriMesh loadMesh(const std::string& path, double unit_m) { return loadGroupedMesh(path, unit_m).mesh; }
 
 void saveMesh(const std::string& path, const TriMesh& mesh, double unit_m) {
   aiScene scene;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "engine/geometry/tri_mesh.h"
 
@@ -12,6 +13,14 @@ namespace quern::io {
 // Loads every mesh in the file as one surface, triangulated, identical vertices joined.
 // Throws InputError naming the file when it cannot be read or holds no triangles.
 TriMesh loadMesh(const std::string& path, double unit_m);
+
+// The same, with each triangle's named group: the name of the file's mesh it came from (an OBJ
+// `o` object or `g` group, a PLY/STL solid name), else of the scene node that holds that mesh.
+struct GroupedMesh {
+  TriMesh mesh;
+  std::vector<std::string> triangle_group;
+};
+GroupedMesh loadGroupedMesh(const std::string& path, double unit_m);
 
 // Writes the mesh; the format follows the extension (.stl binary, .obj, .ply).
 void saveMesh(const std::string& path, const TriMesh& mesh, double unit_m);

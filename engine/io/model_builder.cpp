@@ -33,13 +33,14 @@ PartSet gatherParts(const Scenario& s, std::vector<std::string>& warnings) {
   PartSet set;
   if (s.generator) set = runGenerator(*s.generator, s.file);
   for (const PartSettings& ps : s.parts) {
-    const TriMesh mesh = loadMesh(ps.mesh_path, ps.unit_m);
+    const GroupedMesh file = loadGroupedMesh(ps.mesh_path, ps.unit_m);
+    const TriMesh& mesh = file.mesh;
     const double size = boundingBox(mesh).extent().norm();
     if (size < kSmallestPlausiblePart_m || size > kLargestPlausiblePart_m)
       warnings.push_back("part '" + ps.name + "' is " + std::to_string(size * 1e3) + " mm across: is its unit right?");
     std::vector<Part> parts;
     if (ps.select.any() || ps.region == "fdi") {
-      parts = selectParts(mesh, ps);
+      parts = selectParts(mesh, ps, file.triangle_group);
     } else {
       Part part;
       part.name = ps.name;

@@ -1,5 +1,7 @@
 #include "engine/io/part_selection.h"
 
+#include <fnmatch.h>
+
 #include <algorithm>
 #include <set>
 
@@ -27,10 +29,27 @@ TriMesh subMesh(const TriMesh& mesh, const std::vector<int>& triangles) {
   return out;
 }
 
-std::vector<Part> selectParts(const TriMesh& mesh, const PartSettings& ps) {
+std::vector<Part> selectParts(const TriMesh& mesh, const PartSettings& ps, const std::vector<std::string>& triangle_group) {
   const SelectSettings& q = ps.select;
   const bool by_tooth = ps.region == "fdi";
   auto fail = [&](const std::string& message) { return InputError(ps.file, "parts." + ps.name, ps.line, message); };
+  auto inGroups = [&](int t) {
+    for (const std::string& pattern : q.groups)
+      if (fnmatch(pattern.c_str(), triangle_group[t].c_str(), 0) == 0) return true;
+    return false;
+  };
+  if (!q.groups.empty()) {
+    if (triangle_group.size() != mesh.triangleCount()) throw fail("selecting by group needs the file's group names");
+    std::set<std::string> names(triangle_group.begin(), triangle_group.end());
+    bool any = false;
+    for (std::size_t t = 0; t < triangle_group.size() && !any; ++t) any = inGroups(static_cast<int>(t));
+    if (!any) {
+      std::string known;
+      for (const std::string& n : names) known += (known.empty() ? "" : ", ") + ("'" + n + "'");
+      throw InputError(ps.file, "parts." + ps.name + ".select.groups", ps.line,
+                       "no group of " + ps.mesh_path + " matches (its groups: " + (known.empty() ? "none" : known) + ")");
+    }
+  }
 
   // Connected components, in order of first appearance, and whether each is a closed solid.
   int count = 0;
@@ -55,6 +74,7 @@ std::vector<Part> selectParts(const TriMesh& mesh, const PartSettings& ps) {
     if (!vertex_set.empty())
       for (int k = 0; k < 3; ++k)
         if (!vertex_set.count(mesh.triangles[t][k])) return false;
+    if (!q.groups.empty() && !inGroups(t)) return false;
     return true;
   };
 

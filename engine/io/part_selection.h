@@ -1,8 +1,9 @@
 // Parts from a mesh file: the components or triangles a part takes (by closedness, index, box,
-// half-space or vertex list), labelled as given or, for teeth, by FDI number from their place in
+// half-space, vertex list or named mesh group), labelled as given or, for teeth, by FDI number from their place in
 // the arch. Open patches can be turned to face their antagonist.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "engine/geometry/part.h"
@@ -10,8 +11,10 @@
 
 namespace quern::io {
 
-// mesh_W: the file's mesh in metres. Throws InputError naming the part when nothing is selected.
-std::vector<Part> selectParts(const TriMesh& mesh_W, const PartSettings& settings);
+// mesh_W: the file's mesh in metres; triangle_group: each triangle's group name (needed for a
+// selection by group). Throws InputError naming the part when nothing is selected.
+std::vector<Part> selectParts(const TriMesh& mesh_W, const PartSettings& settings,
+                              const std::vector<std::string>& triangle_group = {});
 
 // The mesh made of the given triangles of `mesh`, with only the vertices they use.
 TriMesh subMesh(const TriMesh& mesh, const std::vector<int>& triangles);

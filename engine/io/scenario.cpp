@@ -224,6 +224,7 @@ void applyFile(YamlMap& root, Scenario& s, const std::string& dir) {
           if (!v->IsSequence()) throw sel->error("vertices", "expected a list of vertex indices");
           q.vertices = indexList(*sel, "vertices", *v);
         }
+        q.groups = sel->stringList("groups");
         sel->rejectUnknown();
       }
       if (auto f = p.map("fdi")) {

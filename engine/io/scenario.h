@@ -28,9 +28,11 @@ struct SelectSettings {
   std::vector<int> component_indices;        // or by index (order of first appearance in the file)
   std::optional<Vec3> box_min, box_max;      // triangle centroid inside the box (world, m)
   std::vector<std::pair<Vec3, Vec3>> half_spaces;  // (point, normal): centroid on the normal's side
-  std::vector<int> vertices;                 // triangles whose corners are all listed (file indices)
+  std::vector<int> vertices;                 // triangles whose corners are all listed (indices as loaded, welded)
+  std::vector<std::string> groups;           // triangles of the file's named groups (glob patterns)
   bool any() const {
-    return components != Components::kAll || !component_indices.empty() || box_min || !half_spaces.empty() || !vertices.empty();
+    return components != Components::kAll || !component_indices.empty() || box_min || !half_spaces.empty() || !vertices.empty() ||
+           !groups.empty();
   }
 };
 

@@ -88,6 +88,26 @@ TEST(MeshIo, StlTriangleSoupIsJoinedIntoAClosedSolid) {
   EXPECT_THAT(d.signed_volume_m3, IsRelNear(1e-6 / 6.0, 1e-12));  // (10 mm)^3 / 6
 }
 
+TEST(MeshIo, ObjObjectsAndGroupsNameTheirTriangles) {
+  // Two tetrahedra sharing no vertex, one under `o condyle_L`, one under `g fossa_L`: every
+  // triangle keeps the name of the object or group it was written under.
+  TempDir dir;
+  const std::string path = dir.write("groups.obj",
+                                     "o condyle_L\n"
+                                     "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n"
+                                     "f 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n"
+                                     "g fossa_L\n"
+                                     "v 5 0 0\nv 6 0 0\nv 5 1 0\nv 5 0 1\n"
+                                     "f 5 7 6\nf 5 6 8\nf 6 7 8\nf 5 8 7\n");
+  const GroupedMesh g = loadGroupedMesh(path, 1e-3);
+  ASSERT_EQ(g.mesh.triangleCount(), 8u);
+  ASSERT_EQ(g.triangle_group.size(), 8u);
+  // Which triangle is which, from where it lies: the condyle at x < 2 mm.
+  for (std::size_t t = 0; t < 8; ++t)
+    EXPECT_EQ(g.triangle_group[t], g.mesh.corner(t, 0).x() < 2e-3 ? "condyle_L" : "fossa_L") << "triangle " << t;
+  EXPECT_EQ(loadMesh(path, 1e-3).triangleCount(), 8u);
+}
+
 TEST(MeshIo, MissingFileNamesTheFile) {
   const std::string path = "/nonexistent/quern/jaw.stl";
   const InputError e = quern::testing::expectInputError([&] { loadMesh(path, 1e-3); });

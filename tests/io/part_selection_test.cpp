@@ -97,6 +97,31 @@ TEST(PartSelection, ClosedComponents) {
   EXPECT_EQ(p.max_depth_m, std::numeric_limits<double>::infinity());  // a closed part has no layer depth
 }
 
+TEST(PartSelection, NamedGroupsOfTheFile) {
+  // A, P and C written as the file's groups "tooth_A", "joint_P", "tooth_C": a glob selects.
+  const FileMesh f;
+  std::vector<std::string> group;
+  group.insert(group.end(), f.A.triangleCount(), "tooth_A");
+  group.insert(group.end(), f.P.triangleCount(), "joint_P");
+  group.insert(group.end(), f.C.triangleCount(), "tooth_C");
+  PartSettings ps = settings();
+  ps.select.groups = {"joint_*"};
+  ps.closed = false;
+  std::vector<Part> parts = selectParts(f.all, ps, group);
+  ASSERT_EQ(parts.size(), 1u);
+  EXPECT_EQ(parts[0].mesh_W.triangleCount(), f.P.triangleCount());
+  ps.select.groups = {"tooth_?"};
+  ps.closed = true;
+  parts = selectParts(f.all, ps, group);
+  EXPECT_THAT(volume(parts[0].mesh_W), IsRelNear((64.0 + 27.0) * 1e-9, kRelVolume));
+  // A pattern that matches no group names the key and lists the file's groups.
+  ps.select.groups = {"condyle"};
+  const InputError e = expectInputError([&] { selectParts(f.all, ps, group); });
+  EXPECT_EQ(e.key(), "parts.scan.select.groups");
+  EXPECT_THAT(e.what(), HasSubstr("'joint_P'"));
+  EXPECT_THAT(e.what(), HasSubstr("'tooth_A'"));
+}
+
 TEST(PartSelection, OpenComponentsCarryTheLayerDepth) {
   const FileMesh f;
   PartSettings ps = settings();

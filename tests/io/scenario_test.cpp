@@ -447,6 +447,15 @@ TEST(Scenario, ComponentAndVertexIndicesMustBeWholeNumbers) {
   }
 }
 
+TEST(Scenario, SelectionByNamedGroups) {
+  TempDir dir;
+  const Scenario s = loadScenario(dir.write("g.yaml", "parts:\n  - name: a\n    region: LJ\n    mesh: a.obj\n    closed: false\n"
+                                                       "    select: {groups: [\"fossa_L*\", eminence_L]}\n"));
+  ASSERT_EQ(s.parts.size(), 1u);
+  EXPECT_EQ(s.parts[0].select.groups, (std::vector<std::string>{"fossa_L*", "eminence_L"}));
+  EXPECT_TRUE(s.parts[0].select.any());
+}
+
 TEST(Scenario, SelectionErrorsNameTheirKeys) {
   TempDir dir;
   const std::string head = "parts:\n  - name: a\n    region: R\n    mesh: a.stl\n";
