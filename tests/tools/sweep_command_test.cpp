@@ -55,6 +55,9 @@ TEST(SweepCommand, HumanSubjectsOfTheSeedsTable5GiveOneTableOfJointAndBiteForces
     EXPECT_GT(clench.at("RJ"), 1.0) << "subject " << subject;
     EXPECT_NEAR(clench.at("teeth") + clench.at("LJ") + clench.at("RJ"), 300.0, 3.0) << "subject " << subject;
   }
+  // The same forces, printed as one table per phase.
+  EXPECT_THAT(r.out, HasSubstr("clench (end): |F| in N"));
+  EXPECT_THAT(r.out, HasSubstr("case_004  subject 4  length_mm 77  width_mm 109  height_mm 93"));
 }
 
 TEST(SweepCommand, AnUnknownKeyInTheStudyIsNamed) {

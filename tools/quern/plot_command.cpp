@@ -1,5 +1,6 @@
 #include <sys/wait.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -35,7 +36,8 @@ int plotCommand(const PlotOptions& options) {
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
-  // The script's exit status is ours; it prints its own errors.
+  // The script's exit status is ours; it prints its own errors, after what we printed.
+  std::fflush(stdout);
   const pid_t pid = fork();
   if (pid == 0) {
     execv(python.c_str(), argv.data());

@@ -4,10 +4,13 @@
 #include <omp.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <thread>
 
@@ -61,6 +64,9 @@ int collect(const fs::path& out) {
     columns.push_back(c);
   io::CsvWriter csv((out / "sweep.csv").string(), columns);
   int missing = 0;
+  // For the table printed at the end: (phase, case line) -> region -> |F| in N.
+  std::vector<std::string> phases, lines;
+  std::map<std::pair<std::string, std::string>, std::map<std::string, double>> force;
   for (const auto& c : index["cases"]) {
     const std::string id = c["id"].get<std::string>();
     io::RunFolder run;
@@ -71,10 +77,19 @@ int collect(const fs::path& out) {
       ++missing;
       continue;
     }
+    std::string line = id;
+    for (const auto& p : index["parameters"]) {
+      char value[64];
+      std::snprintf(value, sizeof value, "  %s %g", p.get<std::string>().c_str(), c["parameters"][p.get<std::string>()].get<double>());
+      line += value;
+    }
+    lines.push_back(line);
     for (const io::PhaseResult& phase : run.phases)
       for (const std::string& region : run.regions) {
         if (!phase.regions.count(region)) continue;
         const io::RegionAtPhase& r = phase.regions.at(region);
+        if (std::find(phases.begin(), phases.end(), phase.name) == phases.end()) phases.push_back(phase.name);
+        force[{phase.name, line}][region] = std::sqrt(r.F_N[0] * r.F_N[0] + r.F_N[1] * r.F_N[1] + r.F_N[2] * r.F_N[2]);
         csv.add(id);
         for (const auto& p : index["parameters"]) csv.add(c["parameters"][p.get<std::string>()].get<double>());
         csv.add(phase.name).add(region).add(r.vertical_share_pct).add(r.F_over_clench);
@@ -85,7 +100,19 @@ int collect(const fs::path& out) {
       }
   }
   csv.flush();
-  std::printf("Collected %zu cases into %s%s\n", index["cases"].size() - static_cast<std::size_t>(missing),
+  // One table per phase: each case's resultant force on the bite (teeth), the arches and joints.
+  for (const std::string& phase : phases) {
+    std::printf("\n%s (end): |F| in N\n", phase.c_str());
+    for (const std::string& line : lines) {
+      auto it = force.find({phase, line});
+      if (it == force.end()) continue;
+      std::printf("  %s ", line.c_str());
+      for (const char* region : {"teeth", "LDA", "RDA", "LJ", "RJ"})
+        if (it->second.count(region)) std::printf("  %s %7.1f", region, it->second.at(region));
+      std::printf("\n");
+    }
+  }
+  std::printf("\nCollected %zu cases into %s%s\n", index["cases"].size() - static_cast<std::size_t>(missing),
               (out / "sweep.csv").string().c_str(), missing ? " (some cases have no results)" : "");
   return missing ? 1 : 0;
 }
