@@ -1433,6 +1433,14 @@ def legend_height(groups, fig_width):
     return legend_layout(groups, fig_width)[1]
 
 
+def finish_figure(plt, fig, legends, title, out_path, fontsize=12.5):
+    """The legends under the panels, the title over them, and the PNG."""
+    legend_row(fig, legends)
+    fig.suptitle(title, fontsize=fontsize)
+    fig.savefig(out_path)
+    plt.close(fig)
+
+
 def legend_row(fig, groups):
     """Legends along the bottom of the figure, side by side if they fit, else one above the
     other: [(title, handles, ncol)]."""
@@ -1581,11 +1589,8 @@ def compare_fig6_forces(runs, names, plt, colours, regions, out_path):
     for k, name, end in other_phase_ends(runs):
         ax_a.text(end, 0.98, f" {name.replace('_', ' ')} ends ({names[k]})",
                   transform=ax_a.get_xaxis_transform(), ha="left", va="top", fontsize=8, color="0.3")
-    legend_row(fig, legends)
-    fig.suptitle(f"{len(runs)} cases: dimensionless resultant contact forces and the joints' "
-                 f"{point_name}s (seed Fig. 6)", fontsize=13)
-    fig.savefig(out_path)
-    plt.close(fig)
+    finish_figure(plt, fig, legends, f"{len(runs)} cases: dimensionless resultant contact forces and the "
+                  f"joints' {point_name}s (seed Fig. 6)", out_path, 13)
 
 
 def phase_share(run, phase, region):
@@ -1670,11 +1675,8 @@ def compare_shares_by_phase(runs, names, plt, regions, out_path):
         ax.axis("off")
         ax.text(0.5, 0.5, "no phases in the cases' summary.json", ha="center", va="center",
                 color="0.4", transform=ax.transAxes)
-    legend_row(fig, legends)
-    fig.suptitle(f"{K} cases: each region's share of the vertical contact force at the end of each "
-                 f"phase (summary.json)", fontsize=12.5)
-    fig.savefig(out_path)
-    plt.close(fig)
+    finish_figure(plt, fig, legends, f"{K} cases: each region's share of the vertical contact force at "
+                  f"the end of each phase (summary.json)", out_path)
 
 
 def compare_runs(run_dirs, out_dir, point):
@@ -1831,15 +1833,12 @@ def sweep_figure(sweep, plt, metric, what, ylabel, out_path, percent):
     if axes:
         lo, hi = axes[0].get_ylim()
         axes[0].set_ylim(min(lo, 0), hi + 0.04 * (hi - min(lo, 0)))
-    legend_row(fig, legends)
     cases = f"{sweep['cases']} cases"
     if sweep["missing"]:
         m = sweep["missing"]
         cases += f", {len(m)} without results ({', '.join(m[:6])}{', ...' if len(m) > 6 else ''})"
-    fig.suptitle(f"{sweep['name']}: {what} at the end of each phase against {first}  ({cases})",
-                 fontsize=12.5)
-    fig.savefig(out_path)
-    plt.close(fig)
+    finish_figure(plt, fig, legends, f"{sweep['name']}: {what} at the end of each phase against {first}  ({cases})",
+                  out_path)
 
 
 def plot_sweep(sweep_dir, out_dir):

@@ -23,8 +23,8 @@ int main(int argc, char** argv) {
   info_cmd->add_option("scenario", info_scenario, "Scenario YAML file")->required();
 
   quern::cli::PlotOptions plot;
-  CLI::App* plot_cmd = app.add_subcommand("plot", "Draw the seed's Figs 4, 5 and 6 (and the occlusal map) from a run folder, or shares against the parameter from a sweep folder, as PNG");
-  plot_cmd->add_option("run_dir", plot.run_dir, "Run folder or sweep folder")->required();
+  CLI::App* plot_cmd = app.add_subcommand("plot", "Draw the seed's Figs 4, 5 and 6 (and the occlusal map) from a run folder, the overlays of a compare folder, or shares against the parameter from a sweep folder, as PNG");
+  plot_cmd->add_option("run_dir", plot.run_dir, "Run, compare or sweep folder")->required();
   plot_cmd->add_option("--out,-o", plot.out_dir, "Folder for the PNG files (default: the run folder)");
   plot_cmd->add_option("--times", plot.times, "Comma-separated dimensionless times at which to print shares");
 

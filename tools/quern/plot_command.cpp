@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <unistd.h>
 #include <vector>
@@ -25,11 +27,22 @@ int plotCommand(const PlotOptions& options) {
       : !options.run_dir.empty() && fs::exists(fs::path(options.run_dir) / "sweep.csv") ? options.run_dir : "";
   if (!sweep_dir.empty()) {
     args.insert(args.end(), {"--sweep", sweep_dir});
-  } else if (options.compare.empty()) {
-    args.push_back(options.run_dir);
-  } else {
+  } else if (!options.compare.empty()) {
     args.push_back("--compare");
     args.insert(args.end(), options.compare.begin(), options.compare.end());
+  } else if (const fs::path index = fs::path(options.run_dir) / "compare.json"; fs::exists(index)) {
+    // A comparison folder: its cases, overlaid, into that folder.
+    nlohmann::json j;
+    try {
+      j = nlohmann::json::parse(std::ifstream(index));
+    } catch (const nlohmann::json::exception& e) {
+      throw InputError(index.string(), "", -1, std::string("not a compare.json: ") + e.what());
+    }
+    args.push_back("--compare");
+    for (const nlohmann::json& c : j.value("cases", nlohmann::json::array())) args.push_back(c.value("dir", ""));
+    if (options.out_dir.empty()) args.insert(args.end(), {"--out", options.run_dir});
+  } else {
+    args.push_back(options.run_dir);
   }
   if (!options.out_dir.empty()) args.insert(args.end(), {"--out", options.out_dir});
   if (!options.times.empty()) args.insert(args.end(), {"--times", options.times});
