@@ -4,6 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "tests/support/cli.h"
@@ -38,6 +39,11 @@ TEST(CompareCommand, GoatHealthyAgainstTheLoweredArch) {
   const std::string md = testing::readFile(dir.file("cmp/compare.md"));
   EXPECT_THAT(md, HasSubstr("3 contact zones"));
   EXPECT_THAT(md, HasSubstr("## Phase static_clench"));
+  // quern plot on the comparison folder redraws the overlays there.
+  std::filesystem::remove(dir.file("cmp/compare_fig5_vertical_shares.png"));
+  const testing::CliResult plot = testing::runQuern("plot " + dir.file("cmp"), dir);
+  EXPECT_EQ(plot.exit_code, 0) << plot.out << plot.err;
+  EXPECT_TRUE(std::filesystem::exists(dir.file("cmp/compare_fig5_vertical_shares.png")));
 }
 
 TEST(CompareCommand, MissingTeethAndTheirCrownsAgainstTheFullDentition) {
