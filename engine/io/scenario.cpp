@@ -486,18 +486,10 @@ void applyFile(YamlMap& root, Scenario& s, const std::string& dir) {
 
 Scenario loadChain(const std::string& path, std::vector<std::string>& visiting) {
   const std::string file = fs::absolute(path).lexically_normal().string();
-  if (!fs::exists(file)) throw InputError(file, "", -1, "scenario file not found");
   for (const std::string& v : visiting)
     if (v == file) throw InputError(file, "base", -1, "the base chain loops back to this file");
   visiting.push_back(file);
-  YAML::Node doc;
-  try {
-    doc = YAML::LoadFile(file);
-  } catch (const YAML::ParserException& e) {
-    throw InputError(file, "", e.mark.line + 1, "YAML syntax error: " + e.msg);
-  } catch (const YAML::Exception& e) {
-    throw InputError(file, "", -1, std::string("cannot read: ") + e.what());
-  }
+  const YAML::Node doc = loadYamlFile(file, "scenario file");
   if (!doc.IsMap()) throw InputError(file, "", 1, "a scenario is a map of keys");
   const std::string dir = fs::path(file).parent_path().string();
   Scenario s;

@@ -12,15 +12,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-YAML::Node loadYaml(const std::string& path) {
-  if (!fs::exists(path)) throw InputError(path, "", -1, "study file not found");
-  try {
-    return YAML::LoadFile(path);
-  } catch (const YAML::ParserException& e) {
-    throw InputError(path, "", e.mark.line + 1, "YAML syntax error: " + e.msg);
-  }
-}
-
 CaseTemplate readCases(YamlMap& root, const std::string& file) {
   CaseTemplate t;
   t.file = file;
@@ -65,7 +56,7 @@ std::vector<ParameterValues> SweepStudy::combinations() const {
 SweepStudy loadSweepStudy(const std::string& path) {
   SweepStudy s;
   s.file = fs::absolute(path).lexically_normal().string();
-  YamlMap root(loadYaml(s.file), s.file);
+  YamlMap root(loadYamlFile(s.file, "study file"), s.file);
   s.name = root.string("name", fs::path(s.file).stem().string());
   s.cases = readCases(root, s.file);
   s.grid = root.choice("mode", {"grid", "zip"}, "grid") == "grid";
@@ -111,7 +102,7 @@ SweepStudy loadSweepStudy(const std::string& path) {
 RehabStudy loadRehabStudy(const std::string& path) {
   RehabStudy s;
   s.file = fs::absolute(path).lexically_normal().string();
-  YamlMap root(loadYaml(s.file), s.file);
+  YamlMap root(loadYamlFile(s.file, "study file"), s.file);
   s.name = root.string("name", fs::path(s.file).stem().string());
   s.cases = readCases(root, s.file);
   for (YamlMap p : root.mapList("parameters")) {

@@ -1,11 +1,23 @@
 #include "engine/io/yaml_fields.h"
 
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 
 #include "engine/core/units.h"
 
 namespace quern::io {
+
+YAML::Node loadYamlFile(const std::string& path, const std::string& what) {
+  if (!std::filesystem::exists(path)) throw InputError(path, "", -1, what + " not found");
+  try {
+    return YAML::LoadFile(path);
+  } catch (const YAML::ParserException& e) {
+    throw InputError(path, "", e.mark.line + 1, "YAML syntax error: " + e.msg);
+  } catch (const YAML::Exception& e) {
+    throw InputError(path, "", -1, std::string("cannot read: ") + e.what());
+  }
+}
 
 const std::vector<std::pair<std::string, double>>& unitsOf(Dimension d) {
   using namespace units;
@@ -101,6 +113,12 @@ void YamlMap::checkRange(double v_si, double factor, const Range& r, const std::
     if (std::isfinite(r.max)) m << " and <= " << r.max / factor;
     throw error(key, m.str());
   }
+}
+
+std::string YamlMap::givenKey(const std::string& name, Dimension d) const {
+  for (const auto& [u, f] : unitsOf(d))
+    if (has(keyWithUnit(name, u))) return keyWithUnit(name, u);
+  return name;
 }
 
 bool YamlMap::hasQuantity(const std::string& name, Dimension d) const {

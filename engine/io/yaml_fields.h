@@ -35,6 +35,10 @@ struct Range {
 // The unit suffixes accepted for a dimension, with their factors to SI.
 const std::vector<std::pair<std::string, double>>& unitsOf(Dimension d);
 
+// Reads a YAML file; `what` names it in errors ("scenario file", "study file", ...). A missing
+// file, a syntax error (with its line) or an unreadable file is an InputError naming the file.
+YAML::Node loadYamlFile(const std::string& path, const std::string& what);
+
 class YamlMap {
  public:
   YamlMap(YAML::Node node, std::string file, std::string path = "");
@@ -42,6 +46,8 @@ class YamlMap {
   bool has(const std::string& key) const;
   // Whether any unit variant of the quantity `name` is present.
   bool hasQuantity(const std::string& name, Dimension d) const;
+  // The unit variant of `name` the file gives (name_mm, ...), for messages; `name` if none.
+  std::string givenKey(const std::string& name, Dimension d) const;
   std::optional<double> quantity(const std::string& name, Dimension d, Range range = {});
   double quantity(const std::string& name, Dimension d, double default_si, Range range = {});
   double requiredQuantity(const std::string& name, Dimension d, Range range = {});

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "tools/generators/goat_jaw_layout.h"
+#include "tools/generators/recipe_fields.h"
 
 namespace quern::generators {
 
@@ -15,23 +16,8 @@ namespace {
 using io::Dimension;
 using io::Range;
 
-void readLength(io::YamlMap& map, const std::string& name, double& field, Range range) {
-  field = map.quantity(name, Dimension::kLength, field, range);
-}
-
 void readTeeth(io::YamlMap& map, const std::string& name, GoatJawRecipe::Teeth& teeth) {
-  const auto list = map.quantityList(name, Dimension::kLength);
-  if (!list) return;
-  std::string key = name;
-  for (const auto& [unit, factor] : io::unitsOf(Dimension::kLength))
-    if (map.has(name + "_" + unit)) key = name + "_" + unit;
-  if (list->size() != teeth.size())
-    throw map.error(key, "expected six crown lengths (P2, P3, P4, M1, M2, M3), got " +
-                             std::to_string(list->size()));
-  for (std::size_t i = 0; i < teeth.size(); ++i) {
-    if (!((*list)[i] > 0.0)) throw map.error(key, "crown lengths must be positive");
-    teeth[i] = (*list)[i];
-  }
+  readToothLengths(map, name, teeth, "six crown lengths (P2, P3, P4, M1, M2, M3)", [](double v) { return v > 0.0; }, "crown lengths must be positive");
 }
 
 double sum(const GoatJawRecipe::Teeth& teeth) {
@@ -93,19 +79,7 @@ void applyGoatJawRecipe(io::YamlMap& map, GoatJawRecipe& r) {
 }
 
 GoatJawRecipe readGoatJawRecipe(const std::string& yaml_path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(yaml_path);
-  } catch (const YAML::BadFile&) {
-    throw InputError(yaml_path, "", -1, "cannot open the goat jaw recipe");
-  } catch (const YAML::Exception& e) {
-    throw InputError(yaml_path, "", e.mark.line + 1, e.msg);
-  }
-  io::YamlMap map(root, yaml_path);
-  GoatJawRecipe recipe;
-  applyGoatJawRecipe(map, recipe);
-  map.rejectUnknown();
-  return recipe;
+  return readRecipe<GoatJawRecipe>(yaml_path, "goat jaw recipe", applyGoatJawRecipe);
 }
 
 void validateGoatJawRecipe(const GoatJawRecipe& r, const std::string& file) {

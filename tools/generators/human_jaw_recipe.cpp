@@ -9,6 +9,7 @@
 #include "tools/generators/human_arch.h"
 #include "tools/generators/human_jaw.h"
 #include "tools/generators/human_joint.h"
+#include "tools/generators/recipe_fields.h"
 
 namespace quern::generators {
 
@@ -19,28 +20,8 @@ using io::Range;
 constexpr double mm = HumanJawRecipe::mm;
 constexpr double deg = HumanJawRecipe::deg;
 
-void readLength(io::YamlMap& map, const std::string& name, double& field, Range range) {
-  field = map.quantity(name, Dimension::kLength, field, range);
-}
-
-void readAngle(io::YamlMap& map, const std::string& name, double& field, Range range) {
-  field = map.quantity(name, Dimension::kAngle, field, range);
-}
-
 void readTeeth(io::YamlMap& map, const std::string& name, HumanJawRecipe::Teeth& teeth) {
-  const auto list = map.quantityList(name, Dimension::kLength);
-  if (!list) return;
-  std::string key = name;
-  for (const auto& [unit, factor] : io::unitsOf(Dimension::kLength))
-    if (map.has(name + "_" + unit)) key = name + "_" + unit;
-  if (list->size() != teeth.size())
-    throw map.error(key, "expected eight crown sizes (central incisor ... third molar), got " +
-                             std::to_string(list->size()));
-  for (std::size_t i = 0; i < teeth.size(); ++i) {
-    if (!((*list)[i] >= 1.0 * mm && (*list)[i] <= 20.0 * mm))
-      throw map.error(key, "crown sizes must lie between 1 and 20 mm");
-    teeth[i] = (*list)[i];
-  }
+  readToothLengths(map, name, teeth, "eight crown sizes (central incisor ... third molar)", [](double v) { return v >= 1.0 * mm && v <= 20.0 * mm; }, "crown sizes must lie between 1 and 20 mm");
 }
 
 }  // namespace
@@ -114,19 +95,7 @@ void applyHumanJawRecipe(io::YamlMap& map, HumanJawRecipe& r) {
 }
 
 HumanJawRecipe readHumanJawRecipe(const std::string& yaml_path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(yaml_path);
-  } catch (const YAML::BadFile&) {
-    throw InputError(yaml_path, "", -1, "cannot open the human jaw recipe");
-  } catch (const YAML::Exception& e) {
-    throw InputError(yaml_path, "", e.mark.line + 1, e.msg);
-  }
-  io::YamlMap map(root, yaml_path);
-  HumanJawRecipe recipe;
-  applyHumanJawRecipe(map, recipe);
-  map.rejectUnknown();
-  return recipe;
+  return readRecipe<HumanJawRecipe>(yaml_path, "human jaw recipe", applyHumanJawRecipe);
 }
 
 void validateHumanJawRecipe(const HumanJawRecipe& r, const std::string& file) {
