@@ -18,6 +18,7 @@
 #include "engine/core/units.h"
 #include "engine/geometry/mesh_topology.h"
 #include "engine/geometry/sphere_fit.h"
+#include "tests/support/temp_dir.h"
 #include "tools/generators/goat_jaw_layout.h"
 #include "tools/generators/goat_jaw_recipe.h"
 
@@ -562,11 +563,10 @@ TEST(GoatJaw, SeedModelSizeAtFineEdge) {
 
 // --- the recipe -------------------------------------------------------------------------------
 
+// A recipe file in this test's own folder (removed when the test ends).
 std::string writeTemp(const std::string& name, const std::string& text) {
-  const auto path =
-      std::filesystem::temp_directory_path() / ("quern_goat_jaw_test_" + name + ".yaml");
-  std::ofstream(path) << text;
-  return path.string();
+  static quern::testing::TempDir dir;
+  return dir.write(name + ".yaml", text);
 }
 
 TEST(GoatJawRecipe, AssetLoadsAndMatchesTheDocumentedDefaults) {

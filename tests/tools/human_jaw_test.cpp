@@ -22,6 +22,7 @@
 #include "engine/geometry/mesh_topology.h"
 #include "engine/geometry/point_triangle.h"
 #include "engine/geometry/sphere_fit.h"
+#include "tests/support/temp_dir.h"
 #include "tools/generators/human_jaw_recipe.h"
 
 namespace quern::generators {
@@ -851,11 +852,10 @@ TEST(HumanJaw, DefaultSizeIsComparableToF1AndScalesWithTheEdge) {
 
 // --- the recipe -------------------------------------------------------------------------------
 
+// A recipe file in this test's own folder (removed when the test ends).
 std::string writeTemp(const std::string& name, const std::string& text) {
-  const auto path =
-      std::filesystem::temp_directory_path() / ("quern_human_jaw_test_" + name + ".yaml");
-  std::ofstream(path) << text;
-  return path.string();
+  static quern::testing::TempDir dir;
+  return dir.write(name + ".yaml", text);
 }
 
 TEST(HumanJawRecipe, AssetLoadsAndMatchesTheDocumentedDefaults) {
