@@ -119,19 +119,24 @@ def read_csv_columns(path, required, text_columns):
     return columns
 
 
+def read_json_object(path):
+    """A JSON file whose top level is an object; anything else is a RunFolderError naming it."""
+    try:
+        with open(path, encoding="utf-8") as f:
+            value = json.load(f)
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as e:
+        raise RunFolderError(f"{path}: not valid JSON: {e}") from None
+    if not isinstance(value, dict):
+        raise RunFolderError(f"{path}: expected a JSON object at the top level")
+    return value
+
+
 def read_summary(path):
     """summary.json is optional; only a file that exists but is not JSON is an error."""
     if not os.path.isfile(path):
         warn(f"{path}: not found; no scenario name, phases or clench force from it")
         return {}
-    try:
-        with open(path, encoding="utf-8") as f:
-            summary = json.load(f)
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as e:
-        raise RunFolderError(f"{path}: not valid JSON: {e}") from None
-    if not isinstance(summary, dict):
-        raise RunFolderError(f"{path}: expected a JSON object at the top level")
-    return summary
+    return read_json_object(path)
 
 
 def dig(obj, *keys):
@@ -1718,13 +1723,7 @@ def read_sweep(sweep_dir):
     json_path = os.path.join(sweep_dir, "sweep.json")
     if not os.path.isfile(json_path):
         raise RunFolderError(f"{json_path}: file not found (not a sweep folder)")
-    try:
-        with open(json_path, encoding="utf-8") as f:
-            index = json.load(f)
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as e:
-        raise RunFolderError(f"{json_path}: not valid JSON: {e}") from None
-    if not isinstance(index, dict):
-        raise RunFolderError(f"{json_path}: expected a JSON object at the top level")
+    index = read_json_object(json_path)
     params = index.get("parameters")
     if not isinstance(params, list) or not params or \
             not all(isinstance(p, str) and p.strip() for p in params):
