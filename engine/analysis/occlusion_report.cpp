@@ -34,7 +34,7 @@ OcclusionReport reduceOcclusion(const Model& model, const std::vector<RegionResu
     if (!fdi) continue;
     ToothForce t;
     t.fdi = *fdi;
-    t.jaw = *fdi / 10 <= 2 ? Jaw::kUpper : Jaw::kLower;
+    t.jaw = toothJaw(*fdi);
     t.region = &r;
     t.vertical_N = r.axis.F.dot(model.vertical_W);
     report.teeth.push_back(t);

@@ -8,10 +8,11 @@
 #include <map>
 #include <set>
 
+#include "engine/analysis/initial_penetration.h"
+#include "engine/analysis/occlusion_report.h"
 #include "engine/core/error.h"
 #include "engine/core/tolerances.h"
 #include "engine/geometry/mesh_topology.h"
-#include "engine/analysis/initial_penetration.h"
 #include "engine/geometry/crown.h"
 #include "engine/io/mesh_io.h"
 #include "engine/io/part_selection.h"
@@ -121,12 +122,9 @@ double touchingHeight(const std::function<TriMesh(double)>& crown_at, double lo,
 // The contralateral tooth (quadrant 1 <-> 2, 3 <-> 4) mirrored about the plane that bisects it
 // and the missing tooth: CAD practice for a crown when the other side is sound.
 TriMesh mirroredContralateral(const EditSettings& e, const Part& original, const PartSet& set) {
-  const std::string& label = e.region;
-  if (label.size() != 3 || label[0] != 'T')
-    throw InputError(e.file, "edits.crown.tooth", e.line, "a mirrored crown needs an FDI tooth (T##)");
-  const int quadrant = label[1] - '0';
-  const char other_quadrant = static_cast<char>('0' + (quadrant == 1 ? 2 : quadrant == 2 ? 1 : quadrant == 3 ? 4 : 3));
-  const std::string contra = std::string("T") + other_quadrant + label[2];
+  const std::optional<int> fdi = toothNumber(e.region);
+  if (!fdi) throw InputError(e.file, "edits.crown.tooth", e.line, "a mirrored crown needs an FDI tooth (T##)");
+  const std::string contra = "T" + std::to_string(contralateralTooth(*fdi));
   auto it = std::find_if(set.parts.begin(), set.parts.end(), [&](const Part& p) { return p.jaw == e.jaw && p.region == contra; });
   if (it == set.parts.end()) throw InputError(e.file, "edits.crown.shape", e.line, "no contralateral tooth " + contra + " to mirror");
   auto centroid = [](const TriMesh& m) {

@@ -347,12 +347,9 @@ void applyFile(YamlMap& root, Scenario& s, const std::string& dir) {
   if (auto ip = root.map("initial_penetration")) {
     InitialPenetrationSettings& q = s.initial_penetration;
     // A derived file that leaves the action out keeps its base's, as every other key does.
-    const char* names[] = {"report", "open", "separate", "error"};
-    const std::string action = ip->choice("action", {"report", "open", "separate", "error"}, names[static_cast<int>(q.action)]);
-    q.action = action == "open" ? InitialPenetrationSettings::Action::kOpen
-               : action == "separate" ? InitialPenetrationSettings::Action::kSeparate
-               : action == "error" ? InitialPenetrationSettings::Action::kError
-                                   : InitialPenetrationSettings::Action::kReport;
+    const auto& names = InitialPenetrationSettings::kActionNames;
+    const std::string action = ip->choice("action", {std::begin(names), std::end(names)}, names[static_cast<int>(q.action)]);
+    q.action = static_cast<InitialPenetrationSettings::Action>(std::find(std::begin(names), std::end(names), action) - std::begin(names));
     q.open_m = ip->quantity("open", Dimension::kLength, q.open_m, Range::nonNegative());
     q.tolerance_m = ip->quantity("tolerance", Dimension::kLength, q.tolerance_m, Range::positive());
     if (q.action == InitialPenetrationSettings::Action::kOpen && !(q.open_m > 0))

@@ -121,6 +121,7 @@ struct ReportRegionSettings {
 // Teeth that overlap at the start (real scans often do): what a run does about it.
 struct InitialPenetrationSettings {
   enum class Action { kReport, kOpen, kSeparate, kError };
+  static constexpr const char* kActionNames[] = {"report", "open", "separate", "error"};  // as the scenario writes them
   Action action = Action::kReport;
   double open_m = 0;         // kOpen: opening along the clench axis
   double tolerance_m = 1e-6; // kSeparate: how close to touching the search stops

@@ -102,8 +102,7 @@ nlohmann::json toJson(const Scenario& s) {
   for (const ReportRegionSettings& r : s.report_regions) j["report_regions"][r.name] = r.labels;
   {
     const auto& q = s.initial_penetration;
-    const char* names[] = {"report", "open", "separate", "error"};
-    j["initial_penetration"] = {{"action", names[static_cast<int>(q.action)]}, {"open_mm", q.open_m * 1e3}, {"tolerance_mm", q.tolerance_m * 1e3}};
+    j["initial_penetration"] = {{"action", InitialPenetrationSettings::kActionNames[static_cast<int>(q.action)]}, {"open_mm", q.open_m * 1e3}, {"tolerance_mm", q.tolerance_m * 1e3}};
   }
   for (const NodeSettings& n : s.nodes)
     j["nodes"][n.name] = n.p_W ? nlohmann::json{{"point_mm", mm(*n.p_W)}} : nlohmann::json{{"at", n.landmark}};

@@ -58,6 +58,20 @@ const ToothForce* find(const OcclusionReport& report, int fdi) {
   return nullptr;
 }
 
+TEST(ToothNumber, JawAndContralateralToothFollowTheQuadrants) {
+  // FDI: quadrants 1 upper right, 2 upper left, 3 lower left, 4 lower right.
+  for (int position = 1; position <= 8; ++position) {
+    EXPECT_EQ(toothJaw(10 + position), Jaw::kUpper);
+    EXPECT_EQ(toothJaw(20 + position), Jaw::kUpper);
+    EXPECT_EQ(toothJaw(30 + position), Jaw::kLower);
+    EXPECT_EQ(toothJaw(40 + position), Jaw::kLower);
+    EXPECT_EQ(contralateralTooth(10 + position), 20 + position);
+    EXPECT_EQ(contralateralTooth(20 + position), 10 + position);
+    EXPECT_EQ(contralateralTooth(30 + position), 40 + position);
+    EXPECT_EQ(contralateralTooth(40 + position), 30 + position);
+  }
+}
+
 TEST(ToothNumber, ParsesFdiRegionNames) {
   EXPECT_EQ(toothNumber("T36"), 36);
   EXPECT_EQ(toothNumber("T11"), 11);

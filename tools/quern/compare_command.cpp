@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "engine/analysis/occlusion_report.h"
 #include "engine/core/error.h"
 #include "engine/io/run_folder.h"
 #include "tools/quern/commands.h"
@@ -28,8 +29,8 @@ struct FirstLoad {
 // Regions that are unions of others (LDA of teeth, "molars", ...) would count twice as zones; the
 // zones are the regions whose contact is their own. The load counts each contact once: over the
 // lower teeth (an upper tooth carries the same contacts as its antagonists) and the joints.
-bool isTooth(const std::string& r) { return r.size() == 3 && r[0] == 'T'; }
-bool isUpperTooth(const std::string& r) { return isTooth(r) && (r[1] == '1' || r[1] == '2'); }
+bool isTooth(const std::string& r) { return toothNumber(r).has_value(); }
+bool isUpperTooth(const std::string& r) { return isTooth(r) && toothJaw(*toothNumber(r)) == Jaw::kUpper; }
 
 FirstLoad firstLoad(const io::RunFolder& run, const std::vector<std::string>& zones) {
   FirstLoad f;
