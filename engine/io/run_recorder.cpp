@@ -1,5 +1,8 @@
 #include "engine/io/run_recorder.h"
 
+#include <omp.h>
+
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -314,6 +317,24 @@ void RunRecorder::writeSummary(const Simulation& sim, const RunStats& stats, con
   std::ofstream out(fs::path(dir_) / "summary.json");
   if (!out) throw InputError(dir_ + "/summary.json", "", -1, "cannot write this file");
   out << j.dump(2) << '\n';
+}
+
+RunStats runToEnd(Simulation& sim, RunRecorder& recorder) {
+  const auto start = std::chrono::steady_clock::now();
+  auto stats = [&] {
+    return RunStats{std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), sim.stepIndex(),
+                    omp_get_max_threads()};
+  };
+  try {
+    while (!sim.done()) sim.step();
+    sim.finish();
+  } catch (const std::exception& e) {
+    recorder.writeSummary(sim, stats(), e.what());
+    throw;
+  }
+  const RunStats done = stats();
+  recorder.writeSummary(sim, done);
+  return done;
 }
 
 }  // namespace quern::io

@@ -72,4 +72,9 @@ class RunRecorder : public StepObserver {
   Vec3 left_W_ = Vec3::Zero();  // toward the subject's left, for the working side of excursions
 };
 
+// Steps `sim` (observed by `recorder`) to its end and writes the summary with the run's wall time,
+// steps and threads. A run that fails midway keeps what it wrote: its summary records the reason
+// and the exception goes on to the caller.
+RunStats runToEnd(Simulation& sim, RunRecorder& recorder);
+
 }  // namespace quern::io

@@ -3,7 +3,6 @@
 
 #include <omp.h>
 
-#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -51,11 +50,7 @@ inline RunResult runScenario(const io::Scenario& scenario, const std::string& ou
   auto built = std::make_shared<io::BuiltModel>(io::buildModel(scenario));
   io::RunRecorder recorder(*built, scenario, out_dir);
   Simulation sim(built->model, &recorder);
-  const auto start = std::chrono::steady_clock::now();
-  while (!sim.done()) sim.step();
-  sim.finish();
-  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  recorder.writeSummary(sim, {wall_s, sim.stepIndex(), omp_get_max_threads()});
+  io::runToEnd(sim, recorder);
   omp_set_num_threads(saved);
   return {out_dir, recorder.phases(), built};
 }

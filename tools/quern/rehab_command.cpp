@@ -1,8 +1,6 @@
 // quern rehab: find the values of a restoration's free parameters (the vertical offset and tilt of
 // a restored arch, the occlusal heights of crowns) that best restore a target load distribution,
 // with a derivative-free optimiser from NLopt. Every evaluation is a full case run.
-#include <omp.h>
-
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -68,11 +66,7 @@ Shares runCase(const io::Scenario& scenario, const std::string& dir, bool teeth)
   const io::BuiltModel built = io::buildModel(scenario);
   io::RunRecorder recorder(built, scenario, dir);
   Simulation sim(built.model, &recorder);
-  const auto start = std::chrono::steady_clock::now();
-  while (!sim.done()) sim.step();
-  sim.finish();
-  recorder.writeSummary(sim, {std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), sim.stepIndex(),
-                              omp_get_max_threads()});
+  io::runToEnd(sim, recorder);
   return sharesOf(recorder.phases(), built.model, teeth);
 }
 

@@ -1,6 +1,5 @@
 #include <omp.h>
 
-#include <chrono>
 #include <cstdio>
 
 #include "engine/io/model_builder.h"
@@ -42,22 +41,12 @@ int runCommand(const RunOptions& options) {
   ProgressBar bar(!options.quiet);
   io::RunRecorder recorder(built, scenario, options.out_dir, [&](double t, double T) { bar.update(t, T); });
   Simulation sim(built.model, &recorder);
-  const auto start = std::chrono::steady_clock::now();
-  auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
-  try {
-    while (!sim.done()) sim.step();
-    sim.finish();
-  } catch (const std::exception& e) {
-    // What was written stays; the summary says how far the run got and why it stopped.
-    recorder.writeSummary(sim, {wall(), sim.stepIndex(), omp_get_max_threads()}, e.what());
-    throw;
-  }
-  recorder.writeSummary(sim, {wall(), sim.stepIndex(), omp_get_max_threads()});
+  const io::RunStats stats = io::runToEnd(sim, recorder);
 
   for (std::size_t i = built.warnings.size(); i < recorder.warnings().size(); ++i)
     std::fprintf(stderr, "quern: warning: %s\n", recorder.warnings()[i].c_str());
   std::printf("%s: %ld steps of %.3g s in %.1f s wall (%.3g simulated s per wall s); clench force %.1f N\n",
-              scenario.name.c_str(), sim.stepIndex(), built.model.integrator.dt_s, wall(), sim.time_s() / wall(),
+              scenario.name.c_str(), stats.steps, built.model.integrator.dt_s, stats.wall_s, sim.time_s() / stats.wall_s,
               built.model.initialClenchForce_N());
   printShares(recorder.phases());
   std::printf("\nResults in %s\n", options.out_dir.c_str());
