@@ -8,6 +8,9 @@
 // its last examination cannot touch before another s of motion: it is examined again only then.
 // Motion is bounded for all nodes at once from the rigid transforms (motionBound); the distance
 // from the build pose is bounded directly, the per-node odometer sums the per-step bounds.
+// A node left out at a rebuild with bound b cannot enter the list before another b - skin of
+// motion either: later rebuilds skip it until the lifetime travel reaches that, so a rebuild
+// searches only the nodes near the band (the seed-size goat: a few percent of its nodes).
 #pragma once
 
 #include <vector>
@@ -27,7 +30,9 @@ class CandidateList {
     NeighbourhoodBound bound;  // how long `triangle` stays the best of its neighbourhood
   };
 
-  // Builds the list from scratch at pose X_MS. Entries stay sorted by node index.
+  // Builds the list at pose X_MS (after accounting for the motion since the last pose), searching
+  // only the nodes whose clearance from the last rebuilds ran out. Entries stay sorted by node
+  // index.
   void rebuild(const ContactSurface& slave, const ContactSurface& master, const Iso3& X_MS,
                double skin_m);
   // Accounts for the motion from the previous pose to X_MS.
@@ -42,6 +47,8 @@ class CandidateList {
   double odometer() const { return odometer_m_; }
 
   int rebuildCount() const { return rebuilds_; }
+  // Slave nodes whose distance the last rebuild searched (the others were known clear).
+  int searchedAtLastRebuild() const { return searched_; }
 
   std::vector<Entry> entries;
 
@@ -51,7 +58,10 @@ class CandidateList {
   double skin_m_ = 0;
   double odometer_m_ = 0;
   double travelled_since_build_m_ = 0;
+  double lifetime_travel_m_ = 0;         // never reset: the clock of clear_until_m_
+  std::vector<double> clear_until_m_;    // per slave node: outside the list until this travel
   int rebuilds_ = 0;
+  int searched_ = 0;
   bool built_ = false;
 };
 

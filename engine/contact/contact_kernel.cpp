@@ -1,5 +1,7 @@
 #include "engine/contact/contact_kernel.h"
 
+#include "engine/core/parallel.h"
+
 namespace quern {
 
 ContactKernel::ContactKernel(const Model& model) : model_(model) {
@@ -37,25 +39,39 @@ void ContactKernel::gatherCandidates(const JawKinematics& jaw) {
   }
 }
 
-void ContactKernel::computeContactForces() {
+void ContactKernel::computeContactForces(ContactDetail detail) {
+  // Every chunk of every pass in one parallel loop: one fork and one join per step, and a
+  // thread that runs while the other waits for a core takes the remaining chunks.
+  tasks_.clear();
+  for (std::size_t i = 0; i < model_.pairs.size(); ++i)
+    for (std::size_t k = 0; k < model_.pairs[i].passes.size(); ++k) {
+      const int chunks = beginEvaluation(passes_[i][k]);
+      for (int c = 0; c < chunks; ++c) tasks_.push_back({static_cast<int>(i), static_cast<int>(k), c, {}});
+    }
+  const int n = static_cast<int>(tasks_.size());
+  std::size_t entries = 0;
+  for (const auto& pair : passes_)
+    for (const ContactPassState& pass : pair) entries += pass.candidates.entries.size();
+#pragma omp parallel for schedule(dynamic, 1) if (entries > static_cast<std::size_t>(kParallelMinimum))
+  for (int t = 0; t < n; ++t) {
+    Task& task = tasks_[t];
+    const ContactPairModel& pair = model_.pairs[task.pair];
+    const ContactPassModel& pass = pair.passes[task.pass];
+    const Iso3 X_WM = pass.slave_jaw == Jaw::kLower ? Iso3::Identity() : jaw_.X_WL;
+    task.searches = evaluateChunk(model_.surfaces[pass.slave_surface].surface, model_.surfaces[pass.master_surface].surface,
+                                  pass, pair.law, motion_[task.pair][task.pass], X_WM, detail, passes_[task.pair][task.pass], task.chunk);
+  }
+  // Chunk sums in task order: the same bits whatever the thread count.
   const Vec3& p_com_W = jaw_.X_WL.translation();
   force_W_.setZero();
   Vec3 moment_W = Vec3::Zero();  // about the world origin
-  for (std::size_t i = 0; i < model_.pairs.size(); ++i) {
-    const ContactPairModel& pair = model_.pairs[i];
-    for (std::size_t k = 0; k < pair.passes.size(); ++k) {
-      const ContactPassModel& pass = pair.passes[k];
-      const Iso3 X_WM = pass.slave_jaw == Jaw::kLower ? Iso3::Identity() : jaw_.X_WL;
-      ContactPassState& state = passes_[i][k];
-      quern::computeContactForces(model_.surfaces[pass.slave_surface].surface, model_.surfaces[pass.master_surface].surface,
-                                  pass, pair.law, motion_[i][k], X_WM, state);
-      // Chunk sums in chunk order: the same bits whatever the thread count.
-      const double sign = pass.slave_jaw == Jaw::kLower ? 1.0 : -1.0;
-      for (std::size_t c = 0; c < state.chunk_force_W.size(); ++c) {
-        force_W_ += sign * state.chunk_force_W[c];
-        moment_W += sign * state.chunk_moment_W[c];
-      }
-    }
+  for (const Task& task : tasks_) {
+    const ContactPassModel& pass = model_.pairs[task.pair].passes[task.pass];
+    ContactPassState& state = passes_[task.pair][task.pass];
+    const double sign = pass.slave_jaw == Jaw::kLower ? 1.0 : -1.0;
+    force_W_ += sign * state.chunk_force_W[task.chunk];
+    moment_W += sign * state.chunk_moment_W[task.chunk];
+    state.searches += task.searches;
   }
   torque_W_ = moment_W - p_com_W.cross(force_W_);
 }

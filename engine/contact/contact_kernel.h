@@ -21,8 +21,9 @@ class ContactKernel {
 
   // Rebuilds the candidate lists of the passes whose skin the jaw has moved through.
   void gatherCandidates(const JawKinematics& jaw);
-  // Evaluates every due candidate at the pose given to gatherCandidates.
-  void computeContactForces();
+  // Evaluates every due candidate at the pose given to gatherCandidates. The passes' per-node
+  // results describe this pose only after a kPerNode evaluation.
+  void computeContactForces(ContactDetail detail = ContactDetail::kPerNode);
 
   const Vec3& force_W() const { return force_W_; }     // on the lower jaw
   const Vec3& torque_W() const { return torque_W_; }   // about its centre of mass
@@ -37,6 +38,11 @@ class ContactKernel {
   JawKinematics jaw_;
   std::vector<std::vector<ContactPassState>> passes_;
   std::vector<std::vector<RelativeMotion>> motion_;
+  struct Task {
+    int pair, pass, chunk;
+    PassCounters searches;
+  };
+  std::vector<Task> tasks_;   // this step's chunks of all passes
   Vec3 force_W_ = Vec3::Zero();
   Vec3 torque_W_ = Vec3::Zero();
 };

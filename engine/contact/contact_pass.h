@@ -40,16 +40,30 @@ struct NodeContact {
   int master_atom = -1;
 };
 
+// How the closest triangles were found.
+struct PassCounters {
+  int walk_fallbacks = 0;  // walks that did not settle and used the BVH
+  long walks = 0;          // neighbourhood searches
+  long shortcuts = 0;      // evaluations of the last triangle alone (NeighbourhoodBound)
+  PassCounters& operator+=(const PassCounters& o) {
+    walk_fallbacks += o.walk_fallbacks, walks += o.walks, shortcuts += o.shortcuts;
+    return *this;
+  }
+};
+
+// Whether an evaluation writes every candidate's NodeContact or only the chunk sums. Per-node
+// records are only read at output steps; leaving them out of the other steps saves most of the
+// step's memory traffic.
+enum class ContactDetail { kPerNode, kSumsOnly };
+
 struct ContactPassState {
   CandidateList candidates;
   std::vector<FrictionAnchor> anchors;  // parallel to candidates.entries
-  std::vector<NodeContact> results;     // parallel to candidates.entries
+  std::vector<NodeContact> results;     // parallel to candidates.entries; set by kPerNode evaluations
   // Sums over each fixed chunk of kParallelChunk entries (force on the slave nodes and its moment
   // about the world origin), added up in chunk order: the same bits for any thread count.
   std::vector<Vec3> chunk_force_W, chunk_moment_W;
-  int walk_fallbacks = 0;               // walks that did not settle and used the BVH
-  long walks = 0;                       // neighbourhood searches
-  long shortcuts = 0;                   // evaluations of the last triangle alone (RingMargin)
+  PassCounters searches;                // since the start
 };
 
 // The gap past both offsets between a slave node and its closest point on the master (negative:
@@ -66,7 +80,17 @@ inline double contactGap(const ContactSurface& slave, int node, const ContactSur
 void gatherCandidates(const ContactSurface& slave, const ContactSurface& master,
                       const Iso3& X_MS, double skin_m, ContactPassState& state);
 
-// Evaluates every due candidate at the current relative motion. X_WM maps master to world.
+// Sizes the per-chunk sums for one evaluation of the candidate list; returns the chunk count.
+int beginEvaluation(ContactPassState& state);
+// Evaluates the due candidates of one chunk at the current relative motion and writes the chunk's
+// sums (and, with kPerNode, its NodeContacts). Chunks touch disjoint entries: any number may run
+// at once. X_WM maps master to world.
+PassCounters evaluateChunk(const ContactSurface& slave, const ContactSurface& master, const ContactPassModel& pass,
+                           const ContactLaw& law, const RelativeMotion& motion, const Iso3& X_WM,
+                           ContactDetail detail, ContactPassState& state, int chunk);
+
+// One pass alone, chunk by chunk, with per-node results (the ContactKernel evaluates all passes'
+// chunks in one parallel loop).
 void computeContactForces(const ContactSurface& slave, const ContactSurface& master,
                           const ContactPassModel& pass, const ContactLaw& law,
                           const RelativeMotion& motion, const Iso3& X_WM, ContactPassState& state);

@@ -7,7 +7,7 @@ namespace quern {
 
 // Below this many nodes a loop runs on one thread: waking threads costs more than the work.
 inline constexpr int kParallelMinimum = 2048;
-// Iterations are dealt to threads in chunks of this many, round robin: contacts cluster in node
+// Iterations are dealt to threads in chunks of this many, on demand: contacts cluster in node
 // order, so halves would leave one thread with most of the work.
 inline constexpr int kParallelChunk = 256;
 

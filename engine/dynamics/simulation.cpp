@@ -35,7 +35,9 @@ void Simulation::gatherCandidates() {
 }
 
 void Simulation::computeContactForces() {
-  contact_.computeContactForces();
+  // Per-node contact records are read only by the observer, at its output steps; without an
+  // observer the caller may read them after any step.
+  contact_.computeContactForces(observer_ && !outputStep() ? ContactDetail::kSumsOnly : ContactDetail::kPerNode);
   forces_.contact_F_W = contact_.force_W();
   forces_.contact_T_W = contact_.torque_W();
 }
@@ -74,8 +76,10 @@ void Simulation::applyLoads() {
 }
 
 void Simulation::record() {
-  if (observer_ && (step_ % model_.integrator.stepsPerOutput() == 0 || done())) observer_->observe(*this);
+  if (observer_ && outputStep()) observer_->observe(*this);
 }
+
+bool Simulation::outputStep() const { return step_ % model_.integrator.stepsPerOutput() == 0 || done(); }
 
 void Simulation::integrate() {
   body_.step(model_.integrator.dt_s, forces_.total_F_W, forces_.total_T_W);

@@ -67,6 +67,7 @@ class Simulation {
   void applyLoads();
   void record();
   void integrate();
+  bool outputStep() const;  // the observer sees this step
 
   const Model& model_;
   RigidBody body_;

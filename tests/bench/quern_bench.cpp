@@ -13,12 +13,14 @@
 #include <btBulletCollisionCommon.h>
 #include <omp.h>
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <thread>
 
 #include "engine/contact/contact_kernel.h"
 #include "engine/io/model_builder.h"
@@ -77,7 +79,7 @@ void reportModel(benchmark::State& state, const SeedModel& m) {
   state.counters["threads"] = omp_get_max_threads();
 }
 
-void BM_ContactStep_SeedSize(benchmark::State& state) {
+void contactSteps(benchmark::State& state) {
   const SeedModel& m = seedModel();
   const Model& model = m.built.model;
   ContactKernel kernel(model);
@@ -85,14 +87,28 @@ void BM_ContactStep_SeedSize(benchmark::State& state) {
   kernel.gatherCandidates(poseAt(model, n));
   kernel.computeContactForces();
   const int rebuilds0 = kernel.candidateRebuilds();
-  double active = 0, candidates = 0, counted = 0;
+  double active = 0, candidates = 0, counted = 0, searched = 0, pass_rebuilds = 0;
+  std::vector<std::vector<int>> rebuilds_seen;
+  for (const auto& pair : kernel.passStates()) {
+    rebuilds_seen.emplace_back();
+    for (const ContactPassState& pass : pair) rebuilds_seen.back().push_back(pass.candidates.rebuildCount());
+  }
   constexpr long kCountEvery = 64;  // counting walks every entry: sample it, outside the timing
   for (auto _ : state) {
     ++n;
+    // Per-node records at every 64th step, as at the output steps of a run (the goat writes one
+    // every 200 steps); the wrench on the jaw at every step.
+    const bool output_step = n % kCountEvery == 0;
     kernel.gatherCandidates(poseAt(model, n));
-    kernel.computeContactForces();
+    kernel.computeContactForces(output_step ? ContactDetail::kPerNode : ContactDetail::kSumsOnly);
     benchmark::DoNotOptimize(kernel.force_W());
-    if (n % kCountEvery == 0) {
+    for (std::size_t i = 0; i < kernel.passStates().size(); ++i)
+      for (std::size_t k = 0; k < kernel.passStates()[i].size(); ++k) {
+        const CandidateList& list = kernel.passStates()[i][k].candidates;
+        int& seen = rebuilds_seen[i][k];
+        if (list.rebuildCount() != seen) searched += list.searchedAtLastRebuild(), ++pass_rebuilds, seen = list.rebuildCount();
+      }
+    if (output_step) {
       state.PauseTiming();
       active += static_cast<double>(kernel.activeCount());
       candidates += static_cast<double>(kernel.candidateCount());
@@ -105,10 +121,27 @@ void BM_ContactStep_SeedSize(benchmark::State& state) {
   state.counters["active_nodes"] = active / counted;
   state.counters["candidates"] = candidates / counted;
   state.counters["rebuilds_per_1000_steps"] = 1000.0 * (kernel.candidateRebuilds() - rebuilds0) / steps;
+  // Slave nodes one pass's rebuild searched (the others' clearance held), against its node count.
+  state.counters["searched_per_pass_rebuild"] = pass_rebuilds > 0 ? searched / pass_rebuilds : 0;
   long walks = 0, shortcuts = 0;
   for (const auto& pair : kernel.passStates())
-    for (const ContactPassState& pass : pair) walks += pass.walks, shortcuts += pass.shortcuts;
+    for (const ContactPassState& pass : pair) walks += pass.searches.walks, shortcuts += pass.searches.shortcuts;
   state.counters["walk_fraction"] = static_cast<double>(walks) / static_cast<double>(walks + shortcuts);
+}
+
+void BM_ContactStep_SeedSize(benchmark::State& state) { contactSteps(state); }
+
+// The same steps while another thread (as another process would) keeps one of the two cores
+// busy: a step must not wait for a descheduled OpenMP thread at a barrier per pass.
+void BM_ContactStep_SeedSize_OneCoreBusy(benchmark::State& state) {
+  std::atomic<bool> stop{false};
+  std::thread competitor([&] {
+    volatile double x = 1.0;
+    while (!stop.load(std::memory_order_relaxed)) x = x * 1.0000001 + 1e-9;
+  });
+  contactSteps(state);
+  stop = true;
+  competitor.join();
 }
 
 // Bullet's mesh shape over one master surface, in the surface's own frame.
@@ -268,6 +301,7 @@ void BM_Sweep9_ParallelEfficiency(benchmark::State& state) {
 
 // Fixed iteration counts: every run measures the same path, rebuilds included.
 BENCHMARK(BM_ContactStep_SeedSize)->Unit(benchmark::kMillisecond)->Iterations(kStepsPerSway);
+BENCHMARK(BM_ContactStep_SeedSize_OneCoreBusy)->Unit(benchmark::kMillisecond)->Iterations(kStepsPerSway)->UseRealTime();
 BENCHMARK(BM_BulletPerNodeQuery_SeedSize)->Unit(benchmark::kMillisecond)->Iterations(kBulletSamples);
 BENCHMARK(BM_BulletPerNodeQuery_SeedSize_NonQuantized)->Unit(benchmark::kMillisecond)->Iterations(kBulletSamples);
 BENCHMARK(BM_F1Grinding_OneSecond)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();

@@ -206,5 +206,40 @@ TEST(CandidateList, DueOnceTheOdometerPassesTheSlack) {
   EXPECT_TRUE(list.due(e));
 }
 
+TEST(CandidateList, LaterRebuildsSearchOnlyNodesWhoseClearanceRanOut) {
+  // The header: a node left out with bound b stays out for another b - skin of motion, so later
+  // rebuilds skip it. A ball approaching a larger ball along a diagonal has many nodes inside the
+  // master's bounding box yet far from its surface, which a rebuild must search unless their
+  // clearance holds. Along a path of small steps each rebuild must list exactly the set a fresh
+  // list finds at the same pose, while searching fewer nodes.
+  const ContactSurface master(makeIcosphere(Vec3::Zero(), 0.01, 4), {});
+  const ContactSurface slave(makeIcosphere(Vec3::Zero(), 0.004, 3), {});
+  const Vec3 diagonal = Vec3(1, 1, 1).normalized();
+  Iso3 X = Iso3::Identity();
+  X.translation() = (0.014 + 3e-4) * diagonal;  // 0.3 mm apart
+  CandidateList list;
+  list.rebuild(slave, master, X, kSkin_m);
+  int rebuilds = 0, fewer = 0;
+  for (int step = 0; step < 60; ++step) {
+    X.pretranslate(-0.1 * kSkin_m * diagonal);  // 0.6 mm in all: 0.3 mm into the master
+    X.rotate(Eigen::AngleAxisd(2e-3, Vec3::UnitX()));
+    list.advance(slave, X);
+    if (!list.stale()) continue;
+    list.rebuild(slave, master, X, kSkin_m);
+    ++rebuilds;
+    CandidateList fresh;
+    fresh.rebuild(slave, master, X, kSkin_m);
+    fewer += list.searchedAtLastRebuild() < fresh.searchedAtLastRebuild();
+    ASSERT_EQ(list.entries.size(), fresh.entries.size()) << "step " << step;
+    for (std::size_t e = 0; e < fresh.entries.size(); ++e) {
+      EXPECT_EQ(list.entries[e].node, fresh.entries[e].node) << "step " << step;
+      EXPECT_EQ(list.entries[e].triangle, fresh.entries[e].triangle) << "step " << step;
+    }
+  }
+  EXPECT_GT(list.entries.size(), 0u);
+  EXPECT_GT(rebuilds, 5);
+  EXPECT_EQ(fewer, rebuilds);
+}
+
 }  // namespace
 }  // namespace quern

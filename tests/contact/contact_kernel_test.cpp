@@ -152,5 +152,38 @@ TEST(ContactKernel, WrenchIsCovariantUnderARigidMotionOfTheScene) {
   EXPECT_THAT(k1.torque_W(), IsNearVec(Vec3(G.linear() * k0.torque_W()), 1e-9 * k0.force_W().norm() * 0.01));
 }
 
+TEST(ContactKernel, SumsOnlyStepsGiveTheSameWrenchAndLeaveTheRecordsToOutputSteps) {
+  // Along a path with friction (whose anchors carry state from step to step), a kernel that writes
+  // per-node records only at every 5th step gives the same wrench bits at every step as one that
+  // writes them always, and the same records at the steps where it writes them.
+  auto scene = makeScene();
+  scene->model.pairs[0].law.friction.mu = 0.3;
+  ContactKernel always(scene->model), sometimes(scene->model);
+  for (int n = 0; n < 40; ++n) {
+    Iso3 X = scene->X_WL();
+    X.translation() += Vec3(2e-6 * n, -1e-7 * n, 1e-6 * n);
+    const Vec3 v(2e-1, -1e-2, 1e-1), w(0, 0.05, 0);
+    always.gatherCandidates({X, v, w});
+    sometimes.gatherCandidates({X, v, w});
+    always.computeContactForces(ContactDetail::kPerNode);
+    const bool output = n % 5 == 4;
+    sometimes.computeContactForces(output ? ContactDetail::kPerNode : ContactDetail::kSumsOnly);
+    ASSERT_EQ(sometimes.force_W(), always.force_W()) << "step " << n;
+    ASSERT_EQ(sometimes.torque_W(), always.torque_W()) << "step " << n;
+    if (!output) continue;
+    ASSERT_GT(always.activeCount(), 0u);
+    for (std::size_t k = 0; k < 2; ++k) {
+      const auto& a = always.passStates()[0][k].results;
+      const auto& b = sometimes.passStates()[0][k].results;
+      ASSERT_EQ(a.size(), b.size());
+      for (std::size_t i = 0; i < a.size(); ++i) {
+        EXPECT_EQ(a[i].active, b[i].active) << "step " << n;
+        EXPECT_EQ(a[i].f_W, b[i].f_W) << "step " << n;
+        EXPECT_EQ(a[i].sticking, b[i].sticking) << "step " << n;
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace quern

@@ -99,7 +99,7 @@ TEST(ContactPass, FlatGridPressedIntoABoxActivatesItsBottomNodes) {
     EXPECT_THAT(c.p_W, IsNearVec(pressedBy(kDelta_m) * slave.node(pass.state.candidates.entries[i].node), 0.0));
   }
   EXPECT_THAT(pass.total(), IsNearVec(Vec3(0, kBottomNodes * kK_N_per_m * kDelta_m, 0), kBottomNodes * kForce_N));
-  EXPECT_EQ(pass.state.walk_fallbacks, 0);
+  EXPECT_EQ(pass.state.searches.walk_fallbacks, 0);
 }
 
 TEST(ContactPass, ClearOfTheSurfaceNothingIsActive) {
