@@ -47,6 +47,12 @@ set_tests_properties(tools_plot PROPERTIES LABELS "tools" TIMEOUT 120)
 add_test(NAME tools_slurm_sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/slurm_sweep_test.sh $<TARGET_FILE:quern> ${PROJECT_SOURCE_DIR})
 set_tests_properties(tools_slurm_sweep PROPERTIES LABELS "tools" TIMEOUT 900 RUN_SERIAL TRUE)
 
+# Every source follows the committed .clang-format (clang-format from .ci/deps).
+find_program(QUERN_CLANG_FORMAT NAMES clang-format clang-format-14 REQUIRED)
+add_test(NAME style_clang_format
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/style/clang_format_test.sh ${QUERN_CLANG_FORMAT} ${PROJECT_SOURCE_DIR})
+set_tests_properties(style_clang_format PROPERTIES LABELS "style" TIMEOUT 300)
+
 if(QUERN_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

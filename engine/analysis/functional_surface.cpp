@@ -8,15 +8,18 @@
 namespace quern {
 
 namespace {
-// A node faces the antagonist when its normal is within 60 degrees of the antagonist's inward normal.
+// A node faces the antagonist when its normal is within 60 degrees of the antagonist's inward
+// normal.
 constexpr double kFacing = 0.5;
 }  // namespace
 
-std::vector<Vec3> functionalNodes(const Model& model, Jaw jaw, const std::vector<std::string>& labels, double band_m,
+std::vector<Vec3> functionalNodes(const Model& model, Jaw jaw,
+                                  const std::vector<std::string>& labels, double band_m,
                                   const std::string& only_pair) {
   std::vector<char> wanted(model.labels.size(), 0);
   for (std::size_t l = 0; l < model.labels.size(); ++l)
-    for (const std::string& p : labels) wanted[l] |= fnmatch(p.c_str(), model.labels[l].c_str(), 0) == 0;
+    for (const std::string& p : labels)
+      wanted[l] |= fnmatch(p.c_str(), model.labels[l].c_str(), 0) == 0;
   std::vector<Vec3> points;
   const Iso3& X_WL = model.lower_body.X_WB0;
   for (const ContactPairModel& pair : model.pairs) {
@@ -45,8 +48,8 @@ std::vector<Vec3> functionalNodes(const Model& model, Jaw jaw, const std::vector
   return points;
 }
 
-SphereFit fitFunctionalSphere(const Model& model, Jaw jaw, const std::vector<std::string>& labels, double band_m,
-                              const std::string& pair) {
+SphereFit fitFunctionalSphere(const Model& model, Jaw jaw, const std::vector<std::string>& labels,
+                              double band_m, const std::string& pair) {
   return fitSphere(functionalNodes(model, jaw, labels, band_m, pair));
 }
 

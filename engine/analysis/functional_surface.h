@@ -17,10 +17,11 @@ namespace quern {
 // the antagonist surface of their contact pair, past the offsets, is under band_m at the initial
 // pose, and which face it.
 // With `pair`, only that contact pair's surfaces count.
-std::vector<Vec3> functionalNodes(const Model& model, Jaw jaw, const std::vector<std::string>& labels, double band_m,
+std::vector<Vec3> functionalNodes(const Model& model, Jaw jaw,
+                                  const std::vector<std::string>& labels, double band_m,
                                   const std::string& pair = "");
 
-SphereFit fitFunctionalSphere(const Model& model, Jaw jaw, const std::vector<std::string>& labels, double band_m,
-                              const std::string& pair = "");
+SphereFit fitFunctionalSphere(const Model& model, Jaw jaw, const std::vector<std::string>& labels,
+                              double band_m, const std::string& pair = "");
 
 }  // namespace quern

@@ -18,7 +18,8 @@ PenetrationReport initialPenetration(const Model& model, const Iso3& X_WL) {
       CandidateList list;
       list.rebuild(slave, master, X_MS, tol::kLength_m);
       for (const CandidateList::Entry& e : list.entries) {
-        const SurfacePoint sp = master.closestByTree(X_MS * slave.node(e.node), std::numeric_limits<double>::infinity());
+        const SurfacePoint sp = master.closestByTree(X_MS * slave.node(e.node),
+                                                     std::numeric_limits<double>::infinity());
         const double gap = contactGap(slave, e.node, master, sp);
         if (!(gap < -tol::kLength_m)) continue;
         ++in_pass;

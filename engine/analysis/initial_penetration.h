@@ -12,10 +12,10 @@
 namespace quern {
 
 struct PenetrationReport {
-  std::size_t nodes = 0;            // nodes whose gap past the offsets is below -1 nm
+  std::size_t nodes = 0;  // nodes whose gap past the offsets is below -1 nm
   double deepest_m = 0;
   Vec3 deepest_p_W = Vec3::Zero();
-  std::string deepest_label;        // the penetrating node's label (e.g. T36)
+  std::string deepest_label;  // the penetrating node's label (e.g. T36)
   // Per contact pair and side: e.g. ("teeth: lower nodes", 1298).
   std::vector<std::pair<std::string, std::size_t>> per_pass;
 };

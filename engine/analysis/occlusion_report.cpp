@@ -13,13 +13,18 @@ constexpr double kGuidingShare = 0.10;
 // Canine guidance: the canine carries at least half of the working side's load.
 constexpr double kCanineDominance = 0.5;
 
-bool leftQuadrant(int fdi) { return fdi / 10 == 2 || fdi / 10 == 3; }
-bool anterior(int fdi) { return fdi % 10 <= 3; }
+bool leftQuadrant(int fdi) {
+  return fdi / 10 == 2 || fdi / 10 == 3;
+}
+bool anterior(int fdi) {
+  return fdi % 10 <= 3;
+}
 
 }  // namespace
 
 std::optional<int> toothNumber(const std::string& region) {
-  if (region.size() != 3 || region[0] != 'T' || !std::isdigit(static_cast<unsigned char>(region[1])) ||
+  if (region.size() != 3 || region[0] != 'T' ||
+      !std::isdigit(static_cast<unsigned char>(region[1])) ||
       !std::isdigit(static_cast<unsigned char>(region[2])))
     return std::nullopt;
   const int fdi = std::stoi(region.substr(1));
@@ -48,7 +53,8 @@ OcclusionReport reduceOcclusion(const Model& model, const std::vector<RegionResu
       a.total_vertical_N += t.vertical_N;
       if (leftQuadrant(t.fdi)) left += t.vertical_N;
       if (anterior(t.fdi)) front += t.vertical_N;
-      if (t.region->has_centroid && t.vertical_N > 0) weighted += t.vertical_N * t.region->centroid_W, weight += t.vertical_N;
+      if (t.region->has_centroid && t.vertical_N > 0)
+        weighted += t.vertical_N * t.region->centroid_W, weight += t.vertical_N;
     }
     if (a.total_vertical_N > 0) {
       a.left_pct = 100.0 * left / a.total_vertical_N;
@@ -82,7 +88,8 @@ Vec3 leftDirection(const Model& model) {
   return (sum[0] / count[0] - sum[1] / count[1]).normalized();
 }
 
-Guidance classifyGuidance(const OcclusionReport& report, const Vec3& left_W, const Vec3& displacement_W) {
+Guidance classifyGuidance(const OcclusionReport& report, const Vec3& left_W,
+                          const Vec3& displacement_W) {
   Guidance g;
   const ArchBalance& lower = report.lower;
   if (!(lower.total_vertical_N > 0)) {
@@ -90,7 +97,8 @@ Guidance classifyGuidance(const OcclusionReport& report, const Vec3& left_W, con
     return g;
   }
   const double lateral = left_W.dot(displacement_W);
-  const bool left = std::abs(lateral) > kExcursion_m ? lateral > 0 : lower.left_pct >= lower.right_pct;
+  const bool left =
+      std::abs(lateral) > kExcursion_m ? lateral > 0 : lower.left_pct >= lower.right_pct;
   g.working_side = left ? "left" : "right";
   double side = 0, canine = 0;
   for (const ToothForce& t : report.teeth)
@@ -100,14 +108,17 @@ Guidance classifyGuidance(const OcclusionReport& report, const Vec3& left_W, con
     }
   for (const ToothForce& t : report.teeth) {
     if (t.jaw != Jaw::kLower) continue;
-    if (leftQuadrant(t.fdi) == left && side > 0 && t.vertical_N >= kGuidingShare * side) g.guiding_teeth.push_back(t.fdi);
-    if (leftQuadrant(t.fdi) != left && t.vertical_N >= kGuidingShare * lower.total_vertical_N) g.balancing_contacts.push_back(t.fdi);
+    if (leftQuadrant(t.fdi) == left && side > 0 && t.vertical_N >= kGuidingShare * side)
+      g.guiding_teeth.push_back(t.fdi);
+    if (leftQuadrant(t.fdi) != left && t.vertical_N >= kGuidingShare * lower.total_vertical_N)
+      g.balancing_contacts.push_back(t.fdi);
   }
   std::sort(g.guiding_teeth.begin(), g.guiding_teeth.end());
   std::sort(g.balancing_contacts.begin(), g.balancing_contacts.end());
   g.canine_pct = side > 0 ? 100.0 * canine / side : 0.0;
   g.working_pct = 100.0 * side / lower.total_vertical_N;
-  const bool canine_guides = std::any_of(g.guiding_teeth.begin(), g.guiding_teeth.end(), [](int f) { return f % 10 == 3; });
+  const bool canine_guides = std::any_of(g.guiding_teeth.begin(), g.guiding_teeth.end(),
+                                         [](int f) { return f % 10 == 3; });
   if (!(side > 0))
     g.kind = "none";
   else if (canine >= kCanineDominance * side)

@@ -18,8 +18,8 @@ struct ToothForce {
   int fdi = 0;
   Jaw jaw = Jaw::kLower;
   const RegionResult* region = nullptr;
-  double vertical_N = 0;    // along the clench axis
-  double share_pct = 0;     // of its jaw's teeth
+  double vertical_N = 0;  // along the clench axis
+  double share_pct = 0;   // of its jaw's teeth
 };
 
 struct ArchBalance {
@@ -34,16 +34,16 @@ struct ArchBalance {
 // least 10 % of the working side's load; balancing contacts (mediotrusive interferences) carry at
 // least 10 % of the whole arch's load on the balancing side.
 struct Guidance {
-  std::string working_side;           // "left" or "right"
-  std::vector<int> guiding_teeth;     // FDI numbers
+  std::string working_side;        // "left" or "right"
+  std::vector<int> guiding_teeth;  // FDI numbers
   std::vector<int> balancing_contacts;
-  std::string kind;                   // "canine guidance", "group function", "posterior contact", "none"
-  double canine_pct = 0;              // the working canine's part of the working side's load
-  double working_pct = 0;             // the working side's part of the arch's load
+  std::string kind;        // "canine guidance", "group function", "posterior contact", "none"
+  double canine_pct = 0;   // the working canine's part of the working side's load
+  double working_pct = 0;  // the working side's part of the arch's load
 };
 
 struct OcclusionReport {
-  std::vector<ToothForce> teeth;      // in region order
+  std::vector<ToothForce> teeth;  // in region order
   ArchBalance upper, lower;
   const ArchBalance& arch(Jaw j) const { return j == Jaw::kUpper ? upper : lower; }
 };
@@ -51,7 +51,9 @@ struct OcclusionReport {
 // The FDI number of a tooth region name ("T36" -> 36), if it is one.
 std::optional<int> toothNumber(const std::string& region);
 // The jaw of an FDI tooth: quadrants 1 and 2 upper, 3 and 4 lower.
-inline Jaw toothJaw(int fdi) { return fdi / 10 <= 2 ? Jaw::kUpper : Jaw::kLower; }
+inline Jaw toothJaw(int fdi) {
+  return fdi / 10 <= 2 ? Jaw::kUpper : Jaw::kLower;
+}
 // The same tooth on the other side of its jaw (quadrant 1 <-> 2, 3 <-> 4): 46 -> 36.
 inline int contralateralTooth(int fdi) {
   static constexpr int kOther[] = {0, 2, 1, 4, 3};

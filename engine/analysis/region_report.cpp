@@ -16,10 +16,11 @@ struct Accumulator {
 // Where the central axis (through r along u) crosses the region's own triangles, nearest the
 // centroid: on the upper jaw (the seed's reference surface) when the region has upper atoms,
 // else on the lower jaw (moved with it).
-bool pierce(const Model& model, const RegionModel& region, const Iso3& X_WL, const Vec3& r, const Vec3& u,
-            const Vec3& centroid, Vec3& out) {
+bool pierce(const Model& model, const RegionModel& region, const Iso3& X_WL, const Vec3& r,
+            const Vec3& u, const Vec3& centroid, Vec3& out) {
   bool has_upper = false;
-  for (std::size_t a = 0; a < region.has_atom.size(); ++a) has_upper |= region.has_atom[a] && jawOfAtom(static_cast<int>(a)) == Jaw::kUpper;
+  for (std::size_t a = 0; a < region.has_atom.size(); ++a)
+    has_upper |= region.has_atom[a] && jawOfAtom(static_cast<int>(a)) == Jaw::kUpper;
   const Jaw jaw = has_upper ? Jaw::kUpper : Jaw::kLower;
   double best = std::numeric_limits<double>::infinity();
   for (const SurfaceModel& sm : model.surfaces) {
@@ -48,7 +49,8 @@ std::vector<RegionResult> reduceRegions(const Simulation& sim) {
   for (std::size_t i = 0; i < model.pairs.size(); ++i) {
     const ContactPairModel& pair = model.pairs[i];
     // In two-way contact each side reports the patch: count half of each side's area.
-    const double area_share = pair.passes.empty() ? 0.0 : 1.0 / static_cast<double>(pair.passes.size());
+    const double area_share =
+        pair.passes.empty() ? 0.0 : 1.0 / static_cast<double>(pair.passes.size());
     for (std::size_t k = 0; k < pair.passes.size(); ++k) {
       const ContactPassModel& pass = pair.passes[k];
       const ContactPassState& state = sim.passStates()[i][k];
@@ -85,9 +87,11 @@ std::vector<RegionResult> reduceRegions(const Simulation& sim) {
       res.has_centroid = true;
     }
     if (res.axis.kind == ResultantKind::kForce && res.has_centroid)
-      res.has_pierce = pierce(model, model.regions[r], X_WL, res.axis.r, res.axis.F.normalized(), res.centroid_W, res.pierce_W);
+      res.has_pierce = pierce(model, model.regions[r], X_WL, res.axis.r, res.axis.F.normalized(),
+                              res.centroid_W, res.pierce_W);
     res.F_over_clench = clench > 0 ? a.F.norm() / clench : 0.0;
-    res.vertical_share_pct = vertical_total != 0 ? 100.0 * a.F.dot(model.vertical_W) / vertical_total : 0.0;
+    res.vertical_share_pct =
+        vertical_total != 0 ? 100.0 * a.F.dot(model.vertical_W) / vertical_total : 0.0;
   }
   return out;
 }

@@ -14,16 +14,16 @@ namespace quern {
 
 struct RegionResult {
   std::string region;
-  CentralAxis axis;                     // F, M about the world origin, action point r
-  Vec3 centroid_W = Vec3::Zero();       // normal-force-weighted centroid of the contact points
+  CentralAxis axis;                // F, M about the world origin, action point r
+  Vec3 centroid_W = Vec3::Zero();  // normal-force-weighted centroid of the contact points
   bool has_centroid = false;
-  Vec3 pierce_W = Vec3::Zero();         // where the central axis crosses the upper region surface
+  Vec3 pierce_W = Vec3::Zero();  // where the central axis crosses the upper region surface
   bool has_pierce = false;
   int contact_nodes = 0;
-  double area_m2 = 0;                   // mean of the two sides' contact areas in two-way contact
+  double area_m2 = 0;  // mean of the two sides' contact areas in two-way contact
   double max_penetration_m = 0;
-  double vertical_share_pct = 0;        // F.vertical as a percentage of the total vertical contact force
-  double F_over_clench = 0;             // |F| / initial clench force (seed Fig. 6)
+  double vertical_share_pct = 0;  // F.vertical as a percentage of the total vertical contact force
+  double F_over_clench = 0;       // |F| / initial clench force (seed Fig. 6)
 };
 
 std::vector<RegionResult> reduceRegions(const Simulation& sim);

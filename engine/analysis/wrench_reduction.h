@@ -19,11 +19,11 @@ enum class ResultantKind { kNone, kForce, kCouple };
 struct CentralAxis {
   ResultantKind kind = ResultantKind::kNone;
   Vec3 F = Vec3::Zero();
-  Vec3 M_O = Vec3::Zero();   // about the origin
-  Vec3 M_c = Vec3::Zero();   // along F
-  Vec3 M_p = Vec3::Zero();   // across F
-  Vec3 r = Vec3::Zero();     // action point: the foot of the perpendicular from O (kForce only)
-  double pitch_m = 0;        // |M_c| / |F| signed by M.F
+  Vec3 M_O = Vec3::Zero();  // about the origin
+  Vec3 M_c = Vec3::Zero();  // along F
+  Vec3 M_p = Vec3::Zero();  // across F
+  Vec3 r = Vec3::Zero();    // action point: the foot of the perpendicular from O (kForce only)
+  double pitch_m = 0;       // |M_c| / |F| signed by M.F
 };
 
 // force_scale_N: below force_scale_N * 1e-12 the force counts as zero (pure couple or nothing).

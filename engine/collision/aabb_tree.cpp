@@ -25,7 +25,8 @@ AabbTree::AabbTree(const TriMesh& mesh, int leaf_size) {
   for (int i = 0; i < n; ++i) ordered[i] = corners_[order_[i]];
   corners_ = std::move(ordered);
   prepared_.resize(n);
-  for (int i = 0; i < n; ++i) prepared_[i] = PreparedTriangle(corners_[i][0], corners_[i][1], corners_[i][2]);
+  for (int i = 0; i < n; ++i)
+    prepared_[i] = PreparedTriangle(corners_[i][0], corners_[i][1], corners_[i][2]);
 }
 
 void AabbTree::build(int node, int begin, int end, const std::vector<Vec3>& centroids,

@@ -49,9 +49,9 @@ class AabbTree {
   void build(int node, int begin, int end, const std::vector<Vec3>& centroids, int leaf_size);
 
   std::vector<Node> nodes_;
-  std::vector<int> order_;                        // triangle ids in leaf order
-  std::vector<std::array<Vec3, 3>> corners_;      // corners in leaf order, for locality
-  std::vector<PreparedTriangle> prepared_;        // the same triangles prepared for closest-point queries
+  std::vector<int> order_;                    // triangle ids in leaf order
+  std::vector<std::array<Vec3, 3>> corners_;  // corners in leaf order, for locality
+  std::vector<PreparedTriangle> prepared_;  // the same triangles prepared for closest-point queries
 };
 
 }  // namespace quern

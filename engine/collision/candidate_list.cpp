@@ -33,7 +33,8 @@ void CandidateList::rebuild(const ContactSurface& slave, const ContactSurface& m
     SurfacePoint sp = master.closestByTree(p_M, reach);
     // A node deeper inside the master than `reach` has no triangle within reach, yet its gap is
     // far below the skin: inside the master's box, search on without the cut-off.
-    if (!sp.found() && box_d2 == 0.0) sp = master.closestByTree(p_M, std::numeric_limits<double>::infinity());
+    if (!sp.found() && box_d2 == 0.0)
+      sp = master.closestByTree(p_M, std::numeric_limits<double>::infinity());
     if (!sp.found()) {
       clear_until_m_[i] = now;  // clear, by an unknown margin: searched again at the next rebuild
       continue;
@@ -63,7 +64,8 @@ void CandidateList::advance(const ContactSurface& slave, const Iso3& X_MS) {
   const double moved = motionBound(X_MS, X_MS_previous_, slave.boundCentre(), slave.boundRadius());
   odometer_m_ += moved;
   lifetime_travel_m_ += moved;
-  travelled_since_build_m_ = motionBound(X_MS, X_MS_build_, slave.boundCentre(), slave.boundRadius());
+  travelled_since_build_m_ =
+      motionBound(X_MS, X_MS_build_, slave.boundCentre(), slave.boundRadius());
   X_MS_previous_ = X_MS;
 }
 

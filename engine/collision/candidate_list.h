@@ -24,9 +24,9 @@ class CandidateList {
  public:
   struct Entry {
     int node;
-    int triangle;          // closest master triangle at the last examination
-    double checked_at_m;   // odometer reading at the last examination
-    double slack_m;        // lower bound of the gap at the last examination, >= 0
+    int triangle;              // closest master triangle at the last examination
+    double checked_at_m;       // odometer reading at the last examination
+    double slack_m;            // lower bound of the gap at the last examination, >= 0
     NeighbourhoodBound bound;  // how long `triangle` stays the best of its neighbourhood
   };
 
@@ -58,8 +58,8 @@ class CandidateList {
   double skin_m_ = 0;
   double odometer_m_ = 0;
   double travelled_since_build_m_ = 0;
-  double lifetime_travel_m_ = 0;         // never reset: the clock of clear_until_m_
-  std::vector<double> clear_until_m_;    // per slave node: outside the list until this travel
+  double lifetime_travel_m_ = 0;       // never reset: the clock of clear_until_m_
+  std::vector<double> clear_until_m_;  // per slave node: outside the list until this travel
   int rebuilds_ = 0;
   int searched_ = 0;
   bool built_ = false;

@@ -10,9 +10,8 @@
 
 namespace quern {
 
-
-ContactSurface::ContactSurface(TriMesh mesh_B, std::vector<double> vertex_offset_m, std::vector<int> node_label,
-                               std::vector<int> triangle_label)
+ContactSurface::ContactSurface(TriMesh mesh_B, std::vector<double> vertex_offset_m,
+                               std::vector<int> node_label, std::vector<int> triangle_label)
     : mesh_(std::move(mesh_B)),
       node_offset_m_(std::move(vertex_offset_m)),
       node_label_(std::move(node_label)),
@@ -20,7 +19,9 @@ ContactSurface::ContactSurface(TriMesh mesh_B, std::vector<double> vertex_offset
   node_label_.resize(mesh_.vertexCount(), 0);
   triangle_label_.resize(mesh_.triangleCount(), 0);
   node_offset_m_.resize(mesh_.vertexCount(), 0.0);
-  max_offset_m_ = node_offset_m_.empty() ? 0.0 : *std::max_element(node_offset_m_.begin(), node_offset_m_.end());
+  max_offset_m_ = node_offset_m_.empty()
+                      ? 0.0
+                      : *std::max_element(node_offset_m_.begin(), node_offset_m_.end());
   node_area_m2_ = vertexAreas(mesh_);
   vertex_triangles_ = quern::vertexTriangles(mesh_);
   triangle_neighbours_ = triangleNeighbourhood(mesh_, vertex_triangles_);
@@ -31,12 +32,14 @@ ContactSurface::ContactSurface(TriMesh mesh_B, std::vector<double> vertex_offset
   for (std::size_t t = 0; t < nt; ++t)
     for (int k = 0; k < 3; ++k) corner_offset_m_[t][k] = node_offset_m_[mesh_.triangles[t][k]];
   prepared_.resize(nt);
-  for (std::size_t t = 0; t < nt; ++t) prepared_[t] = PreparedTriangle(mesh_.corner(t, 0), mesh_.corner(t, 1), mesh_.corner(t, 2));
+  for (std::size_t t = 0; t < nt; ++t)
+    prepared_[t] = PreparedTriangle(mesh_.corner(t, 0), mesh_.corner(t, 1), mesh_.corner(t, 2));
   face_normal_.resize(nt);
   for (std::size_t t = 0; t < nt; ++t) face_normal_[t] = triangleNormal(mesh_, t);
   node_vector_area_m2_.assign(mesh_.vertexCount(), Vec3::Zero());
   for (std::size_t t = 0; t < nt; ++t)
-    for (int k = 0; k < 3; ++k) node_vector_area_m2_[mesh_.triangles[t][k]] += triangleArea(mesh_, t) / 3.0 * face_normal_[t];
+    for (int k = 0; k < 3; ++k)
+      node_vector_area_m2_[mesh_.triangles[t][k]] += triangleArea(mesh_, t) / 3.0 * face_normal_[t];
 
   // Edge pseudo-normals: the sum of the normals of the triangles sharing the edge.
   std::unordered_map<std::uint64_t, Vec3> edge_sum;
@@ -46,25 +49,29 @@ ContactSurface::ContactSurface(TriMesh mesh_B, std::vector<double> vertex_offset
   };
   for (std::size_t t = 0; t < nt; ++t)
     for (int k = 0; k < 3; ++k) {
-      auto [it, inserted] = edge_sum.try_emplace(key(mesh_.triangles[t][k], mesh_.triangles[t][(k + 1) % 3]), Vec3::Zero());
+      auto [it, inserted] = edge_sum.try_emplace(
+          key(mesh_.triangles[t][k], mesh_.triangles[t][(k + 1) % 3]), Vec3::Zero());
       it->second += face_normal_[t];
     }
   edge_normal_.resize(nt);
   for (std::size_t t = 0; t < nt; ++t)
     for (int k = 0; k < 3; ++k)
-      edge_normal_[t][k] = edge_sum[key(mesh_.triangles[t][k], mesh_.triangles[t][(k + 1) % 3])].normalized();
+      edge_normal_[t][k] =
+          edge_sum[key(mesh_.triangles[t][k], mesh_.triangles[t][(k + 1) % 3])].normalized();
   // Boundary edges (used by one triangle) make the surface open.
   std::unordered_map<std::uint64_t, int> edge_uses;
   edge_uses.reserve(nt * 2);
   for (std::size_t t = 0; t < nt; ++t)
-    for (int k = 0; k < 3; ++k) ++edge_uses[key(mesh_.triangles[t][k], mesh_.triangles[t][(k + 1) % 3])];
+    for (int k = 0; k < 3; ++k)
+      ++edge_uses[key(mesh_.triangles[t][k], mesh_.triangles[t][(k + 1) % 3])];
   boundary_edge_.assign(3 * nt, 0);
   boundary_vertex_.assign(mesh_.vertexCount(), 0);
   for (std::size_t t = 0; t < nt; ++t)
     for (int k = 0; k < 3; ++k)
       if (edge_uses[key(mesh_.triangles[t][k], mesh_.triangles[t][(k + 1) % 3])] == 1) {
         boundary_edge_[3 * t + k] = 1;
-        boundary_vertex_[mesh_.triangles[t][k]] = boundary_vertex_[mesh_.triangles[t][(k + 1) % 3]] = 1;
+        boundary_vertex_[mesh_.triangles[t][k]] =
+            boundary_vertex_[mesh_.triangles[t][(k + 1) % 3]] = 1;
         open_ = true;
       }
 
@@ -84,13 +91,16 @@ ContactSurface::ContactSurface(TriMesh mesh_B, std::vector<double> vertex_offset
   // Bounding sphere about the box centre.
   const Aabb box = boundingBox(mesh_);
   bound_centre_ = box.empty() ? Vec3::Zero() : box.centre();
-  for (const Vec3& v : mesh_.vertices) bound_radius_ = std::max(bound_radius_, (v - bound_centre_).norm());
+  for (const Vec3& v : mesh_.vertices)
+    bound_radius_ = std::max(bound_radius_, (v - bound_centre_).norm());
 }
 
 void ContactSurface::setOffsets(const std::vector<char>& which, double offset_m) {
   for (std::size_t i = 0; i < node_offset_m_.size(); ++i)
     if (which[i]) node_offset_m_[i] = offset_m;
-  max_offset_m_ = node_offset_m_.empty() ? 0.0 : *std::max_element(node_offset_m_.begin(), node_offset_m_.end());
+  max_offset_m_ = node_offset_m_.empty()
+                      ? 0.0
+                      : *std::max_element(node_offset_m_.begin(), node_offset_m_.end());
   for (std::size_t t = 0; t < mesh_.triangleCount(); ++t)
     for (int k = 0; k < 3; ++k) corner_offset_m_[t][k] = node_offset_m_[mesh_.triangles[t][k]];
 }
@@ -112,12 +122,24 @@ SurfacePoint ContactSurface::finish(const Vec3& p, int t, const ClosestOnTriangl
   const Tri& tri = mesh_.triangles[t];
   Vec3 pseudo;
   switch (q.feature) {
-    case TriangleFeature::kEdge01: pseudo = edge_normal_[t][0], sp.on_boundary = boundary_edge_[3 * t]; break;
-    case TriangleFeature::kEdge12: pseudo = edge_normal_[t][1], sp.on_boundary = boundary_edge_[3 * t + 1]; break;
-    case TriangleFeature::kEdge20: pseudo = edge_normal_[t][2], sp.on_boundary = boundary_edge_[3 * t + 2]; break;
-    case TriangleFeature::kVertex0: pseudo = vertex_normal_[tri[0]], sp.on_boundary = boundary_vertex_[tri[0]]; break;
-    case TriangleFeature::kVertex1: pseudo = vertex_normal_[tri[1]], sp.on_boundary = boundary_vertex_[tri[1]]; break;
-    default: pseudo = vertex_normal_[tri[2]], sp.on_boundary = boundary_vertex_[tri[2]]; break;
+    case TriangleFeature::kEdge01:
+      pseudo = edge_normal_[t][0], sp.on_boundary = boundary_edge_[3 * t];
+      break;
+    case TriangleFeature::kEdge12:
+      pseudo = edge_normal_[t][1], sp.on_boundary = boundary_edge_[3 * t + 1];
+      break;
+    case TriangleFeature::kEdge20:
+      pseudo = edge_normal_[t][2], sp.on_boundary = boundary_edge_[3 * t + 2];
+      break;
+    case TriangleFeature::kVertex0:
+      pseudo = vertex_normal_[tri[0]], sp.on_boundary = boundary_vertex_[tri[0]];
+      break;
+    case TriangleFeature::kVertex1:
+      pseudo = vertex_normal_[tri[1]], sp.on_boundary = boundary_vertex_[tri[1]];
+      break;
+    default:
+      pseudo = vertex_normal_[tri[2]], sp.on_boundary = boundary_vertex_[tri[2]];
+      break;
   }
   const double len = d.norm();
   const double sign = d.dot(pseudo) >= 0.0 ? 1.0 : -1.0;
@@ -148,7 +170,8 @@ double allowedTravel(double margin, double spread, double d) {
   return std::max(lipschitz, root);
 }
 
-SurfacePoint ContactSurface::closestUnderBound(const Vec3& p_B, int start, NeighbourhoodBound& bound, double odometer,
+SurfacePoint ContactSurface::closestUnderBound(const Vec3& p_B, int start,
+                                               NeighbourhoodBound& bound, double odometer,
                                                bool* must_walk) const {
   const ClosestOnTriangle best = prepared_[start].closest(p_B);
   const double d2_t = (best.point - p_B).squaredNorm();
@@ -164,14 +187,15 @@ SurfacePoint ContactSurface::closestUnderBound(const Vec3& p_B, int start, Neigh
       return finish(p_B, n, q);
     }
     const double d_t = std::sqrt(d2_t), d_n = std::sqrt(d2_n);
-    const double spread = d_t > 0.0 && d_n > 0.0 ? ((p_B - q.point) / d_n - (p_B - best.point) / d_t).norm() : 2.0;
+    const double spread =
+        d_t > 0.0 && d_n > 0.0 ? ((p_B - q.point) / d_n - (p_B - best.point) / d_t).norm() : 2.0;
     bound.near_until_m[i] = odometer + allowedTravel(d_n - d_t, spread, d_t);
   }
   return finish(p_B, start, best);
 }
 
-SurfacePoint ContactSurface::closestByWalk(const Vec3& p_B, int start, int max_steps, NeighbourhoodBound* bound,
-                                           double odometer) const {
+SurfacePoint ContactSurface::closestByWalk(const Vec3& p_B, int start, int max_steps,
+                                           NeighbourhoodBound* bound, double odometer) const {
   // The neighbours of the current triangle as last tested, for the bound.
   constexpr int kRingCapacity = 48;
   std::array<Vec3, kRingCapacity> ring_points;
@@ -182,7 +206,8 @@ SurfacePoint ContactSurface::closestByWalk(const Vec3& p_B, int start, int max_s
   for (int step = 0; step < max_steps; ++step) {
     int best_index = current;
     int tested = 0;
-    for (const int* it = triangle_neighbours_.begin(current); it != triangle_neighbours_.end(current); ++it) {
+    for (const int* it = triangle_neighbours_.begin(current);
+         it != triangle_neighbours_.end(current); ++it) {
       const ClosestOnTriangle q = prepared_[*it].closest(p_B);
       const double d2 = (q.point - p_B).squaredNorm();
       if (tested < kRingCapacity) ring_points[tested] = q.point, ring_ids[tested] = *it;
@@ -196,7 +221,8 @@ SurfacePoint ContactSurface::closestByWalk(const Vec3& p_B, int start, int max_s
     }
     if (best_index == current) {
       if (bound)
-        *bound = this->bound(p_B, best, std::sqrt(best_d2), ring_points.data(), ring_ids.data(), tested, kRingCapacity, odometer);
+        *bound = this->bound(p_B, best, std::sqrt(best_d2), ring_points.data(), ring_ids.data(),
+                             tested, kRingCapacity, odometer);
       return finish(p_B, current, best);
     }
     current = best_index;
@@ -205,8 +231,9 @@ SurfacePoint ContactSurface::closestByWalk(const Vec3& p_B, int start, int max_s
   return SurfacePoint{};  // did not settle: the caller falls back to the tree
 }
 
-NeighbourhoodBound ContactSurface::bound(const Vec3& p, const ClosestOnTriangle& best, double d_t, const Vec3* points,
-                                         const int* ids, int tested, int capacity, double odometer) const {
+NeighbourhoodBound ContactSurface::bound(const Vec3& p, const ClosestOnTriangle& best, double d_t,
+                                         const Vec3* points, const int* ids, int tested,
+                                         int capacity, double odometer) const {
   NeighbourhoodBound b;
   if (tested > capacity || d_t == 0.0) return b;  // no bound: search every time
   const Vec3 u_t = (p - best.point) / d_t;

@@ -21,11 +21,11 @@ namespace quern {
 
 struct SurfacePoint {
   int triangle = -1;
-  Vec3 point = Vec3::Zero();    // closest point on the surface
-  Vec3 normal = Vec3::Zero();   // outward unit direction of the distance gradient at p
-  double signed_distance = 0;   // > 0 outside / in front, < 0 inside / behind
-  double offset_m = 0;          // the surface's thickness offset at the closest point
-  bool on_boundary = false;     // the closest point is on an open surface's boundary edge or vertex
+  Vec3 point = Vec3::Zero();   // closest point on the surface
+  Vec3 normal = Vec3::Zero();  // outward unit direction of the distance gradient at p
+  double signed_distance = 0;  // > 0 outside / in front, < 0 inside / behind
+  double offset_m = 0;         // the surface's thickness offset at the closest point
+  bool on_boundary = false;    // the closest point is on an open surface's boundary edge or vertex
   bool found() const { return triangle >= 0; }
 };
 
@@ -34,7 +34,8 @@ struct SurfacePoint {
 // distances d_t <= d_n and unit gradients u_t, u_n at the query point: after the point moves by at
 // most s,
 //   d_n - d_t >= margin - 2 s                                   (each distance is 1-Lipschitz)
-//   d_n - d_t >= margin - spread s - 2 s^2 / (d_t - s)          (u is 2/d-Lipschitz for convex sets)
+//   d_n - d_t >= margin - spread s - 2 s^2 / (d_t - s)          (u is 2/d-Lipschitz for convex
+//   sets)
 // with margin = d_n - d_t and spread = |u_n - u_t|, so n cannot be closer while either bound is
 // positive (allowedTravel). Neighbours within kNear of d_t (ties at a shared edge or vertex, and
 // near-ties) keep their own allowances and are re-tested when theirs runs out; the others share
@@ -42,9 +43,9 @@ struct SurfacePoint {
 // would stop at t at once, so evaluating t alone gives the walk's answer exactly.
 struct NeighbourhoodBound {
   static constexpr int kNearCapacity = 8;
-  static constexpr double kNear_m = 2e-6;   // speed only: any value keeps the search exact
+  static constexpr double kNear_m = 2e-6;  // speed only: any value keeps the search exact
   bool valid = false;
-  double far_until_m = 0;                   // odometer reading up to which no far neighbour can be closer
+  double far_until_m = 0;  // odometer reading up to which no far neighbour can be closer
   int near_count = 0;
   std::array<int, kNearCapacity> near{};
   std::array<double, kNearCapacity> near_until_m{};
@@ -57,8 +58,8 @@ class ContactSurface {
  public:
   // mesh_B: vertices in the body frame B. vertex_offset_m: one thickness offset per vertex.
   // Labels (atom ids) per node and per triangle default to 0.
-  ContactSurface(TriMesh mesh_B, std::vector<double> vertex_offset_m, std::vector<int> node_label = {},
-                 std::vector<int> triangle_label = {});
+  ContactSurface(TriMesh mesh_B, std::vector<double> vertex_offset_m,
+                 std::vector<int> node_label = {}, std::vector<int> triangle_label = {});
 
   int nodeLabel(std::size_t i) const { return node_label_[i]; }
   int triangleLabel(std::size_t t) const { return triangle_label_[t]; }
@@ -95,30 +96,31 @@ class ContactSurface {
   // candidates restart it from the BVH result after every list rebuild.
   // With `bound`, also records how long the result stays the best of its neighbourhood, as
   // odometer readings from `odometer_m` on.
-  SurfacePoint closestByWalk(const Vec3& p_B, int start, int max_steps = 64, NeighbourhoodBound* bound = nullptr,
-                             double odometer_m = 0) const;
+  SurfacePoint closestByWalk(const Vec3& p_B, int start, int max_steps = 64,
+                             NeighbourhoodBound* bound = nullptr, double odometer_m = 0) const;
   // The closest point on one triangle, with its signed distance.
   SurfacePoint closestOnTriangle(const Vec3& p_B, int triangle) const;
   // Triangle `start` under a valid bound at odometer reading `odometer_m`: re-tests the near
   // neighbours whose allowance ran out. Sets *must_walk (and returns the closer neighbour) when
   // one of them is closer, or when the far allowance ran out.
-  SurfacePoint closestUnderBound(const Vec3& p_B, int start, NeighbourhoodBound& bound, double odometer_m,
-                                 bool* must_walk) const;
+  SurfacePoint closestUnderBound(const Vec3& p_B, int start, NeighbourhoodBound& bound,
+                                 double odometer_m, bool* must_walk) const;
 
  private:
   SurfacePoint finish(const Vec3& p, int triangle, const ClosestOnTriangle& q) const;
-  NeighbourhoodBound bound(const Vec3& p, const ClosestOnTriangle& best, double d_t, const Vec3* points,
-                           const int* ids, int tested, int capacity, double odometer_m) const;
+  NeighbourhoodBound bound(const Vec3& p, const ClosestOnTriangle& best, double d_t,
+                           const Vec3* points, const int* ids, int tested, int capacity,
+                           double odometer_m) const;
 
   TriMesh mesh_;
-  std::vector<PreparedTriangle> prepared_;   // each triangle prepared for the searches
+  std::vector<PreparedTriangle> prepared_;  // each triangle prepared for the searches
   std::vector<double> node_area_m2_;
   std::vector<Vec3> node_vector_area_m2_;
   std::vector<double> node_offset_m_;
   std::vector<std::array<double, 3>> corner_offset_m_;  // node_offset_m_ at each triangle's corners
   std::vector<int> node_label_;
   std::vector<int> triangle_label_;
-  std::vector<char> boundary_edge_;    // 3 per triangle: edge k (corners k, k+1) has one triangle
+  std::vector<char> boundary_edge_;  // 3 per triangle: edge k (corners k, k+1) has one triangle
   std::vector<char> boundary_vertex_;
   bool open_ = false;
   double max_depth_m_ = std::numeric_limits<double>::infinity();

@@ -7,8 +7,8 @@ namespace quern {
 
 struct RelativeMotion {
   Iso3 X_MS = Iso3::Identity();  // slave frame in master frame
-  Vec3 w_MS_M = Vec3::Zero();     // angular velocity of S in M, expressed in M
-  Vec3 v_MSo_M = Vec3::Zero();    // velocity of the slave material point at M's origin, in M
+  Vec3 w_MS_M = Vec3::Zero();    // angular velocity of S in M, expressed in M
+  Vec3 v_MSo_M = Vec3::Zero();   // velocity of the slave material point at M's origin, in M
 
   // Velocity relative to M of the slave material point now at p_M.
   Vec3 velocityAt(const Vec3& p_M) const { return v_MSo_M + w_MS_M.cross(p_M); }

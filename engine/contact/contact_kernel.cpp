@@ -33,8 +33,9 @@ void ContactKernel::gatherCandidates(const JawKinematics& jaw) {
         m.w_MS_M = -(X_LW.linear() * jaw.w_W);
         m.v_MSo_M = -(X_LW.linear() * jaw.v_com_W);
       }
-      quern::gatherCandidates(model_.surfaces[pass.slave_surface].surface, model_.surfaces[pass.master_surface].surface,
-                              m.X_MS, model_.integrator.skin_m, passes_[i][k]);
+      quern::gatherCandidates(model_.surfaces[pass.slave_surface].surface,
+                              model_.surfaces[pass.master_surface].surface, m.X_MS,
+                              model_.integrator.skin_m, passes_[i][k]);
     }
   }
 }
@@ -46,20 +47,24 @@ void ContactKernel::computeContactForces(ContactDetail detail) {
   for (std::size_t i = 0; i < model_.pairs.size(); ++i)
     for (std::size_t k = 0; k < model_.pairs[i].passes.size(); ++k) {
       const int chunks = beginEvaluation(passes_[i][k]);
-      for (int c = 0; c < chunks; ++c) tasks_.push_back({static_cast<int>(i), static_cast<int>(k), c, {}});
+      for (int c = 0; c < chunks; ++c)
+        tasks_.push_back({static_cast<int>(i), static_cast<int>(k), c, {}});
     }
   const int n = static_cast<int>(tasks_.size());
   std::size_t entries = 0;
   for (const auto& pair : passes_)
     for (const ContactPassState& pass : pair) entries += pass.candidates.entries.size();
-#pragma omp parallel for schedule(dynamic, 1) if (entries > static_cast<std::size_t>(kParallelMinimum))
+#pragma omp parallel for schedule(dynamic, \
+                                  1) if (entries > static_cast <std::size_t>(kParallelMinimum))
   for (int t = 0; t < n; ++t) {
     Task& task = tasks_[t];
     const ContactPairModel& pair = model_.pairs[task.pair];
     const ContactPassModel& pass = pair.passes[task.pass];
     const Iso3 X_WM = pass.slave_jaw == Jaw::kLower ? Iso3::Identity() : jaw_.X_WL;
-    task.searches = evaluateChunk(model_.surfaces[pass.slave_surface].surface, model_.surfaces[pass.master_surface].surface,
-                                  pass, pair.law, motion_[task.pair][task.pass], X_WM, detail, passes_[task.pair][task.pass], task.chunk);
+    task.searches = evaluateChunk(model_.surfaces[pass.slave_surface].surface,
+                                  model_.surfaces[pass.master_surface].surface, pass, pair.law,
+                                  motion_[task.pair][task.pass], X_WM, detail,
+                                  passes_[task.pair][task.pass], task.chunk);
   }
   // Chunk sums in task order: the same bits whatever the thread count.
   const Vec3& p_com_W = jaw_.X_WL.translation();

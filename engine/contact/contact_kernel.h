@@ -10,7 +10,7 @@
 namespace quern {
 
 struct JawKinematics {
-  Iso3 X_WL = Iso3::Identity();   // lower jaw body frame (centre of mass) in world
+  Iso3 X_WL = Iso3::Identity();  // lower jaw body frame (centre of mass) in world
   Vec3 v_com_W = Vec3::Zero();
   Vec3 w_W = Vec3::Zero();
 };
@@ -25,8 +25,8 @@ class ContactKernel {
   // results describe this pose only after a kPerNode evaluation.
   void computeContactForces(ContactDetail detail = ContactDetail::kPerNode);
 
-  const Vec3& force_W() const { return force_W_; }     // on the lower jaw
-  const Vec3& torque_W() const { return torque_W_; }   // about its centre of mass
+  const Vec3& force_W() const { return force_W_; }    // on the lower jaw
+  const Vec3& torque_W() const { return torque_W_; }  // about its centre of mass
   // [pair][pass]
   const std::vector<std::vector<ContactPassState>>& passStates() const { return passes_; }
   int candidateRebuilds() const;
@@ -42,7 +42,7 @@ class ContactKernel {
     int pair, pass, chunk;
     PassCounters searches;
   };
-  std::vector<Task> tasks_;   // this step's chunks of all passes
+  std::vector<Task> tasks_;  // this step's chunks of all passes
   Vec3 force_W_ = Vec3::Zero();
   Vec3 torque_W_ = Vec3::Zero();
 };

@@ -34,9 +34,10 @@ int beginEvaluation(ContactPassState& state) {
   return chunks;
 }
 
-PassCounters evaluateChunk(const ContactSurface& slave, const ContactSurface& master, const ContactPassModel& pass,
-                           const ContactLaw& law, const RelativeMotion& motion, const Iso3& X_WM,
-                           ContactDetail detail, ContactPassState& state, int chunk) {
+PassCounters evaluateChunk(const ContactSurface& slave, const ContactSurface& master,
+                           const ContactPassModel& pass, const ContactLaw& law,
+                           const RelativeMotion& motion, const Iso3& X_WM, ContactDetail detail,
+                           ContactPassState& state, int chunk) {
   CandidateList& list = state.candidates;
   const int n = static_cast<int>(list.entries.size());
   const double master_max_offset = master.maxOffset();
@@ -63,7 +64,8 @@ PassCounters evaluateChunk(const ContactSurface& slave, const ContactSurface& ma
     }
     if (walk) {
       ++counters.walks;
-      sp = master.closestByWalk(p_M, e.bound.valid ? sp.triangle : e.triangle, 64, &e.bound, odometer);
+      sp = master.closestByWalk(p_M, e.bound.valid ? sp.triangle : e.triangle, 64, &e.bound,
+                                odometer);
       if (!sp.found()) {
         ++counters.walk_fallbacks;
         sp = master.closestByTree(p_M, std::numeric_limits<double>::infinity());
@@ -79,11 +81,13 @@ PassCounters evaluateChunk(const ContactSurface& slave, const ContactSurface& ma
       continue;
     }
     // The node's patch projected on the contact direction (into the master, -n).
-    const double area = std::max(0.0, -(motion.X_MS.linear() * slave.nodeVectorArea(e.node)).dot(sp.normal));
+    const double area =
+        std::max(0.0, -(motion.X_MS.linear() * slave.nodeVectorArea(e.node)).dot(sp.normal));
     const double k = nodeStiffness(law.penalty, area, pass.pressure_share);
     const Vec3 v_rel = motion.velocityAt(p_M);
     const double f_n = normalForce(k, law.penalty.damping_s, -gap, v_rel.dot(sp.normal));
-    const FrictionForce friction = frictionForce(law.friction, k, f_n, p_M, sp.normal, state.anchors[i]);
+    const FrictionForce friction =
+        frictionForce(law.friction, k, f_n, p_M, sp.normal, state.anchors[i]);
     const Vec3 f_W = X_WM.linear() * (f_n * sp.normal + friction.f_M);
     const Vec3 p_W = X_WM * p_M;
     chunk_force += f_W;
@@ -110,7 +114,9 @@ void computeContactForces(const ContactSurface& slave, const ContactSurface& mas
                           const ContactPassModel& pass, const ContactLaw& law,
                           const RelativeMotion& motion, const Iso3& X_WM, ContactPassState& state) {
   const int chunks = beginEvaluation(state);
-  for (int c = 0; c < chunks; ++c) state.searches += evaluateChunk(slave, master, pass, law, motion, X_WM, ContactDetail::kPerNode, state, c);
+  for (int c = 0; c < chunks; ++c)
+    state.searches +=
+        evaluateChunk(slave, master, pass, law, motion, X_WM, ContactDetail::kPerNode, state, c);
 }
 
 }  // namespace quern

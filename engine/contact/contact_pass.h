@@ -6,9 +6,9 @@
 
 #include "engine/collision/candidate_list.h"
 #include "engine/collision/contact_surface.h"
-#include "engine/core/jaw.h"
 #include "engine/contact/friction.h"
 #include "engine/contact/penalty.h"
+#include "engine/core/jaw.h"
 
 namespace quern {
 
@@ -31,12 +31,12 @@ struct NodeContact {
   double penetration_m = 0;
   double normal_force_N = 0;
   double stiffness_N_per_m = 0;
-  double area_m2 = 0;        // area the node presents along the contact normal
-  Vec3 f_W = Vec3::Zero();   // total force on the slave node, world frame
-  Vec3 p_W = Vec3::Zero();   // slave node position, world frame
-  Vec3 n_W = Vec3::Zero();   // master outward normal, world frame
+  double area_m2 = 0;       // area the node presents along the contact normal
+  Vec3 f_W = Vec3::Zero();  // total force on the slave node, world frame
+  Vec3 p_W = Vec3::Zero();  // slave node position, world frame
+  Vec3 n_W = Vec3::Zero();  // master outward normal, world frame
   bool sticking = false;
-  int slave_atom = -1;       // labels of the two sides in contact (atom ids)
+  int slave_atom = -1;  // labels of the two sides in contact (atom ids)
   int master_atom = -1;
 };
 
@@ -59,35 +59,38 @@ enum class ContactDetail { kPerNode, kSumsOnly };
 struct ContactPassState {
   CandidateList candidates;
   std::vector<FrictionAnchor> anchors;  // parallel to candidates.entries
-  std::vector<NodeContact> results;     // parallel to candidates.entries; set by kPerNode evaluations
+  std::vector<NodeContact> results;  // parallel to candidates.entries; set by kPerNode evaluations
   // Sums over each fixed chunk of kParallelChunk entries (force on the slave nodes and its moment
   // about the world origin), added up in chunk order: the same bits for any thread count.
   std::vector<Vec3> chunk_force_W, chunk_moment_W;
-  PassCounters searches;                // since the start
+  PassCounters searches;  // since the start
 };
 
 // The gap past both offsets between a slave node and its closest point on the master (negative:
 // penetration). An open (one-sided) master touches only over its faces and interior edges, and
 // only down to its layer depth: elsewhere the gap is infinite.
-inline double contactGap(const ContactSurface& slave, int node, const ContactSurface& master, const SurfacePoint& sp) {
+inline double contactGap(const ContactSurface& slave, int node, const ContactSurface& master,
+                         const SurfacePoint& sp) {
   const double gap = sp.signed_distance - slave.nodeOffset(node) - sp.offset_m;
-  if (master.open() && (sp.on_boundary || -gap > master.maxDepth())) return std::numeric_limits<double>::infinity();
+  if (master.open() && (sp.on_boundary || -gap > master.maxDepth()))
+    return std::numeric_limits<double>::infinity();
   return gap;
 }
 
 // Rebuilds the candidate list if the motion since its build reached the skin (keeping the
 // friction anchors of nodes that stay listed).
-void gatherCandidates(const ContactSurface& slave, const ContactSurface& master,
-                      const Iso3& X_MS, double skin_m, ContactPassState& state);
+void gatherCandidates(const ContactSurface& slave, const ContactSurface& master, const Iso3& X_MS,
+                      double skin_m, ContactPassState& state);
 
 // Sizes the per-chunk sums for one evaluation of the candidate list; returns the chunk count.
 int beginEvaluation(ContactPassState& state);
 // Evaluates the due candidates of one chunk at the current relative motion and writes the chunk's
 // sums (and, with kPerNode, its NodeContacts). Chunks touch disjoint entries: any number may run
 // at once. X_WM maps master to world.
-PassCounters evaluateChunk(const ContactSurface& slave, const ContactSurface& master, const ContactPassModel& pass,
-                           const ContactLaw& law, const RelativeMotion& motion, const Iso3& X_WM,
-                           ContactDetail detail, ContactPassState& state, int chunk);
+PassCounters evaluateChunk(const ContactSurface& slave, const ContactSurface& master,
+                           const ContactPassModel& pass, const ContactLaw& law,
+                           const RelativeMotion& motion, const Iso3& X_WM, ContactDetail detail,
+                           ContactPassState& state, int chunk);
 
 // One pass alone, chunk by chunk, with per-node results (the ContactKernel evaluates all passes'
 // chunks in one parallel loop).

@@ -33,8 +33,9 @@ struct FrictionForce {
 };
 
 // The tangential force on the node; updates the anchor.
-inline FrictionForce frictionForce(const FrictionSettings& s, double normal_stiffness_N_per_m, double f_n,
-                                   const Vec3& p_M, const Vec3& n_M, FrictionAnchor& anchor) {
+inline FrictionForce frictionForce(const FrictionSettings& s, double normal_stiffness_N_per_m,
+                                   double f_n, const Vec3& p_M, const Vec3& n_M,
+                                   FrictionAnchor& anchor) {
   if (s.mu <= 0.0 || f_n <= 0.0) {
     anchor.valid = false;
     return {};

@@ -21,15 +21,16 @@ enum class StiffnessLaw { kPerNode, kPressure };
 
 struct PenaltySettings {
   StiffnessLaw law = StiffnessLaw::kPerNode;
-  double stiffness_N_per_m = 60000.0;     // per contacting node (seed value)
-  double pressure_N_per_m3 = 0.0;         // kappa, for StiffnessLaw::kPressure
-  double damping_s = 0.0;                 // beta, stiffness-proportional normal damping
+  double stiffness_N_per_m = 60000.0;  // per contacting node (seed value)
+  double pressure_N_per_m3 = 0.0;      // kappa, for StiffnessLaw::kPressure
+  double damping_s = 0.0;              // beta, stiffness-proportional normal damping
 };
 
 // Stiffness of one node; `share` is 1/2 per pass when both surfaces' nodes are checked against
 // each other under a pressure law (each pass then carries half the patch pressure).
 inline double nodeStiffness(const PenaltySettings& s, double node_area_m2, double share) {
-  return s.law == StiffnessLaw::kPerNode ? s.stiffness_N_per_m : s.pressure_N_per_m3 * node_area_m2 * share;
+  return s.law == StiffnessLaw::kPerNode ? s.stiffness_N_per_m
+                                         : s.pressure_N_per_m3 * node_area_m2 * share;
 }
 
 inline double normalForce(double stiffness_N_per_m, double damping_s, double penetration_m,

@@ -7,6 +7,8 @@ namespace quern {
 
 enum class Jaw : int { kUpper = 0, kLower = 1 };
 
-inline const char* jawName(Jaw j) { return j == Jaw::kUpper ? "upper" : "lower"; }
+inline const char* jawName(Jaw j) {
+  return j == Jaw::kUpper ? "upper" : "lower";
+}
 
 }  // namespace quern

@@ -7,9 +7,9 @@
 
 namespace quern::tol {
 
-inline constexpr double kLength_m = 1e-9;                        // reference length scale
-inline constexpr double kCoincident_m = kLength_m;               // two points are the same point
-inline constexpr double kDegenerateEdge_m = 10.0 * kLength_m;    // shorter edges are degenerate
+inline constexpr double kLength_m = 1e-9;                      // reference length scale
+inline constexpr double kCoincident_m = kLength_m;             // two points are the same point
+inline constexpr double kDegenerateEdge_m = 10.0 * kLength_m;  // shorter edges are degenerate
 inline constexpr double kDegenerateArea_m2 = kDegenerateEdge_m * kDegenerateEdge_m;
 // Two nodes are welded when closer than this (mesh import, vertex joining).
 inline constexpr double kWeld_m = 1e3 * kLength_m;

@@ -7,15 +7,19 @@ namespace quern {
 
 double LoadLaw::at(double t) const {
   switch (kind) {
-    case Kind::kZero: return 0.0;
-    case Kind::kConstant: return t >= start_s ? value : 0.0;
+    case Kind::kZero:
+      return 0.0;
+    case Kind::kConstant:
+      return t >= start_s ? value : 0.0;
     case Kind::kRamp:
       if (t <= t0_s) return v0;
       if (t >= t1_s) return v1;
       return v0 + (v1 - v0) * (t - t0_s) / (t1_s - t0_s);
     case Kind::kSinusoid:
       if (t < start_s) return 0.0;
-      return offset + amplitude * std::sin(2.0 * 3.14159265358979323846 * frequency_Hz * (t - start_s) + phase_rad);
+      return offset +
+             amplitude *
+                 std::sin(2.0 * 3.14159265358979323846 * frequency_Hz * (t - start_s) + phase_rad);
     case Kind::kTable: {
       if (table_t_s.empty()) return 0.0;
       if (t <= table_t_s.front()) return table_value.front();

@@ -6,8 +6,12 @@ namespace quern {
 
 namespace {
 
-btVector3 toBt(const Vec3& v) { return btVector3(v.x(), v.y(), v.z()); }
-Vec3 fromBt(const btVector3& v) { return Vec3(v.x(), v.y(), v.z()); }
+btVector3 toBt(const Vec3& v) {
+  return btVector3(v.x(), v.y(), v.z());
+}
+Vec3 fromBt(const btVector3& v) {
+  return Vec3(v.x(), v.y(), v.z());
+}
 
 }  // namespace
 
@@ -66,8 +70,12 @@ Iso3 RigidBody::pose() const {
   return X;
 }
 
-Vec3 RigidBody::linearVelocity() const { return fromBt(impl_->body->getLinearVelocity()); }
-Vec3 RigidBody::angularVelocity() const { return fromBt(impl_->body->getAngularVelocity()); }
+Vec3 RigidBody::linearVelocity() const {
+  return fromBt(impl_->body->getLinearVelocity());
+}
+Vec3 RigidBody::angularVelocity() const {
+  return fromBt(impl_->body->getAngularVelocity());
+}
 
 void RigidBody::setVelocity(const Vec3& v_W, const Vec3& w_W) {
   impl_->body->setLinearVelocity(toBt(v_W));
@@ -82,7 +90,9 @@ Mat3 RigidBody::inertiaWorld() const {
   return m.inverse();
 }
 
-double RigidBody::mass() const { return 1.0 / impl_->body->getInvMass(); }
+double RigidBody::mass() const {
+  return 1.0 / impl_->body->getInvMass();
+}
 
 void RigidBody::step(double dt_s, const Vec3& force_W, const Vec3& torque_W) {
   impl_->force = toBt(force_W);

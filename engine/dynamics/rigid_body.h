@@ -19,7 +19,7 @@ namespace quern {
 struct RigidBodySettings {
   double mass_kg = 1.0;
   Vec3 principal_inertia_kg_m2 = Vec3::Ones();  // about the centre of mass, body axes
-  Iso3 X_WB0 = Iso3::Identity();                 // initial pose: centre of mass, principal axes
+  Iso3 X_WB0 = Iso3::Identity();                // initial pose: centre of mass, principal axes
 };
 
 class RigidBody {
@@ -29,7 +29,7 @@ class RigidBody {
   RigidBody(const RigidBody&) = delete;
   RigidBody& operator=(const RigidBody&) = delete;
 
-  Iso3 pose() const;          // X_WB
+  Iso3 pose() const;             // X_WB
   Vec3 linearVelocity() const;   // of the centre of mass, world
   Vec3 angularVelocity() const;  // world
   void setVelocity(const Vec3& v_W, const Vec3& w_W);

@@ -37,7 +37,8 @@ void Simulation::gatherCandidates() {
 void Simulation::computeContactForces() {
   // Per-node contact records are read only by the observer, at its output steps; without an
   // observer the caller may read them after any step.
-  contact_.computeContactForces(observer_ && !outputStep() ? ContactDetail::kSumsOnly : ContactDetail::kPerNode);
+  contact_.computeContactForces(observer_ && !outputStep() ? ContactDetail::kSumsOnly
+                                                           : ContactDetail::kPerNode);
   forces_.contact_F_W = contact_.force_W();
   forces_.contact_T_W = contact_.torque_W();
 }
@@ -79,7 +80,9 @@ void Simulation::record() {
   if (observer_ && outputStep()) observer_->observe(*this);
 }
 
-bool Simulation::outputStep() const { return step_ % model_.integrator.stepsPerOutput() == 0 || done(); }
+bool Simulation::outputStep() const {
+  return step_ % model_.integrator.stepsPerOutput() == 0 || done();
+}
 
 void Simulation::integrate() {
   body_.step(model_.integrator.dt_s, forces_.total_F_W, forces_.total_T_W);
@@ -87,13 +90,16 @@ void Simulation::integrate() {
   // The fastest point of the jaw's parts, bounded by the centre's speed plus |w| times their reach.
   double reach = 0;
   for (const SurfaceModel& s : model_.surfaces)
-    if (s.jaw == Jaw::kLower) reach = std::max(reach, s.surface.boundCentre().norm() + s.surface.boundRadius());
+    if (s.jaw == Jaw::kLower)
+      reach = std::max(reach, s.surface.boundCentre().norm() + s.surface.boundRadius());
   const double speed = body_.linearVelocity().norm() + body_.angularVelocity().norm() * reach;
   if (!std::isfinite(speed) || speed > model_.integrator.max_speed_m_per_s)
-    throw std::runtime_error("the run became unstable at t = " + std::to_string(time_s()) + " s (the lower jaw moves at " +
-                             std::to_string(speed) + " m/s, beyond " + std::to_string(model_.integrator.max_speed_m_per_s) +
-                             " m/s): the time step is too long for the contact stiffness; compare time.dt_s with the "
-                             "critical step that 'quern info' reports");
+    throw std::runtime_error(
+        "the run became unstable at t = " + std::to_string(time_s()) +
+        " s (the lower jaw moves at " + std::to_string(speed) + " m/s, beyond " +
+        std::to_string(model_.integrator.max_speed_m_per_s) +
+        " m/s): the time step is too long for the contact stiffness; compare time.dt_s with the "
+        "critical step that 'quern info' reports");
 }
 
 double Simulation::kineticEnergy_J() const {

@@ -25,10 +25,10 @@ class StepObserver {
 };
 
 struct AppliedForces {
-  Vec3 contact_F_W = Vec3::Zero();    // on the lower jaw
-  Vec3 contact_T_W = Vec3::Zero();    // about its centre of mass
-  std::vector<Vec3> spring_F_W;       // per spring, on the lower jaw
-  std::vector<Vec3> load_F_W;         // per point load
+  Vec3 contact_F_W = Vec3::Zero();  // on the lower jaw
+  Vec3 contact_T_W = Vec3::Zero();  // about its centre of mass
+  std::vector<Vec3> spring_F_W;     // per spring, on the lower jaw
+  std::vector<Vec3> load_F_W;       // per point load
   Vec3 total_F_W = Vec3::Zero();
   Vec3 total_T_W = Vec3::Zero();
 };
@@ -52,7 +52,9 @@ class Simulation {
   Mat3 inertia_W() const { return body_.inertiaWorld(); }
   const AppliedForces& forces() const { return forces_; }
   // [pair][pass]
-  const std::vector<std::vector<ContactPassState>>& passStates() const { return contact_.passStates(); }
+  const std::vector<std::vector<ContactPassState>>& passStates() const {
+    return contact_.passStates();
+  }
 
   double kineticEnergy_J() const;
   double springEnergy_J() const;

@@ -46,7 +46,8 @@ namespace quern {
 namespace {
 
 void addSprings(const Model& model, const Iso3& X_WL, std::vector<LinearSpring>& springs) {
-  for (const ClenchSpring& s : model.springs) springs.push_back({X_WL * s.p_LN, s.axis_W, s.stiffness_N_per_m, true});
+  for (const ClenchSpring& s : model.springs)
+    springs.push_back({X_WL * s.p_LN, s.axis_W, s.stiffness_N_per_m, true});
 }
 
 }  // namespace
@@ -62,7 +63,9 @@ StableStep estimateStableStep(const Simulation& sim) {
       for (const NodeContact& c : pass.results) {
         if (!c.active) continue;
         if (c.sticking)
-          springs.push_back({c.p_W, c.n_W, c.stiffness_N_per_m * std::max(1.0, law.friction.stick_stiffness_ratio), true});
+          springs.push_back(
+              {c.p_W, c.n_W,
+               c.stiffness_N_per_m * std::max(1.0, law.friction.stick_stiffness_ratio), true});
         else
           springs.push_back({c.p_W, c.n_W, c.stiffness_N_per_m, false});
       }
@@ -88,10 +91,12 @@ StableStep estimateInitialStableStep(const Model& model) {
       for (const CandidateList::Entry& e : list.entries) {
         const Vec3 p_M = X_MS * slave.node(e.node);
         const SurfacePoint sp = master.closestByTree(p_M, std::numeric_limits<double>::infinity());
-        const double area = std::max(0.0, -(X_MS.linear() * slave.nodeVectorArea(e.node)).dot(sp.normal));
+        const double area =
+            std::max(0.0, -(X_MS.linear() * slave.nodeVectorArea(e.node)).dot(sp.normal));
         const double k = nodeStiffness(pair.law.penalty, area, pass.pressure_share);
-        springs.push_back({X_WM * p_M, X_WM.linear() * sp.normal,
-                           friction ? k * std::max(1.0, pair.law.friction.stick_stiffness_ratio) : k, friction});
+        springs.push_back(
+            {X_WM * p_M, X_WM.linear() * sp.normal,
+             friction ? k * std::max(1.0, pair.law.friction.stick_stiffness_ratio) : k, friction});
       }
     }
   }

@@ -16,8 +16,8 @@
 namespace quern {
 
 struct LinearSpring {
-  Vec3 p_W;        // point of attachment on the body
-  Vec3 n_W;        // direction (unit); ignored for an isotropic spring
+  Vec3 p_W;  // point of attachment on the body
+  Vec3 n_W;  // direction (unit); ignored for an isotropic spring
   double stiffness_N_per_m;
   bool isotropic;  // acts in all three directions (clench springs, sticking friction + normal)
 };

@@ -13,8 +13,12 @@ using Vec2 = Eigen::Vector2d;
 
 // Andrew's monotone chain, counter-clockwise.
 std::vector<Vec2> convexHull(std::vector<Vec2> p) {
-  std::sort(p.begin(), p.end(), [](const Vec2& a, const Vec2& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
-  auto cross = [](const Vec2& o, const Vec2& a, const Vec2& b) { return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x(); };
+  std::sort(p.begin(), p.end(), [](const Vec2& a, const Vec2& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  auto cross = [](const Vec2& o, const Vec2& a, const Vec2& b) {
+    return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
+  };
   std::vector<Vec2> hull(2 * p.size());
   std::size_t k = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
@@ -72,7 +76,8 @@ TriMesh makeCrown(const TriMesh& tooth, double top_height_m, const CrownSettings
   if (!(edge > 0)) {
     std::vector<double> lengths;
     for (const Tri& t : tooth.triangles)
-      for (int k = 0; k < 3; ++k) lengths.push_back((tooth.vertices[t[(k + 1) % 3]] - tooth.vertices[t[k]]).norm());
+      for (int k = 0; k < 3; ++k)
+        lengths.push_back((tooth.vertices[t[(k + 1) % 3]] - tooth.vertices[t[k]]).norm());
     std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
     edge = lengths[lengths.size() / 2];
   }
@@ -81,10 +86,13 @@ TriMesh makeCrown(const TriMesh& tooth, double top_height_m, const CrownSettings
     max_reach = std::max(max_reach, (hull[i] - c).norm());
     perimeter += (hull[(i + 1) % hull.size()] - hull[i]).norm();
   }
-  const int rings = s.rings > 0 ? std::max(2, s.rings) : std::max(2, static_cast<int>(std::ceil(max_reach / edge)));
-  const int segments =
-      s.segments > 0 ? std::max(12, s.segments) : std::max(12, static_cast<int>(std::ceil(perimeter / edge)));
-  auto point = [&](const Vec2& q, double height) { return Vec3(q.x() * u + q.y() * w + height * a); };
+  const int rings = s.rings > 0 ? std::max(2, s.rings)
+                                : std::max(2, static_cast<int>(std::ceil(max_reach / edge)));
+  const int segments = s.segments > 0 ? std::max(12, s.segments)
+                                      : std::max(12, static_cast<int>(std::ceil(perimeter / edge)));
+  auto point = [&](const Vec2& q, double height) {
+    return Vec3(q.x() * u + q.y() * w + height * a);
+  };
 
   TriMesh m;
   // Occlusal table: centre vertex, rings 1..R; wall: the rim down to the base; base: centre + rim.
@@ -111,7 +119,9 @@ TriMesh makeCrown(const TriMesh& tooth, double top_height_m, const CrownSettings
   }
   const int bottom_centre = static_cast<int>(m.vertices.size());
   m.vertices.push_back(point(c, base));
-  auto ring = [&](int i, int j) { return 1 + (i - 1) * segments + ((j % segments) + segments) % segments; };
+  auto ring = [&](int i, int j) {
+    return 1 + (i - 1) * segments + ((j % segments) + segments) % segments;
+  };
   // (u, w, a) is right-handed, so counter-clockwise in (u, w) faces +a.
   for (int j = 0; j < segments; ++j) m.triangles.emplace_back(0, ring(1, j), ring(1, j + 1));
   for (int i = 1; i < rings; ++i)

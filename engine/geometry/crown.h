@@ -14,7 +14,7 @@
 namespace quern {
 
 struct CrownSettings {
-  Vec3 occlusal_dir = Vec3::UnitZ();   // toward the antagonist (unit)
+  Vec3 occlusal_dir = Vec3::UnitZ();  // toward the antagonist (unit)
   double inset_m = 0.2e-3;
   double fossa_depth_m = 1.5e-3;
   // Resolution of the occlusal table: node spacing about `edge_m` (0: the tooth's median edge,

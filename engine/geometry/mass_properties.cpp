@@ -19,8 +19,9 @@ MassProperties massProperties(const TriMesh& mesh, double density) {
     first += det / 24.0 * (a + b + c);
     for (int i = 0; i < 3; ++i) {
       const int j = (i + 1) % 3;
-      squares[i] += det / 60.0 * (a[i] * a[i] + b[i] * b[i] + c[i] * c[i] + a[i] * b[i] +
-                                  b[i] * c[i] + c[i] * a[i]);
+      squares[i] +=
+          det / 60.0 *
+          (a[i] * a[i] + b[i] * b[i] + c[i] * c[i] + a[i] * b[i] + b[i] * c[i] + c[i] * a[i]);
       products[i] += det / 120.0 *
                      (2.0 * (a[i] * a[j] + b[i] * b[j] + c[i] * c[j]) + a[i] * b[j] + a[j] * b[i] +
                       b[i] * c[j] + b[j] * c[i] + c[i] * a[j] + c[j] * a[i]);
@@ -53,7 +54,8 @@ MassProperties combine(const MassProperties& a, const MassProperties& b) {
   r.p_com = (a.mass_kg * a.p_com + b.mass_kg * b.p_com) / r.mass_kg;
   auto shifted = [&](const MassProperties& m) {
     const Vec3 d = m.p_com - r.p_com;
-    return Mat3(m.inertia_com + m.mass_kg * (d.squaredNorm() * Mat3::Identity() - d * d.transpose()));
+    return Mat3(m.inertia_com +
+                m.mass_kg * (d.squaredNorm() * Mat3::Identity() - d * d.transpose()));
   };
   r.inertia_com = shifted(a) + shifted(b);
   return r;

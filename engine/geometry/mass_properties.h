@@ -10,8 +10,8 @@ namespace quern {
 
 struct MassProperties {
   double mass_kg = 0.0;
-  Vec3 p_com = Vec3::Zero();          // centre of mass, mesh frame
-  Mat3 inertia_com = Mat3::Zero();    // inertia tensor about the centre of mass, mesh frame axes
+  Vec3 p_com = Vec3::Zero();        // centre of mass, mesh frame
+  Mat3 inertia_com = Mat3::Zero();  // inertia tensor about the centre of mass, mesh frame axes
   double volume_m3 = 0.0;
 };
 

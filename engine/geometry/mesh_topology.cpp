@@ -101,9 +101,11 @@ MeshDiagnosis diagnose(const TriMesh& mesh) {
 std::string MeshDiagnosis::problems() const {
   std::ostringstream out;
   if (boundary_edges) out << "open surface (" << boundary_edges << " boundary edges); ";
-  if (nonmanifold_edges) out << "non-manifold (" << nonmanifold_edges << " edges shared by 3+ triangles); ";
+  if (nonmanifold_edges)
+    out << "non-manifold (" << nonmanifold_edges << " edges shared by 3+ triangles); ";
   if (misoriented_edges) out << "inconsistent orientation (" << misoriented_edges << " edges); ";
-  if (closed() && consistentlyOriented() && signed_volume_m3 <= 0.0) out << "inside out (negative volume); ";
+  if (closed() && consistentlyOriented() && signed_volume_m3 <= 0.0)
+    out << "inside out (negative volume); ";
   std::string s = out.str();
   if (!s.empty()) s.resize(s.size() - 2);
   return s;

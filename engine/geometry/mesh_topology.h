@@ -27,11 +27,11 @@ Adjacency triangleNeighbourhood(const TriMesh& mesh, const Adjacency& vertex_tri
 std::vector<int> triangleComponents(const TriMesh& mesh, int* component_count = nullptr);
 
 struct MeshDiagnosis {
-  std::size_t boundary_edges = 0;      // edges used by one triangle: the surface is open
-  std::size_t nonmanifold_edges = 0;   // edges used by three or more triangles
-  std::size_t misoriented_edges = 0;   // edges traversed twice in the same direction
+  std::size_t boundary_edges = 0;     // edges used by one triangle: the surface is open
+  std::size_t nonmanifold_edges = 0;  // edges used by three or more triangles
+  std::size_t misoriented_edges = 0;  // edges traversed twice in the same direction
   std::size_t degenerate_triangles = 0;
-  double signed_volume_m3 = 0.0;       // negative for an inside-out closed surface
+  double signed_volume_m3 = 0.0;  // negative for an inside-out closed surface
 
   bool closed() const { return boundary_edges == 0 && nonmanifold_edges == 0; }
   bool consistentlyOriented() const { return misoriented_edges == 0; }

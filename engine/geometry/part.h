@@ -11,12 +11,13 @@
 namespace quern {
 
 struct Part {
-  std::string name;     // e.g. "lower_LDA"
+  std::string name;  // e.g. "lower_LDA"
   Jaw jaw = Jaw::kLower;
-  std::string region;   // LDA, RDA, LJ, RJ, ...
-  TriMesh mesh_W;       // metres, world frame
-  bool closed = true;   // a closed solid (checked); false for a one-sided open patch
-  double max_depth_m = std::numeric_limits<double>::infinity();  // open patch: layer depth behind it
+  std::string region;  // LDA, RDA, LJ, RJ, ...
+  TriMesh mesh_W;      // metres, world frame
+  bool closed = true;  // a closed solid (checked); false for a one-sided open patch
+  double max_depth_m =
+      std::numeric_limits<double>::infinity();  // open patch: layer depth behind it
 };
 
 // A named point a geometry source knows about (e.g. a joint-head centre), world frame, metres.

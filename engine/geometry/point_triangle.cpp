@@ -2,7 +2,8 @@
 
 namespace quern {
 
-ClosestOnTriangle closestPointByRegions(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+ClosestOnTriangle closestPointByRegions(const Vec3& p, const Vec3& a, const Vec3& b,
+                                        const Vec3& c) {
   ClosestOnTriangle r;
   const Vec3 ab = b - a;
   const Vec3 ac = c - a;

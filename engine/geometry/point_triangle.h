@@ -11,7 +11,15 @@
 
 namespace quern {
 
-enum class TriangleFeature : std::uint8_t { kFace, kEdge01, kEdge12, kEdge20, kVertex0, kVertex1, kVertex2 };
+enum class TriangleFeature : std::uint8_t {
+  kFace,
+  kEdge01,
+  kEdge12,
+  kEdge20,
+  kVertex0,
+  kVertex1,
+  kVertex2
+};
 
 struct ClosestOnTriangle {
   Vec3 point;
@@ -19,8 +27,8 @@ struct ClosestOnTriangle {
   TriangleFeature feature = TriangleFeature::kFace;
 };
 
-// Ericson's region test for the whole boundary and face; PreparedTriangle::closest calls it when the
-// projection falls outside the face.
+// Ericson's region test for the whole boundary and face; PreparedTriangle::closest calls it when
+// the projection falls outside the face.
 ClosestOnTriangle closestPointByRegions(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c);
 
 // A triangle prepared for repeated closest-point queries: the projection onto its plane is
@@ -55,12 +63,14 @@ struct PreparedTriangle {
 
 // The exact closest point, with the same arithmetic as a PreparedTriangle (so every search in the
 // engine rounds alike).
-inline ClosestOnTriangle closestPointOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+inline ClosestOnTriangle closestPointOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b,
+                                                const Vec3& c) {
   return PreparedTriangle(a, b, c).closest(p);
 }
 
 // Squared distance only: the hot path of the walk when only comparison is needed.
-inline double squaredDistanceToTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+inline double squaredDistanceToTriangle(const Vec3& p, const Vec3& a, const Vec3& b,
+                                        const Vec3& c) {
   return (closestPointOnTriangle(p, a, b, c).point - p).squaredNorm();
 }
 

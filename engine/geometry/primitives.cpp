@@ -45,12 +45,13 @@ TriMesh makeBox(const Vec3& min, const Vec3& max, const Eigen::Vector3i& cells) 
 TriMesh makeIcosphere(const Vec3& centre, double radius, int levels) {
   const double t = (1.0 + std::sqrt(5.0)) / 2.0;
   TriMesh mesh;
-  mesh.vertices = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-                   {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+  mesh.vertices = {{-1, t, 0},  {1, t, 0},  {-1, -t, 0}, {1, -t, 0}, {0, -1, t},  {0, 1, t},
+                   {0, -1, -t}, {0, 1, -t}, {t, 0, -1},  {t, 0, 1},  {-t, 0, -1}, {-t, 0, 1}};
   for (Vec3& v : mesh.vertices) v.normalize();
-  mesh.triangles = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
-                    {11, 10, 2}, {10, 7, 6}, {7, 1, 8},   {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
-                    {3, 8, 9},  {4, 9, 5},  {2, 4, 11},  {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
+  mesh.triangles = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
+                    {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
+                    {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
+                    {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
   for (int level = 0; level < levels; ++level) {
     std::map<std::pair<int, int>, int> midpoint;
     auto mid = [&](int a, int b) {
@@ -85,7 +86,9 @@ TriMesh makeUvSphere(const Vec3& centre, double radius, int rings, int segments)
     const double theta = pi * r / rings;
     for (int s = 0; s < segments; ++s) {
       const double phi = 2.0 * pi * s / segments;
-      mesh.vertices.push_back(centre + radius * Vec3(std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi)));
+      mesh.vertices.push_back(centre + radius * Vec3(std::sin(theta) * std::cos(phi),
+                                                     std::cos(theta),
+                                                     std::sin(theta) * std::sin(phi)));
     }
   }
   mesh.vertices.push_back(centre + Vec3(0, -radius, 0));
@@ -97,11 +100,13 @@ TriMesh makeUvSphere(const Vec3& centre, double radius, int rings, int segments)
       mesh.triangles.emplace_back(ring(r, s), ring(r, s + 1), ring(r + 1, s + 1));
       mesh.triangles.emplace_back(ring(r, s), ring(r + 1, s + 1), ring(r + 1, s));
     }
-  for (int s = 0; s < segments; ++s) mesh.triangles.emplace_back(south, ring(rings - 1, s), ring(rings - 1, s + 1));
+  for (int s = 0; s < segments; ++s)
+    mesh.triangles.emplace_back(south, ring(rings - 1, s), ring(rings - 1, s + 1));
   return mesh;
 }
 
-TriMesh makeSphericalShell(const Vec3& centre, double inner_radius, double outer_radius, int levels) {
+TriMesh makeSphericalShell(const Vec3& centre, double inner_radius, double outer_radius,
+                           int levels) {
   TriMesh mesh = makeIcosphere(centre, outer_radius, levels);
   TriMesh inner = makeIcosphere(centre, inner_radius, levels);
   flipOrientation(inner);

@@ -13,6 +13,7 @@ TriMesh makeIcosphere(const Vec3& centre, double radius, int levels);
 TriMesh makeUvSphere(const Vec3& centre, double radius, int rings, int segments);
 // Thick spherical shell: outer sphere facing out, inner sphere facing in (a closed solid whose
 // inner surface is a spherical socket).
-TriMesh makeSphericalShell(const Vec3& centre, double inner_radius, double outer_radius, int levels);
+TriMesh makeSphericalShell(const Vec3& centre, double inner_radius, double outer_radius,
+                           int levels);
 
 }  // namespace quern

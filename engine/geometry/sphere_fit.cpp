@@ -23,7 +23,8 @@ SphereFit fitSphere(const std::vector<Vec3>& points) {
   for (const Vec3& p : points) scatter += (p - mean) * (p - mean).transpose();
   const Vec3 normal = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter).eigenvectors().col(0);
   double out_of_plane = 0.0;
-  for (const Vec3& p : points) out_of_plane = std::max(out_of_plane, std::abs((p - mean).dot(normal)));
+  for (const Vec3& p : points)
+    out_of_plane = std::max(out_of_plane, std::abs((p - mean).dot(normal)));
   if (out_of_plane <= tol::kLength_m) return fit;
 
   Eigen::MatrixXd A(points.size(), 4);

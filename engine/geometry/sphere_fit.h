@@ -16,7 +16,7 @@ struct SphereFit {
   double radius_m = 0.0;
   double rms_residual_m = 0.0;  // root mean square of |p - c| - r
   std::size_t points = 0;
-  bool valid = false;           // false for fewer than 4 points or a planar set
+  bool valid = false;  // false for fewer than 4 points or a planar set
 };
 
 SphereFit fitSphere(const std::vector<Vec3>& points);

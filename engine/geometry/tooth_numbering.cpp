@@ -6,14 +6,18 @@
 
 namespace quern {
 
-std::vector<int> numberTeethFdi(const std::vector<Vec3>& c, Jaw jaw, const Vec3& left_W, const Vec3& anterior_W) {
+std::vector<int> numberTeethFdi(const std::vector<Vec3>& c, Jaw jaw, const Vec3& left_W,
+                                const Vec3& anterior_W) {
   const std::size_t n = c.size();
   std::vector<int> fdi(n, 0);
   if (n == 0) return fdi;
   std::vector<std::size_t> order(n);
   std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return c[a].dot(anterior_W) > c[b].dot(anterior_W); });
-  const double mid = n >= 2 ? 0.5 * (c[order[0]] + c[order[1]]).dot(left_W) : c[order[0]].dot(left_W);
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return c[a].dot(anterior_W) > c[b].dot(anterior_W);
+  });
+  const double mid =
+      n >= 2 ? 0.5 * (c[order[0]] + c[order[1]]).dot(left_W) : c[order[0]].dot(left_W);
   int count_left = 0, count_right = 0;
   for (std::size_t i : order) {
     const bool left = c[i].dot(left_W) > mid;

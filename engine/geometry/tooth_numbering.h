@@ -15,6 +15,7 @@
 
 namespace quern {
 
-std::vector<int> numberTeethFdi(const std::vector<Vec3>& centroids_W, Jaw jaw, const Vec3& left_W, const Vec3& anterior_W);
+std::vector<int> numberTeethFdi(const std::vector<Vec3>& centroids_W, Jaw jaw, const Vec3& left_W,
+                                const Vec3& anterior_W);
 
 }  // namespace quern

@@ -7,13 +7,16 @@
 namespace quern {
 
 Vec3 triangleNormal(const TriMesh& mesh, std::size_t t) {
-  const Vec3 n = (mesh.corner(t, 1) - mesh.corner(t, 0)).cross(mesh.corner(t, 2) - mesh.corner(t, 0));
+  const Vec3 n =
+      (mesh.corner(t, 1) - mesh.corner(t, 0)).cross(mesh.corner(t, 2) - mesh.corner(t, 0));
   const double len = n.norm();
   return len > 0.0 ? Vec3(n / len) : Vec3::Zero();
 }
 
 double triangleArea(const TriMesh& mesh, std::size_t t) {
-  return 0.5 * (mesh.corner(t, 1) - mesh.corner(t, 0)).cross(mesh.corner(t, 2) - mesh.corner(t, 0)).norm();
+  return 0.5 * (mesh.corner(t, 1) - mesh.corner(t, 0))
+                   .cross(mesh.corner(t, 2) - mesh.corner(t, 0))
+                   .norm();
 }
 
 Aabb boundingBox(const TriMesh& mesh) {
@@ -99,7 +102,8 @@ std::vector<int> weldVertices(TriMesh& mesh, double weld_m) {
     const Tri& t = mesh.triangles[i];
     const Tri r(new_index[representative[t[0]]], new_index[representative[t[1]]],
                 new_index[representative[t[2]]]);
-    if (r[0] != r[1] && r[1] != r[2] && r[0] != r[2]) triangles.push_back(r), kept.push_back(static_cast<int>(i));
+    if (r[0] != r[1] && r[1] != r[2] && r[0] != r[2])
+      triangles.push_back(r), kept.push_back(static_cast<int>(i));
   }
   mesh.vertices = std::move(vertices);
   mesh.triangles = std::move(triangles);

@@ -16,14 +16,16 @@ std::string number(double v) {
   return buffer;
 }
 
-YAML::Node substituteNode(const YAML::Node& n, const ParameterValues& values, const std::string& file) {
+YAML::Node substituteNode(const YAML::Node& n, const ParameterValues& values,
+                          const std::string& file) {
   static const std::regex placeholder(R"(\$\{([A-Za-z_][A-Za-z0-9_]*)\})");
   if (n.IsScalar()) {
     const std::string text = n.Scalar();
     std::string out;
     std::size_t last = 0;
     bool changed = false;
-    for (auto it = std::sregex_iterator(text.begin(), text.end(), placeholder); it != std::sregex_iterator(); ++it) {
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), placeholder);
+         it != std::sregex_iterator(); ++it) {
       const std::string name = (*it)[1].str();
       auto v = values.find(name);
       if (v == values.end()) continue;  // not a parameter: an environment variable in a path
@@ -50,14 +52,17 @@ YAML::Node substituteNode(const YAML::Node& n, const ParameterValues& values, co
 
 // A ${name} that names no parameter (and no environment variable, for paths) is a mistake worth
 // naming, at its line in the study.
-void checkPlaceholders(const YAML::Node& n, const ParameterValues& values, const std::string& file) {
+void checkPlaceholders(const YAML::Node& n, const ParameterValues& values,
+                       const std::string& file) {
   static const std::regex placeholder(R"(\$\{([A-Za-z_][A-Za-z0-9_]*)\})");
   if (n.IsScalar()) {
     const std::string text = n.Scalar();
-    for (auto it = std::sregex_iterator(text.begin(), text.end(), placeholder); it != std::sregex_iterator(); ++it) {
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), placeholder);
+         it != std::sregex_iterator(); ++it) {
       const std::string name = (*it)[1].str();
       if (!values.count(name) && !std::getenv(name.c_str()))
-        throw InputError(file, "changes", n.Mark().line + 1, "'${" + name + "}' names no parameter");
+        throw InputError(file, "changes", n.Mark().line + 1,
+                         "'${" + name + "}' names no parameter");
     }
   } else {
     for (const auto& item : n) checkPlaceholders(n.IsMap() ? item.second : item, values, file);
@@ -66,7 +71,8 @@ void checkPlaceholders(const YAML::Node& n, const ParameterValues& values, const
 
 }  // namespace
 
-YAML::Node substitute(const YAML::Node& changes, const ParameterValues& values, const std::string& file) {
+YAML::Node substitute(const YAML::Node& changes, const ParameterValues& values,
+                      const std::string& file) {
   if (!changes || changes.IsNull()) return YAML::Node(YAML::NodeType::Map);
   checkPlaceholders(changes, values, file);
   return substituteNode(changes, values, file);
@@ -94,7 +100,8 @@ void absolutePaths(YAML::Node n, const std::string& dir) {
   }
 }
 
-std::string caseYaml(const CaseTemplate& t, const ParameterValues& values, const std::string& name) {
+std::string caseYaml(const CaseTemplate& t, const ParameterValues& values,
+                     const std::string& name) {
   YAML::Node doc = substitute(t.changes, values, t.file);
   absolutePaths(doc, t.dir);
   // Paths in the changes were relative to the template's folder: make them absolute.

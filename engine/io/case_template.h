@@ -11,21 +11,23 @@
 namespace quern::io {
 
 struct CaseTemplate {
-  std::string case_file;   // the base scenario (resolved)
-  YAML::Node changes;      // scenario keys; scalars may hold ${name} placeholders
-  std::string file;        // where the template was written (for messages)
-  std::string dir;         // paths in the changes are relative to it
+  std::string case_file;  // the base scenario (resolved)
+  YAML::Node changes;     // scenario keys; scalars may hold ${name} placeholders
+  std::string file;       // where the template was written (for messages)
+  std::string dir;        // paths in the changes are relative to it
 };
 
 using ParameterValues = std::map<std::string, double>;
 
 // The changes with every ${name} replaced by its value. Throws InputError for a placeholder that
 // names no parameter.
-YAML::Node substitute(const YAML::Node& changes, const ParameterValues& values, const std::string& file);
+YAML::Node substitute(const YAML::Node& changes, const ParameterValues& values,
+                      const std::string& file);
 
 Scenario makeCase(const CaseTemplate& t, const ParameterValues& values);
 
-// The same case as a standalone derived scenario file (base: the case file; the substituted changes).
+// The same case as a standalone derived scenario file (base: the case file; the substituted
+// changes).
 std::string caseYaml(const CaseTemplate& t, const ParameterValues& values, const std::string& name);
 
 }  // namespace quern::io

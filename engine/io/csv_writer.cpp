@@ -59,7 +59,8 @@ CsvWriter& CsvWriter::add(const std::string& v) {
 
 void CsvWriter::endRow() {
   if (in_row_ != columns_)
-    throw std::logic_error(path_ + ": row has " + std::to_string(in_row_) + " fields, header has " + std::to_string(columns_));
+    throw std::logic_error(path_ + ": row has " + std::to_string(in_row_) + " fields, header has " +
+                           std::to_string(columns_));
   out_ << '\n';
   in_row_ = 0;
 }

@@ -1,9 +1,9 @@
 #include "engine/io/mesh_io.h"
 
-#include <assimp/Exporter.hpp>
-#include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <assimp/Exporter.hpp>
+#include <assimp/Importer.hpp>
 
 #include <filesystem>
 
@@ -18,7 +18,8 @@ GroupedMesh loadGroupedMesh(const std::string& path, double unit_m) {
   // JoinIdenticalVertices: STL stores three separate vertices per triangle.
   const aiScene* scene = importer.ReadFile(
       path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_DropNormals);
-  if (!scene || !scene->mRootNode) throw InputError(path, "", -1, std::string("cannot read mesh: ") + importer.GetErrorString());
+  if (!scene || !scene->mRootNode)
+    throw InputError(path, "", -1, std::string("cannot read mesh: ") + importer.GetErrorString());
   // The node that holds each mesh names it where the mesh has no name of its own.
   std::vector<std::string> node_name(scene->mNumMeshes);
   std::vector<const aiNode*> stack{scene->mRootNode};
@@ -37,11 +38,13 @@ GroupedMesh loadGroupedMesh(const std::string& path, double unit_m) {
     const std::string name = am->mName.length > 0 ? am->mName.C_Str() : node_name[m];
     const int base = static_cast<int>(mesh.vertices.size());
     for (unsigned v = 0; v < am->mNumVertices; ++v)
-      mesh.vertices.emplace_back(Vec3(am->mVertices[v].x, am->mVertices[v].y, am->mVertices[v].z) * unit_m);
+      mesh.vertices.emplace_back(Vec3(am->mVertices[v].x, am->mVertices[v].y, am->mVertices[v].z) *
+                                 unit_m);
     for (unsigned f = 0; f < am->mNumFaces; ++f) {
       const aiFace& face = am->mFaces[f];
       if (face.mNumIndices != 3) continue;  // points and lines
-      mesh.triangles.emplace_back(base + static_cast<int>(face.mIndices[0]), base + static_cast<int>(face.mIndices[1]),
+      mesh.triangles.emplace_back(base + static_cast<int>(face.mIndices[0]),
+                                  base + static_cast<int>(face.mIndices[1]),
                                   base + static_cast<int>(face.mIndices[2]));
       group.push_back(name);
     }
@@ -52,14 +55,16 @@ GroupedMesh loadGroupedMesh(const std::string& path, double unit_m) {
   return out;
 }
 
-TriMesh loadMesh(const std::string& path, double unit_m) { return loadGroupedMesh(path, unit_m).mesh; }
+TriMesh loadMesh(const std::string& path, double unit_m) {
+  return loadGroupedMesh(path, unit_m).mesh;
+}
 
 void saveMesh(const std::string& path, const TriMesh& mesh, double unit_m) {
   aiScene scene;
   scene.mRootNode = new aiNode();
-  scene.mMaterials = new aiMaterial*[1]{new aiMaterial()};
+  scene.mMaterials = new aiMaterial* [1] { new aiMaterial() };
   scene.mNumMaterials = 1;
-  scene.mMeshes = new aiMesh*[1]{new aiMesh()};
+  scene.mMeshes = new aiMesh* [1] { new aiMesh() };
   scene.mNumMeshes = 1;
   scene.mRootNode->mMeshes = new unsigned[1]{0};
   scene.mRootNode->mNumMeshes = 1;
@@ -69,18 +74,24 @@ void saveMesh(const std::string& path, const TriMesh& mesh, double unit_m) {
   am->mVertices = new aiVector3D[am->mNumVertices];
   for (unsigned i = 0; i < am->mNumVertices; ++i) {
     const Vec3 p = mesh.vertices[i] / unit_m;
-    am->mVertices[i] = aiVector3D(static_cast<ai_real>(p.x()), static_cast<ai_real>(p.y()), static_cast<ai_real>(p.z()));
+    am->mVertices[i] = aiVector3D(static_cast<ai_real>(p.x()), static_cast<ai_real>(p.y()),
+                                  static_cast<ai_real>(p.z()));
   }
   am->mNumFaces = static_cast<unsigned>(mesh.triangleCount());
   am->mFaces = new aiFace[am->mNumFaces];
   for (unsigned f = 0; f < am->mNumFaces; ++f) {
     am->mFaces[f].mNumIndices = 3;
     am->mFaces[f].mIndices = new unsigned[3];
-    for (int k = 0; k < 3; ++k) am->mFaces[f].mIndices[k] = static_cast<unsigned>(mesh.triangles[f][k]);
+    for (int k = 0; k < 3; ++k)
+      am->mFaces[f].mIndices[k] = static_cast<unsigned>(mesh.triangles[f][k]);
   }
   const std::string ext = std::filesystem::path(path).extension().string();
-  const std::string format = ext == ".stl" ? "stlb" : ext == ".ply" ? "plyb" : ext == ".obj" ? "obj" : "";
-  if (format.empty()) throw InputError(path, "", -1, "unsupported mesh extension (use .stl, .obj or .ply)");
+  const std::string format = ext == ".stl"   ? "stlb"
+                             : ext == ".ply" ? "plyb"
+                             : ext == ".obj" ? "obj"
+                                             : "";
+  if (format.empty())
+    throw InputError(path, "", -1, "unsupported mesh extension (use .stl, .obj or .ply)");
   Assimp::Exporter exporter;
   if (exporter.Export(&scene, format, path) != AI_SUCCESS)
     throw InputError(path, "", -1, std::string("cannot write mesh: ") + exporter.GetErrorString());

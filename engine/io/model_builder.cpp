@@ -12,8 +12,8 @@
 #include "engine/analysis/occlusion_report.h"
 #include "engine/core/error.h"
 #include "engine/core/tolerances.h"
-#include "engine/geometry/mesh_topology.h"
 #include "engine/geometry/crown.h"
+#include "engine/geometry/mesh_topology.h"
 #include "engine/io/mesh_io.h"
 #include "engine/io/part_selection.h"
 
@@ -38,7 +38,8 @@ PartSet gatherParts(const Scenario& s, std::vector<std::string>& warnings) {
     const TriMesh& mesh = file.mesh;
     const double size = boundingBox(mesh).extent().norm();
     if (size < kSmallestPlausiblePart_m || size > kLargestPlausiblePart_m)
-      warnings.push_back("part '" + ps.name + "' is " + std::to_string(size * 1e3) + " mm across: is its unit right?");
+      warnings.push_back("part '" + ps.name + "' is " + std::to_string(size * 1e3) +
+                         " mm across: is its unit right?");
     std::vector<Part> parts;
     if (ps.select.any() || ps.region == "fdi") {
       parts = selectParts(mesh, ps, file.triangle_group);
@@ -57,16 +58,19 @@ PartSet gatherParts(const Scenario& s, std::vector<std::string>& warnings) {
       const MeshDiagnosis d = diagnose(part.mesh_W);
       if (part.closed && !d.closedSolid())
         throw InputError(ps.mesh_path, "parts." + part.name + ".mesh", -1,
-                         "needs a closed, outward-facing solid: " + d.problems() + " (declare 'closed: false' for a one-sided patch)");
+                         "needs a closed, outward-facing solid: " + d.problems() +
+                             " (declare 'closed: false' for a one-sided patch)");
       set.parts.push_back(std::move(part));
     }
   }
   for (const Part& p : set.parts) {
     const MeshDiagnosis d = diagnose(p.mesh_W);
     if (p.closed && !d.closedSolid())
-      throw InputError(s.file, "geometry", -1, "generated part '" + p.name + "' is not a closed solid: " + d.problems());
+      throw InputError(s.file, "geometry", -1,
+                       "generated part '" + p.name + "' is not a closed solid: " + d.problems());
   }
-  if (set.parts.empty()) throw InputError(s.file, "", -1, "the scenario has no geometry (give 'geometry' or 'parts')");
+  if (set.parts.empty())
+    throw InputError(s.file, "", -1, "the scenario has no geometry (give 'geometry' or 'parts')");
   return set;
 }
 
@@ -92,7 +96,8 @@ void addComputedLandmarks(PartSet& set) {
 // The height h in [lo, hi] at which crown(h) just touches the antagonist jaw's parts (their
 // smallest signed distance to the crown's nodes is zero), by bisection to the length scale; the
 // crown grows into the antagonist as h rises.
-double touchingHeight(const std::function<TriMesh(double)>& crown_at, double lo, double hi, const PartSet& set, Jaw antagonist) {
+double touchingHeight(const std::function<TriMesh(double)>& crown_at, double lo, double hi,
+                      const PartSet& set, Jaw antagonist) {
   TriMesh other;
   for (const Part& p : set.parts)
     if (p.jaw == antagonist) append(other, p.mesh_W);
@@ -102,12 +107,16 @@ double touchingHeight(const std::function<TriMesh(double)>& crown_at, double lo,
   auto gap = [&](double height) {
     const TriMesh crown_mesh = crown_at(height);
     double g = std::numeric_limits<double>::infinity();
-    for (const Vec3& v : crown_mesh.vertices) g = std::min(g, surface.closestByTree(v, std::numeric_limits<double>::infinity()).signed_distance);
+    for (const Vec3& v : crown_mesh.vertices)
+      g = std::min(
+          g, surface.closestByTree(v, std::numeric_limits<double>::infinity()).signed_distance);
     const ContactSurface crown(crown_mesh, {});
     const Aabb box = boundingBox(crown_mesh);
     for (std::size_t i = 0; i < surface.nodeCount(); ++i)
       if (box.squaredDistance(surface.node(i)) == 0.0)
-        g = std::min(g, crown.closestByTree(surface.node(i), std::numeric_limits<double>::infinity()).signed_distance);
+        g = std::min(g,
+                     crown.closestByTree(surface.node(i), std::numeric_limits<double>::infinity())
+                         .signed_distance);
     return g;
   };
   if (gap(lo) <= 0.0) return lo;
@@ -123,10 +132,15 @@ double touchingHeight(const std::function<TriMesh(double)>& crown_at, double lo,
 // and the missing tooth: CAD practice for a crown when the other side is sound.
 TriMesh mirroredContralateral(const EditSettings& e, const Part& original, const PartSet& set) {
   const std::optional<int> fdi = toothNumber(e.region);
-  if (!fdi) throw InputError(e.file, "edits.crown.tooth", e.line, "a mirrored crown needs an FDI tooth (T##)");
+  if (!fdi)
+    throw InputError(e.file, "edits.crown.tooth", e.line,
+                     "a mirrored crown needs an FDI tooth (T##)");
   const std::string contra = "T" + std::to_string(contralateralTooth(*fdi));
-  auto it = std::find_if(set.parts.begin(), set.parts.end(), [&](const Part& p) { return p.jaw == e.jaw && p.region == contra; });
-  if (it == set.parts.end()) throw InputError(e.file, "edits.crown.shape", e.line, "no contralateral tooth " + contra + " to mirror");
+  auto it = std::find_if(set.parts.begin(), set.parts.end(),
+                         [&](const Part& p) { return p.jaw == e.jaw && p.region == contra; });
+  if (it == set.parts.end())
+    throw InputError(e.file, "edits.crown.shape", e.line,
+                     "no contralateral tooth " + contra + " to mirror");
   auto centroid = [](const TriMesh& m) {
     Vec3 c = Vec3::Zero();
     for (const Vec3& v : m.vertices) c += v;
@@ -143,11 +157,14 @@ TriMesh mirroredContralateral(const EditSettings& e, const Part& original, const
 void applyEdits(const Scenario& s, PartSet& set, const Vec3& clench_axis_W) {
   std::vector<Part> removed;  // kept for crowns on their footprints
   for (const EditSettings& e : s.edits) {
-    const std::string what = e.kind == EditSettings::Kind::kMove ? "move" : e.kind == EditSettings::Kind::kRemove ? "remove"
-                             : e.kind == EditSettings::Kind::kCrown ? "crown" : "add_part";
+    const std::string what = e.kind == EditSettings::Kind::kMove     ? "move"
+                             : e.kind == EditSettings::Kind::kRemove ? "remove"
+                             : e.kind == EditSettings::Kind::kCrown  ? "crown"
+                                                                     : "add_part";
     auto nothing = [&](const std::string& key) {
-      return InputError(e.file, "edits." + what + "." + key, e.line,
-                        std::string("no part labelled '") + e.region + "' on the " + jawName(e.jaw) + " jaw");
+      return InputError(
+          e.file, "edits." + what + "." + key, e.line,
+          std::string("no part labelled '") + e.region + "' on the " + jawName(e.jaw) + " jaw");
     };
     switch (e.kind) {
       case EditSettings::Kind::kMove: {
@@ -155,7 +172,8 @@ void applyEdits(const Scenario& s, PartSet& set, const Vec3& clench_axis_W) {
         int moved = 0;
         for (Part& p : set.parts) {
           if (p.jaw != e.jaw || p.region != e.region) continue;
-          for (Vec3& v : p.mesh_W.vertices) v = R * (v - e.rotation_centre_m) + e.rotation_centre_m + e.translation_m;
+          for (Vec3& v : p.mesh_W.vertices)
+            v = R * (v - e.rotation_centre_m) + e.rotation_centre_m + e.translation_m;
           ++moved;
         }
         if (moved == 0) throw nothing("region");
@@ -182,7 +200,8 @@ void applyEdits(const Scenario& s, PartSet& set, const Vec3& clench_axis_W) {
         part.mesh_W = loadMesh(e.part->mesh_path, e.part->unit_m);
         const MeshDiagnosis d = diagnose(part.mesh_W);
         if (!d.closedSolid())
-          throw InputError(e.part->mesh_path, "edits.add_part.mesh", e.line, "needs a closed, outward-facing solid: " + d.problems());
+          throw InputError(e.part->mesh_path, "edits.add_part.mesh", e.line,
+                           "needs a closed, outward-facing solid: " + d.problems());
         set.parts.push_back(std::move(part));
         break;
       }
@@ -217,10 +236,12 @@ void applyEdits(const Scenario& s, PartSet& set, const Vec3& clench_axis_W) {
           base_height = toothHeight(original.mesh_W, cs.occlusal_dir);
           lowest = cs.fossa_depth_m * 1.01, highest = 2.0 * base_height;
         }
-        if (e.crown_from_touch) base_height = touchingHeight(crown_at, lowest, highest, set, antagonist);
+        if (e.crown_from_touch)
+          base_height = touchingHeight(crown_at, lowest, highest, set, antagonist);
         const double height = base_height + e.crown_height_offset_m;
         if (!e.crown_mirror && !(height > cs.fossa_depth_m))
-          throw InputError(e.file, "edits.crown.height_offset", e.line, "the crown would be lower than its fossa is deep");
+          throw InputError(e.file, "edits.crown.height_offset", e.line,
+                           "the crown would be lower than its fossa is deep");
         Part crown;
         crown.name = original.name + "_crown";
         crown.jaw = e.jaw;
@@ -235,15 +256,20 @@ void applyEdits(const Scenario& s, PartSet& set, const Vec3& clench_axis_W) {
 
 }  // namespace
 
-void registerGenerator(const std::string& name, GeneratorFunction generator) { registry()[name] = std::move(generator); }
-bool hasGenerator(const std::string& name) { return registry().count(name) > 0; }
+void registerGenerator(const std::string& name, GeneratorFunction generator) {
+  registry()[name] = std::move(generator);
+}
+bool hasGenerator(const std::string& name) {
+  return registry().count(name) > 0;
+}
 
 PartSet runGenerator(const GeneratorSettings& settings, const std::string& file) {
   auto it = registry().find(settings.name);
   if (it == registry().end()) {
     std::string known;
     for (const auto& [name, f] : registry()) known += (known.empty() ? "" : ", ") + name;
-    throw InputError(file, "geometry.generator", -1, "unknown generator '" + settings.name + "' (known: " + known + ")");
+    throw InputError(file, "geometry.generator", -1,
+                     "unknown generator '" + settings.name + "' (known: " + known + ")");
   }
   return it->second(settings);
 }
@@ -259,8 +285,12 @@ BuiltModel buildModel(const Scenario& s) {
   // Lower jaw mass properties and body frame (centre of mass, principal axes).
   if (s.mass.from_meshes) {
     for (const Part& p : out.parts.parts)
-      if (p.jaw == Jaw::kLower && p.closed) out.lower_mass = combine(out.lower_mass, massProperties(p.mesh_W, s.mass.density_kg_per_m3));
-    if (!(out.lower_mass.mass_kg > 0)) throw InputError(s.file, "lower_jaw.mass_from", -1, "the lower jaw has no closed part to take its mass from");
+      if (p.jaw == Jaw::kLower && p.closed)
+        out.lower_mass =
+            combine(out.lower_mass, massProperties(p.mesh_W, s.mass.density_kg_per_m3));
+    if (!(out.lower_mass.mass_kg > 0))
+      throw InputError(s.file, "lower_jaw.mass_from", -1,
+                       "the lower jaw has no closed part to take its mass from");
   } else {
     out.lower_mass.mass_kg = s.mass.mass_kg;
     out.lower_mass.p_com = s.mass.p_Wcom;
@@ -296,7 +326,8 @@ BuiltModel buildModel(const Scenario& s) {
       bool upper = false, lower = false;
       for (const Part& p : out.parts.parts)
         if (p.region == label) (p.jaw == Jaw::kUpper ? upper : lower) = true;
-      if (upper && lower) pairs.push_back({label, {label}, {label}, s.default_law, s.default_mode, {}, s.file});
+      if (upper && lower)
+        pairs.push_back({label, {label}, {label}, s.default_law, s.default_mode, {}, s.file});
     }
   }
   for (const PairSettings& ps : pairs)
@@ -320,7 +351,9 @@ BuiltModel buildModel(const Scenario& s) {
         const Part& p = out.parts.parts[i];
         if (p.jaw != jaw || !matches(jaw == Jaw::kUpper ? ps.upper : ps.lower, p.region)) continue;
         if (!taken_by[i].empty())
-          throw InputError(s.file, "contact.pairs", -1, "part '" + p.name + "' would serve both pairs '" + taken_by[i] + "' and '" + ps.name + "'");
+          throw InputError(s.file, "contact.pairs", -1,
+                           "part '" + p.name + "' would serve both pairs '" + taken_by[i] +
+                               "' and '" + ps.name + "'");
         taken_by[i] = ps.name;
         double offset = 0;
         for (const RegionSettings& r : s.regions)
@@ -334,22 +367,28 @@ BuiltModel buildModel(const Scenario& s) {
         names.push_back(p.name);
       }
       if (mesh.triangles.empty())
-        throw InputError(s.file, "contact.pairs", -1, "pair '" + ps.name + "' has no part on the " + jawName(jaw) + " jaw");
+        throw InputError(s.file, "contact.pairs", -1,
+                         "pair '" + ps.name + "' has no part on the " + jawName(jaw) + " jaw");
       if (jaw == Jaw::kLower) mesh = transformed(mesh, model.X_LW0);
-      ContactSurface surface(std::move(mesh), std::move(offsets), std::move(node_label), std::move(triangle_label));
+      ContactSurface surface(std::move(mesh), std::move(offsets), std::move(node_label),
+                             std::move(triangle_label));
       if (std::isfinite(max_depth)) surface.setOneSidedDepth(max_depth);
-      (jaw == Jaw::kUpper ? pair.upper_surface : pair.lower_surface) = static_cast<int>(model.surfaces.size());
+      (jaw == Jaw::kUpper ? pair.upper_surface : pair.lower_surface) =
+          static_cast<int>(model.surfaces.size());
       model.surfaces.push_back({ps.name, jaw, std::move(surface), names});
     }
     const int index = static_cast<int>(model.pairs.size());
     const double share = ps.mode == ContactMode::kTwoWay ? 0.5 : 1.0;
-    if (ps.mode != ContactMode::kUpperNodes) pair.passes.push_back({pair.lower_surface, pair.upper_surface, Jaw::kLower, index, share});
-    if (ps.mode != ContactMode::kLowerNodes) pair.passes.push_back({pair.upper_surface, pair.lower_surface, Jaw::kUpper, index, share});
+    if (ps.mode != ContactMode::kUpperNodes)
+      pair.passes.push_back({pair.lower_surface, pair.upper_surface, Jaw::kLower, index, share});
+    if (ps.mode != ContactMode::kLowerNodes)
+      pair.passes.push_back({pair.upper_surface, pair.lower_surface, Jaw::kUpper, index, share});
     model.pairs.push_back(pair);
   }
   for (const RegionSettings& r : s.regions)
     if (std::find(labels.begin(), labels.end(), r.name) == labels.end())
-      throw InputError(s.file, "regions." + r.name, -1, "no part carries the label '" + r.name + "'");
+      throw InputError(s.file, "regions." + r.name, -1,
+                       "no part carries the label '" + r.name + "'");
 
   // Reported regions: every label in contact (both jaws' atoms of it), then the scenario's unions.
   auto region = [&](const std::string& name, const std::vector<std::string>& patterns) {
@@ -357,12 +396,15 @@ BuiltModel buildModel(const Scenario& s) {
     r.name = name;
     r.has_atom.assign(2 * labels.size(), 0);
     for (std::size_t l = 0; l < labels.size(); ++l)
-      if (matches(patterns, labels[l])) r.has_atom[atomId(static_cast<int>(l), Jaw::kUpper)] = r.has_atom[atomId(static_cast<int>(l), Jaw::kLower)] = 1;
+      if (matches(patterns, labels[l]))
+        r.has_atom[atomId(static_cast<int>(l), Jaw::kUpper)] =
+            r.has_atom[atomId(static_cast<int>(l), Jaw::kLower)] = 1;
     return r;
   };
   for (std::size_t l = 0; l < labels.size(); ++l) {
     bool in_contact = false;
-    for (std::size_t i = 0; i < out.parts.parts.size(); ++i) in_contact |= out.parts.parts[i].region == labels[l] && !taken_by[i].empty();
+    for (std::size_t i = 0; i < out.parts.parts.size(); ++i)
+      in_contact |= out.parts.parts[i].region == labels[l] && !taken_by[i].empty();
     if (in_contact) model.regions.push_back(region(labels[l], {labels[l]}));
   }
   for (const ReportRegionSettings& rr : s.report_regions) {
@@ -383,7 +425,8 @@ BuiltModel buildModel(const Scenario& s) {
       if (!l) {
         std::string known;
         for (const Landmark& k : out.parts.landmarks) known += (known.empty() ? "" : ", ") + k.name;
-        throw InputError(s.file, "nodes." + n.name + ".at", -1, "unknown landmark '" + n.landmark + "' (known: " + known + ")");
+        throw InputError(s.file, "nodes." + n.name + ".at", -1,
+                         "unknown landmark '" + n.landmark + "' (known: " + known + ")");
       }
       p_W = l->p_W;
     }
@@ -397,8 +440,10 @@ BuiltModel buildModel(const Scenario& s) {
   const InitialPenetrationSettings& ip = s.initial_penetration;
   if (ip.action == InitialPenetrationSettings::Action::kError && out.penetration_at_rest.nodes > 0)
     throw InputError(s.file, "initial_penetration", -1,
-                     std::to_string(out.penetration_at_rest.nodes) + " nodes overlap at the start, the deepest by " +
-                         std::to_string(out.penetration_at_rest.deepest_m * 1e3) + " mm (" + out.penetration_at_rest.deepest_label +
+                     std::to_string(out.penetration_at_rest.nodes) +
+                         " nodes overlap at the start, the deepest by " +
+                         std::to_string(out.penetration_at_rest.deepest_m * 1e3) + " mm (" +
+                         out.penetration_at_rest.deepest_label +
                          "); open the jaw (action: open or separate) or fix the geometry");
   if (ip.action == InitialPenetrationSettings::Action::kOpen) out.opened_m = ip.open_m;
   if (ip.action == InitialPenetrationSettings::Action::kSeparate)
@@ -410,23 +455,30 @@ BuiltModel buildModel(const Scenario& s) {
   // Seated regions: the offsets take up the joint space at the start pose.
   for (const RegionSettings& r : s.regions) {
     if (!r.seat) continue;
-    const int label = static_cast<int>(std::find(labels.begin(), labels.end(), r.name) - labels.begin());
+    const int label =
+        static_cast<int>(std::find(labels.begin(), labels.end(), r.name) - labels.begin());
     constexpr double kSeatSearch_m = 10e-3;  // a joint space is a few millimetres
     const double gap = minimumGap(model, model.lower_body.X_WB0, label, kSeatSearch_m);
     if (!std::isfinite(gap))
-      throw InputError(s.file, "regions." + r.name + ".seat", -1, "the two surfaces labelled '" + r.name + "' do not face each other within 10 mm");
+      throw InputError(
+          s.file, "regions." + r.name + ".seat", -1,
+          "the two surfaces labelled '" + r.name + "' do not face each other within 10 mm");
     out.seated.push_back({r.name, gap});
     for (SurfaceModel& sm : model.surfaces) {
       std::vector<char> which(sm.surface.nodeCount(), 0);
-      for (std::size_t i = 0; i < which.size(); ++i) which[i] = labelOfAtom(sm.surface.nodeLabel(i)) == label;
-      sm.surface.setOffsets(which, std::max(0.0, gap) * (sm.jaw == Jaw::kUpper ? r.seat_upper_fraction : 1.0 - r.seat_upper_fraction));
+      for (std::size_t i = 0; i < which.size(); ++i)
+        which[i] = labelOfAtom(sm.surface.nodeLabel(i)) == label;
+      sm.surface.setOffsets(
+          which, std::max(0.0, gap) *
+                     (sm.jaw == Jaw::kUpper ? r.seat_upper_fraction : 1.0 - r.seat_upper_fraction));
     }
   }
   out.penetration_at_start = initialPenetration(model, model.lower_body.X_WB0);
 
   auto nodeWorld = [&](const std::string& name, const std::string& key) {
     const NamedNode* n = model.findNode(name);
-    if (!n) throw InputError(s.file, key, -1, "unknown node '" + name + "' (define it under 'nodes')");
+    if (!n)
+      throw InputError(s.file, key, -1, "unknown node '" + name + "' (define it under 'nodes')");
     return Vec3(model.lower_body.X_WB0 * n->p_LN);
   };
   for (const SpringSettings& sp : s.springs) {
@@ -458,15 +510,19 @@ BuiltModel buildModel(const Scenario& s) {
   if (s.time.dt_s) {
     in.dt_s = *s.time.dt_s;
     if (in.dt_s > critical)
-      out.warnings.push_back("time.dt_s = " + std::to_string(in.dt_s) + " s exceeds the estimated critical step " +
-                             std::to_string(critical) + " s: the run may become unstable");
+      out.warnings.push_back("time.dt_s = " + std::to_string(in.dt_s) +
+                             " s exceeds the estimated critical step " + std::to_string(critical) +
+                             " s: the run may become unstable");
   } else {
-    if (!std::isfinite(critical)) throw InputError(s.file, "time.dt", -1, "dt: auto needs contact or springs to estimate the critical step");
+    if (!std::isfinite(critical))
+      throw InputError(s.file, "time.dt", -1,
+                       "dt: auto needs contact or springs to estimate the critical step");
     // A whole number of steps per output interval, so output times are exact.
     const double steps = std::ceil(in.output_interval_s / (s.time.dt_safety * critical));
     in.dt_s = in.output_interval_s / steps;
   }
-  for (const PhaseSettings& p : s.phases) model.phases.push_back({p.name, p.end.seconds(s.time.duration_s)});
+  for (const PhaseSettings& p : s.phases)
+    model.phases.push_back({p.name, p.end.seconds(s.time.duration_s)});
   return out;
 }
 

@@ -21,14 +21,15 @@ namespace quern::io {
 using GeneratorFunction = std::function<PartSet(const GeneratorSettings&)>;
 void registerGenerator(const std::string& name, GeneratorFunction generator);
 bool hasGenerator(const std::string& name);
-// Runs a registered generator; an unknown name is an InputError naming `file` and geometry.generator.
+// Runs a registered generator; an unknown name is an InputError naming `file` and
+// geometry.generator.
 PartSet runGenerator(const GeneratorSettings& settings, const std::string& file);
 
 struct BuiltModel {
   Model model;
-  PartSet parts;                      // world frame at the start, after edits
-  MassProperties lower_mass;          // world frame
-  StableStep initial_stable_step;     // from every node within the skin at the start
+  PartSet parts;                           // world frame at the start, after edits
+  MassProperties lower_mass;               // world frame
+  StableStep initial_stable_step;          // from every node within the skin at the start
   PenetrationReport penetration_at_rest;   // as the geometry came
   double opened_m = 0;                     // the opening applied along the clench axis
   PenetrationReport penetration_at_start;  // after it

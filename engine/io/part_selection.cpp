@@ -29,25 +29,31 @@ TriMesh subMesh(const TriMesh& mesh, const std::vector<int>& triangles) {
   return out;
 }
 
-std::vector<Part> selectParts(const TriMesh& mesh, const PartSettings& ps, const std::vector<std::string>& triangle_group) {
+std::vector<Part> selectParts(const TriMesh& mesh, const PartSettings& ps,
+                              const std::vector<std::string>& triangle_group) {
   const SelectSettings& q = ps.select;
   const bool by_tooth = ps.region == "fdi";
-  auto fail = [&](const std::string& message) { return InputError(ps.file, "parts." + ps.name, ps.line, message); };
+  auto fail = [&](const std::string& message) {
+    return InputError(ps.file, "parts." + ps.name, ps.line, message);
+  };
   auto inGroups = [&](int t) {
     for (const std::string& pattern : q.groups)
       if (fnmatch(pattern.c_str(), triangle_group[t].c_str(), 0) == 0) return true;
     return false;
   };
   if (!q.groups.empty()) {
-    if (triangle_group.size() != mesh.triangleCount()) throw fail("selecting by group needs the file's group names");
+    if (triangle_group.size() != mesh.triangleCount())
+      throw fail("selecting by group needs the file's group names");
     std::set<std::string> names(triangle_group.begin(), triangle_group.end());
     bool any = false;
-    for (std::size_t t = 0; t < triangle_group.size() && !any; ++t) any = inGroups(static_cast<int>(t));
+    for (std::size_t t = 0; t < triangle_group.size() && !any; ++t)
+      any = inGroups(static_cast<int>(t));
     if (!any) {
       std::string known;
       for (const std::string& n : names) known += (known.empty() ? "" : ", ") + ("'" + n + "'");
       throw InputError(ps.file, "parts." + ps.name + ".select.groups", ps.line,
-                       "no group of " + ps.mesh_path + " matches (its groups: " + (known.empty() ? "none" : known) + ")");
+                       "no group of " + ps.mesh_path +
+                           " matches (its groups: " + (known.empty() ? "none" : known) + ")");
     }
   }
 
@@ -55,7 +61,8 @@ std::vector<Part> selectParts(const TriMesh& mesh, const PartSettings& ps, const
   int count = 0;
   const std::vector<int> component = triangleComponents(mesh, &count);
   std::vector<std::vector<int>> members(count);
-  for (std::size_t t = 0; t < mesh.triangleCount(); ++t) members[component[t]].push_back(static_cast<int>(t));
+  for (std::size_t t = 0; t < mesh.triangleCount(); ++t)
+    members[component[t]].push_back(static_cast<int>(t));
   std::vector<char> closed(count, 0);
   for (int c = 0; c < count; ++c) closed[c] = diagnose(subMesh(mesh, members[c])).closedSolid();
 
@@ -63,12 +70,15 @@ std::vector<Part> selectParts(const TriMesh& mesh, const PartSettings& ps, const
   auto keep = [&](int t) {
     const int c = component[t];
     if (!q.component_indices.empty() &&
-        std::find(q.component_indices.begin(), q.component_indices.end(), c) == q.component_indices.end())
+        std::find(q.component_indices.begin(), q.component_indices.end(), c) ==
+            q.component_indices.end())
       return false;
     if (q.components == SelectSettings::Components::kClosed && !closed[c]) return false;
     if (q.components == SelectSettings::Components::kOpen && closed[c]) return false;
     const Vec3 centroid = (mesh.corner(t, 0) + mesh.corner(t, 1) + mesh.corner(t, 2)) / 3.0;
-    if (q.box_min && ((centroid.array() < q.box_min->array()).any() || (centroid.array() > q.box_max->array()).any())) return false;
+    if (q.box_min && ((centroid.array() < q.box_min->array()).any() ||
+                      (centroid.array() > q.box_max->array()).any()))
+      return false;
     for (const auto& [point, normal] : q.half_spaces)
       if ((centroid - point).dot(normal) < 0.0) return false;
     if (!vertex_set.empty())
@@ -118,7 +128,8 @@ std::vector<Part> selectParts(const TriMesh& mesh, const PartSettings& ps, const
   try {
     fdi = numberTeethFdi(centroids, ps.jaw, ps.fdi.left_W, ps.fdi.anterior_W);
   } catch (const std::invalid_argument& e) {
-    throw fail(std::string(e.what()) + " (select only the teeth, e.g. select: {components: closed})");
+    throw fail(std::string(e.what()) +
+               " (select only the teeth, e.g. select: {components: closed})");
   }
   for (std::size_t i = 0; i < teeth.size(); ++i) {
     const std::string label = "T" + std::to_string(fdi[i]);

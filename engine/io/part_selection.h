@@ -1,6 +1,6 @@
 // Parts from a mesh file: the components or triangles a part takes (by closedness, index, box,
-// half-space, vertex list or named mesh group), labelled as given or, for teeth, by FDI number from their place in
-// the arch. Open patches can be turned to face their antagonist.
+// half-space, vertex list or named mesh group), labelled as given or, for teeth, by FDI number from
+// their place in the arch. Open patches can be turned to face their antagonist.
 #pragma once
 
 #include <string>

@@ -13,7 +13,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-Vec3 vec(const nlohmann::json& j) { return Vec3(j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>()); }
+Vec3 vec(const nlohmann::json& j) {
+  return Vec3(j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>());
+}
 
 std::vector<std::string> splitCsv(const std::string& line) {
   std::vector<std::string> out;
@@ -22,9 +24,12 @@ std::vector<std::string> splitCsv(const std::string& line) {
   for (std::size_t i = 0; i < line.size(); ++i) {
     const char c = line[i];
     if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') field += '"', ++i;
-      else if (c == '"') quoted = false;
-      else field += c;
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"')
+        field += '"', ++i;
+      else if (c == '"')
+        quoted = false;
+      else
+        field += c;
     } else if (c == '"') {
       quoted = true;
     } else if (c == ',') {
@@ -50,7 +55,9 @@ RunFolder readRunFolder(const std::string& dir) {
   run.dir = dir;
   const std::string summary_path = (fs::path(dir) / "summary.json").string();
   std::ifstream in(summary_path);
-  if (!in) throw InputError(summary_path, "", -1, "not a run folder: summary.json is missing (run the scenario first)");
+  if (!in)
+    throw InputError(summary_path, "", -1,
+                     "not a run folder: summary.json is missing (run the scenario first)");
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(in);
@@ -74,7 +81,8 @@ RunFolder readRunFolder(const std::string& dir) {
           phase.regions[name] = rp;
         }
       if (p.contains("teeth"))
-        for (const auto& [name, t] : p.at("teeth").items()) phase.tooth_share_pct[name] = t.at("share_pct").get<double>();
+        for (const auto& [name, t] : p.at("teeth").items())
+          phase.tooth_share_pct[name] = t.at("share_pct").get<double>();
       run.phases.push_back(phase);
     }
   } catch (const nlohmann::json::exception& e) {
@@ -92,14 +100,16 @@ RunFolder readRunFolder(const std::string& dir) {
       if (header[i] == name) return i;
     throw InputError(csv_path, name, 1, "missing column");
   };
-  const std::size_t c_time = column("time_s"), c_region = column("region"), c_share = column("vertical_share_pct"),
-                    c_nodes = column("contact_nodes"), c_force = column("F_over_clench");
+  const std::size_t c_time = column("time_s"), c_region = column("region"),
+                    c_share = column("vertical_share_pct"), c_nodes = column("contact_nodes"),
+                    c_force = column("F_over_clench");
   std::map<std::string, int> last_nodes;
   int line_number = 1;
   while (std::getline(csv, line)) {
     ++line_number;
     const std::vector<std::string> f = splitCsv(line);
-    if (f.size() != header.size()) throw InputError(csv_path, "", line_number, "row length differs from the header");
+    if (f.size() != header.size())
+      throw InputError(csv_path, "", line_number, "row length differs from the header");
     const double t = std::stod(f[c_time]);
     const std::string& region = f[c_region];
     const int nodes = std::stoi(f[c_nodes]);

@@ -34,7 +34,7 @@ struct ContactHistory {
 
 struct RunFolder {
   std::string dir;
-  std::string name;                  // the scenario's
+  std::string name;  // the scenario's
   double clench_N = 0;
   bool completed = true;
   std::vector<std::string> regions;  // in output order

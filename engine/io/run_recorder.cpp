@@ -19,8 +19,12 @@ namespace {
 
 constexpr double kMm = 1e3;  // metres to millimetres at the I/O boundary
 
-nlohmann::json mmJson(const Vec3& v) { return {v.x() * kMm, v.y() * kMm, v.z() * kMm}; }
-nlohmann::json vecJson(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+nlohmann::json mmJson(const Vec3& v) {
+  return {v.x() * kMm, v.y() * kMm, v.z() * kMm};
+}
+nlohmann::json vecJson(const Vec3& v) {
+  return {v.x(), v.y(), v.z()};
+}
 
 const char* kindName(ResultantKind k) {
   return k == ResultantKind::kForce ? "force" : k == ResultantKind::kCouple ? "couple" : "none";
@@ -34,14 +38,11 @@ Vec3 controlNode_L(const Model& model) {
 }
 
 nlohmann::json regionJson(const RegionResult& r) {
-  nlohmann::json j = {{"resultant", kindName(r.axis.kind)},
-                      {"vertical_share_pct", r.vertical_share_pct},
-                      {"F_over_clench", r.F_over_clench},
-                      {"F_N", vecJson(r.axis.F)},
-                      {"M_Nm", vecJson(r.axis.M_O)},
-                      {"contact_nodes", r.contact_nodes},
-                      {"area_mm2", r.area_m2 * 1e6},
-                      {"max_pen_mm", r.max_penetration_m * kMm}};
+  nlohmann::json j = {
+      {"resultant", kindName(r.axis.kind)}, {"vertical_share_pct", r.vertical_share_pct},
+      {"F_over_clench", r.F_over_clench},   {"F_N", vecJson(r.axis.F)},
+      {"M_Nm", vecJson(r.axis.M_O)},        {"contact_nodes", r.contact_nodes},
+      {"area_mm2", r.area_m2 * 1e6},        {"max_pen_mm", r.max_penetration_m * kMm}};
   if (r.axis.kind == ResultantKind::kForce) j["action_point_mm"] = mmJson(r.axis.r);
   if (r.has_centroid) j["centroid_mm"] = mmJson(r.centroid_W);
   if (r.has_pierce) j["pierce_mm"] = mmJson(r.pierce_W);
@@ -50,23 +51,38 @@ nlohmann::json regionJson(const RegionResult& r) {
 
 }  // namespace
 
-RunRecorder::RunRecorder(const BuiltModel& built, const Scenario& scenario, const std::string& out_dir, Progress progress)
+RunRecorder::RunRecorder(const BuiltModel& built, const Scenario& scenario,
+                         const std::string& out_dir, Progress progress)
     : built_(built), scenario_(scenario), dir_(out_dir), progress_(std::move(progress)) {
   std::error_code ec;
   fs::create_directories(fs::path(dir_) / "contacts", ec);
   if (ec) throw InputError(dir_, "--out", -1, "cannot create the output folder: " + ec.message());
   const Model& model = built.model;
-  resultants_ = std::make_unique<CsvWriter>(
-      (fs::path(dir_) / "resultants.csv").string(),
-      std::vector<std::string>{"time_s", "t_dimless", "region", "resultant", "Fx_N", "Fy_N", "Fz_N", "Mx_Nm", "My_Nm", "Mz_Nm",
-                               "ax_mm", "ay_mm", "az_mm", "cx_mm", "cy_mm", "cz_mm", "px_mm", "py_mm", "pz_mm", "Mcx_Nm",
-                               "Mcy_Nm", "Mcz_Nm", "contact_nodes", "area_mm2", "max_pen_mm", "vertical_share_pct", "F_over_clench"});
-  std::vector<std::string> pose_columns{"time_s", "t_dimless", "NCx_mm", "NCy_mm", "NCz_mm", "dNCx_mm", "dNCy_mm", "dNCz_mm",
-                                        "qw", "qx", "qy", "qz", "rx_deg", "ry_deg", "rz_deg"};
+  resultants_ =
+      std::make_unique<CsvWriter>((fs::path(dir_) / "resultants.csv").string(),
+                                  std::vector<std::string>{"time_s",        "t_dimless",
+                                                           "region",        "resultant",
+                                                           "Fx_N",          "Fy_N",
+                                                           "Fz_N",          "Mx_Nm",
+                                                           "My_Nm",         "Mz_Nm",
+                                                           "ax_mm",         "ay_mm",
+                                                           "az_mm",         "cx_mm",
+                                                           "cy_mm",         "cz_mm",
+                                                           "px_mm",         "py_mm",
+                                                           "pz_mm",         "Mcx_Nm",
+                                                           "Mcy_Nm",        "Mcz_Nm",
+                                                           "contact_nodes", "area_mm2",
+                                                           "max_pen_mm",    "vertical_share_pct",
+                                                           "F_over_clench"});
+  std::vector<std::string> pose_columns{"time_s",  "t_dimless", "NCx_mm",  "NCy_mm", "NCz_mm",
+                                        "dNCx_mm", "dNCy_mm",   "dNCz_mm", "qw",     "qx",
+                                        "qy",      "qz",        "rx_deg",  "ry_deg", "rz_deg"};
   for (const ClenchSpring& s : model.springs)
-    for (const char* a : {"x", "y", "z"}) pose_columns.push_back("spring_" + s.name + "_F" + a + "_N");
+    for (const char* a : {"x", "y", "z"})
+      pose_columns.push_back("spring_" + s.name + "_F" + a + "_N");
   for (const PointLoad& l : model.loads)
-    for (const char* a : {"x", "y", "z"}) pose_columns.push_back("load_" + l.node + "_F" + a + "_N");
+    for (const char* a : {"x", "y", "z"})
+      pose_columns.push_back("load_" + l.node + "_F" + a + "_N");
   for (const char* a : {"x", "y", "z"}) pose_columns.push_back(std::string("contact_F") + a + "_N");
   pose_columns.push_back("kinetic_J");
   pose_ = std::make_unique<CsvWriter>((fs::path(dir_) / "pose.csv").string(), pose_columns);
@@ -74,13 +90,14 @@ RunRecorder::RunRecorder(const BuiltModel& built, const Scenario& scenario, cons
   bool has_teeth = false;
   for (const RegionModel& r : model.regions) has_teeth |= toothNumber(r.name).has_value();
   if (has_teeth) {
-    teeth_ = std::make_unique<CsvWriter>((fs::path(dir_) / "teeth.csv").string(),
-                                         std::vector<std::string>{"time_s", "tooth_fdi", "jaw", "Fx_N", "Fy_N", "Fz_N", "F_N",
-                                                                  "share_pct", "contact_nodes"});
+    teeth_ = std::make_unique<CsvWriter>(
+        (fs::path(dir_) / "teeth.csv").string(),
+        std::vector<std::string>{"time_s", "tooth_fdi", "jaw", "Fx_N", "Fy_N", "Fz_N", "F_N",
+                                 "share_pct", "contact_nodes"});
     occlusion_ = std::make_unique<CsvWriter>(
         (fs::path(dir_) / "occlusion.csv").string(),
-        std::vector<std::string>{"time_s", "jaw", "bite_N", "left_pct", "right_pct", "anterior_pct", "posterior_pct", "cofx_mm",
-                                 "cofy_mm", "cofz_mm"});
+        std::vector<std::string>{"time_s", "jaw", "bite_N", "left_pct", "right_pct", "anterior_pct",
+                                 "posterior_pct", "cofx_mm", "cofy_mm", "cofz_mm"});
   }
   const long outputs = model.integrator.stepCount() / model.integrator.stepsPerOutput() + 1;
   const int frames = scenario.output.vtk_frames;
@@ -96,7 +113,8 @@ void RunRecorder::observe(const Simulation& sim) {
   writeResultants(sim, regions);
   if (teeth_) writeTeeth(sim, reduceOcclusion(sim.model(), regions));
   writePose(sim);
-  if (outputs_per_frame_ > 0 && (outputs_seen_ % outputs_per_frame_ == 0 || sim.done())) writeVtkFrame(sim);
+  if (outputs_per_frame_ > 0 && (outputs_seen_ % outputs_per_frame_ == 0 || sim.done()))
+    writeVtkFrame(sim);
   ++outputs_seen_;
 
   const double t = sim.time_s();
@@ -117,7 +135,8 @@ void RunRecorder::observe(const Simulation& sim) {
   if (!warned_unstable_ && dt > stable.critical_dt_s) {
     warned_unstable_ = true;
     warnings_.push_back("at t = " + formatNumber(t) + " s the time step " + formatNumber(dt) +
-                        " s exceeds the critical step " + formatNumber(stable.critical_dt_s) + " s of the active contacts");
+                        " s exceeds the critical step " + formatNumber(stable.critical_dt_s) +
+                        " s of the active contacts");
   }
   if (progress_) progress_(t, sim.model().integrator.duration_s);
 }
@@ -131,11 +150,18 @@ void RunRecorder::writeResultants(const Simulation& sim, const std::vector<Regio
     w.add(t).add(t / T).add(r.region).add(std::string(kindName(r.axis.kind)));
     for (int k = 0; k < 3; ++k) w.add(r.axis.F[k]);
     for (int k = 0; k < 3; ++k) w.add(r.axis.M_O[k]);
-    for (int k = 0; k < 3; ++k) w.add(force ? std::optional<double>(r.axis.r[k] * kMm) : std::nullopt);
-    for (int k = 0; k < 3; ++k) w.add(r.has_centroid ? std::optional<double>(r.centroid_W[k] * kMm) : std::nullopt);
-    for (int k = 0; k < 3; ++k) w.add(r.has_pierce ? std::optional<double>(r.pierce_W[k] * kMm) : std::nullopt);
+    for (int k = 0; k < 3; ++k)
+      w.add(force ? std::optional<double>(r.axis.r[k] * kMm) : std::nullopt);
+    for (int k = 0; k < 3; ++k)
+      w.add(r.has_centroid ? std::optional<double>(r.centroid_W[k] * kMm) : std::nullopt);
+    for (int k = 0; k < 3; ++k)
+      w.add(r.has_pierce ? std::optional<double>(r.pierce_W[k] * kMm) : std::nullopt);
     for (int k = 0; k < 3; ++k) w.add(r.axis.M_c[k]);
-    w.add(r.contact_nodes).add(r.area_m2 * 1e6).add(r.max_penetration_m * kMm).add(r.vertical_share_pct).add(r.F_over_clench);
+    w.add(r.contact_nodes)
+        .add(r.area_m2 * 1e6)
+        .add(r.max_penetration_m * kMm)
+        .add(r.vertical_share_pct)
+        .add(r.F_over_clench);
     w.endRow();
   }
   resultants_->flush();
@@ -149,13 +175,22 @@ void RunRecorder::writeTeeth(const Simulation& sim, const OcclusionReport& occlu
     for (int k = 0; k < 3; ++k) teeth_->add(r.axis.F[k]);
     teeth_->add(r.axis.F.norm()).add(tooth.share_pct).add(r.contact_nodes);
     teeth_->endRow();
-    if (first_contact_s_ < 0 && r.contact_nodes > 0) first_contact_s_ = t, first_contact_tooth_ = r.region;
+    if (first_contact_s_ < 0 && r.contact_nodes > 0)
+      first_contact_s_ = t, first_contact_tooth_ = r.region;
   }
   teeth_->flush();
   for (Jaw jaw : {Jaw::kUpper, Jaw::kLower}) {
     const ArchBalance& a = occlusion.arch(jaw);
-    occlusion_->add(t).add(std::string(jawName(jaw))).add(a.total_vertical_N).add(a.left_pct).add(a.right_pct).add(a.anterior_pct).add(a.posterior_pct);
-    for (int k = 0; k < 3; ++k) occlusion_->add(a.has_centre ? std::optional<double>(a.centre_of_force_W[k] * kMm) : std::nullopt);
+    occlusion_->add(t)
+        .add(std::string(jawName(jaw)))
+        .add(a.total_vertical_N)
+        .add(a.left_pct)
+        .add(a.right_pct)
+        .add(a.anterior_pct)
+        .add(a.posterior_pct);
+    for (int k = 0; k < 3; ++k)
+      occlusion_->add(a.has_centre ? std::optional<double>(a.centre_of_force_W[k] * kMm)
+                                   : std::nullopt);
     occlusion_->endRow();
   }
   occlusion_->flush();
@@ -197,9 +232,11 @@ void RunRecorder::writeVtkFrame(const Simulation& sim) {
     piece.pressure_MPa.assign(sm.surface.nodeCount(), 0.0);
     piece.force_N.assign(sm.surface.nodeCount(), Vec3::Zero());
     piece.point_label.resize(sm.surface.nodeCount());
-    for (std::size_t i = 0; i < sm.surface.nodeCount(); ++i) piece.point_label[i] = labelOfAtom(sm.surface.nodeLabel(i));
+    for (std::size_t i = 0; i < sm.surface.nodeCount(); ++i)
+      piece.point_label[i] = labelOfAtom(sm.surface.nodeLabel(i));
     piece.cell_label.resize(sm.surface.mesh().triangleCount());
-    for (std::size_t t = 0; t < sm.surface.mesh().triangleCount(); ++t) piece.cell_label[t] = labelOfAtom(sm.surface.triangleLabel(t));
+    for (std::size_t t = 0; t < sm.surface.mesh().triangleCount(); ++t)
+      piece.cell_label[t] = labelOfAtom(sm.surface.triangleLabel(t));
   }
   for (std::size_t i = 0; i < model.pairs.size(); ++i)
     for (std::size_t k = 0; k < model.pairs[i].passes.size(); ++k) {
@@ -221,15 +258,19 @@ void RunRecorder::writeVtkFrame(const Simulation& sim) {
   writePvd((fs::path(dir_) / "contacts" / "contacts.pvd").string(), frames_);
 }
 
-void RunRecorder::writeSummary(const Simulation& sim, const RunStats& stats, const std::string& failure) {
+void RunRecorder::writeSummary(const Simulation& sim, const RunStats& stats,
+                               const std::string& failure) {
   const Model& model = sim.model();
   nlohmann::json j;
   j["scenario"] = toJson(scenario_);
   nlohmann::json& m = j["model"];
   std::size_t nodes = 0, triangles = 0;
   for (const SurfaceModel& s : model.surfaces) {
-    m["surfaces"].push_back({{"pair", s.pair}, {"jaw", jawName(s.jaw)}, {"parts", s.parts},
-                             {"nodes", s.surface.nodeCount()}, {"triangles", s.surface.mesh().triangleCount()},
+    m["surfaces"].push_back({{"pair", s.pair},
+                             {"jaw", jawName(s.jaw)},
+                             {"parts", s.parts},
+                             {"nodes", s.surface.nodeCount()},
+                             {"triangles", s.surface.mesh().triangleCount()},
                              {"area_mm2", surfaceArea(s.surface.mesh()) * 1e6}});
     nodes += s.surface.nodeCount();
     triangles += s.surface.mesh().triangleCount();
@@ -239,13 +280,17 @@ void RunRecorder::writeSummary(const Simulation& sim, const RunStats& stats, con
   for (const ContactPairModel& p : model.pairs) m["pairs"].push_back(p.name);
   for (const RegionModel& r : model.regions) m["regions"].push_back(r.name);
   m["labels"] = model.labels;  // region_id in the VTK frames indexes this list
-  m["lower_jaw"] = {{"mass_kg", model.lower_body.mass_kg},
-                    {"centre_of_mass_mm", mmJson(model.lower_body.X_WB0.translation())},
-                    {"principal_inertia_kg_mm2", vecJson(model.lower_body.principal_inertia_kg_m2 * 1e6)}};
-  for (const NamedNode& n : model.nodes) m["nodes_mm"][n.name] = mmJson(model.lower_body.X_WB0 * n.p_LN);
+  m["lower_jaw"] = {
+      {"mass_kg", model.lower_body.mass_kg},
+      {"centre_of_mass_mm", mmJson(model.lower_body.X_WB0.translation())},
+      {"principal_inertia_kg_mm2", vecJson(model.lower_body.principal_inertia_kg_m2 * 1e6)}};
+  for (const NamedNode& n : model.nodes)
+    m["nodes_mm"][n.name] = mmJson(model.lower_body.X_WB0 * n.p_LN);
   nlohmann::json& c = j["clench"];
   for (const ClenchSpring& s : model.springs)
-    c["springs"].push_back({{"node", s.name}, {"stiffness_N_per_m", s.stiffness_N_per_m}, {"prestrain_mm", s.prestrain_m * kMm},
+    c["springs"].push_back({{"node", s.name},
+                            {"stiffness_N_per_m", s.stiffness_N_per_m},
+                            {"prestrain_mm", s.prestrain_m * kMm},
                             {"initial_force_N", s.initialForce_N()}});
   c["total_N"] = model.initialClenchForce_N();
   j["initial_penetration"] = {{"at_rest_nodes", built_.penetration_at_rest.nodes},
@@ -253,10 +298,13 @@ void RunRecorder::writeSummary(const Simulation& sim, const RunStats& stats, con
                               {"at_rest_deepest_label", built_.penetration_at_rest.deepest_label},
                               {"opened_mm", built_.opened_m * kMm},
                               {"at_start_nodes", built_.penetration_at_start.nodes}};
-  for (const auto& [region, layer] : built_.seated) j["initial_penetration"]["seated_mm"][region] = layer * kMm;
+  for (const auto& [region, layer] : built_.seated)
+    j["initial_penetration"]["seated_mm"][region] = layer * kMm;
   j["time_step"] = {{"dt_s", model.integrator.dt_s},
                     {"initial_critical_dt_s", built_.initial_stable_step.critical_dt_s},
-                    {"min_running_critical_dt_s", std::isfinite(min_critical_dt_s_) ? nlohmann::json(min_critical_dt_s_) : nlohmann::json(nullptr)},
+                    {"min_running_critical_dt_s", std::isfinite(min_critical_dt_s_)
+                                                      ? nlohmann::json(min_critical_dt_s_)
+                                                      : nlohmann::json(nullptr)},
                     {"max_active_springs", max_active_nodes_},
                     {"steps", stats.steps},
                     {"output_interval_s", model.integrator.output_interval_s}};
@@ -266,15 +314,18 @@ void RunRecorder::writeSummary(const Simulation& sim, const RunStats& stats, con
               {"threads", stats.threads},
               {"candidate_rebuilds", sim.candidateRebuilds()}};
   if (teeth_) {
-    j["occlusion"]["first_contact"] = first_contact_s_ >= 0 ? nlohmann::json{{"tooth", first_contact_tooth_}, {"time_s", first_contact_s_}}
-                                                             : nlohmann::json(nullptr);
+    j["occlusion"]["first_contact"] =
+        first_contact_s_ >= 0
+            ? nlohmann::json{{"tooth", first_contact_tooth_}, {"time_s", first_contact_s_}}
+            : nlohmann::json(nullptr);
     // Tooth centroids at the start, for occlusal maps.
     const Iso3& X_WL0 = model.lower_body.X_WB0;
     for (const SurfaceModel& sm : model.surfaces) {
       std::map<int, std::pair<Vec3, int>> sums;
       for (std::size_t i = 0; i < sm.surface.nodeCount(); ++i) {
         // Eigen vectors start uninitialised: the pair must be built from zero explicitly.
-        auto& e = sums.try_emplace(labelOfAtom(sm.surface.nodeLabel(i)), Vec3::Zero(), 0).first->second;
+        auto& e =
+            sums.try_emplace(labelOfAtom(sm.surface.nodeLabel(i)), Vec3::Zero(), 0).first->second;
         e.first += sm.surface.node(i);
         ++e.second;
       }
@@ -282,7 +333,8 @@ void RunRecorder::writeSummary(const Simulation& sim, const RunStats& stats, con
         if (!toothNumber(model.labels[label])) continue;
         Vec3 centroid = e.first / e.second;
         if (sm.jaw == Jaw::kLower) centroid = X_WL0 * centroid;
-        j["model"]["teeth"][model.labels[label]] = {{"jaw", jawName(sm.jaw)}, {"centroid_mm", mmJson(centroid)}};
+        j["model"]["teeth"][model.labels[label]] = {{"jaw", jawName(sm.jaw)},
+                                                    {"centroid_mm", mmJson(centroid)}};
       }
     }
   }
@@ -290,26 +342,38 @@ void RunRecorder::writeSummary(const Simulation& sim, const RunStats& stats, con
   j["completed"] = failure.empty();
   if (!failure.empty()) j["failure"] = failure;
   for (const PhaseSnapshot& p : phases_) {
-    nlohmann::json pj = {{"name", p.name}, {"end_s", p.end_s}, {"end_t_dimless", p.end_s / model.integrator.duration_s},
+    nlohmann::json pj = {{"name", p.name},
+                         {"end_s", p.end_s},
+                         {"end_t_dimless", p.end_s / model.integrator.duration_s},
                          {"snapshot_s", p.t_s}};
     for (const RegionResult& r : p.regions) pj["regions"][r.region] = regionJson(r);
     if (teeth_ && !p.regions.empty()) {
       const OcclusionReport o = reduceOcclusion(model, p.regions);
-      for (const ToothForce& t : o.teeth) pj["teeth"]["T" + std::to_string(t.fdi)] = {{"share_pct", t.share_pct}, {"vertical_N", t.vertical_N}};
+      for (const ToothForce& t : o.teeth)
+        pj["teeth"]["T" + std::to_string(t.fdi)] = {{"share_pct", t.share_pct},
+                                                    {"vertical_N", t.vertical_N}};
       for (Jaw jaw : {Jaw::kUpper, Jaw::kLower}) {
         const ArchBalance& a = o.arch(jaw);
-        pj["balance"][jawName(jaw)] = {{"bite_N", a.total_vertical_N}, {"left_pct", a.left_pct}, {"right_pct", a.right_pct},
-                                       {"anterior_pct", a.anterior_pct}, {"posterior_pct", a.posterior_pct}};
-        if (a.has_centre) pj["balance"][jawName(jaw)]["centre_of_force_mm"] = mmJson(a.centre_of_force_W);
+        pj["balance"][jawName(jaw)] = {{"bite_N", a.total_vertical_N},
+                                       {"left_pct", a.left_pct},
+                                       {"right_pct", a.right_pct},
+                                       {"anterior_pct", a.anterior_pct},
+                                       {"posterior_pct", a.posterior_pct}};
+        if (a.has_centre)
+          pj["balance"][jawName(jaw)]["centre_of_force_mm"] = mmJson(a.centre_of_force_W);
       }
       const double lateral_m = left_W_.dot(p.control_displacement_W);
       if (std::abs(lateral_m) < kExcursion_m) {
         pj["guidance"] = {{"kind", "no excursion"}, {"lateral_mm", lateral_m * 1e3}};
       } else {
         const Guidance g = classifyGuidance(o, left_W_, p.control_displacement_W);
-        pj["guidance"] = {{"working_side", g.working_side}, {"guiding_teeth", g.guiding_teeth},
-                          {"balancing_contacts", g.balancing_contacts}, {"kind", g.kind},
-                          {"canine_pct", g.canine_pct}, {"working_side_pct", g.working_pct}, {"lateral_mm", lateral_m * 1e3}};
+        pj["guidance"] = {{"working_side", g.working_side},
+                          {"guiding_teeth", g.guiding_teeth},
+                          {"balancing_contacts", g.balancing_contacts},
+                          {"kind", g.kind},
+                          {"canine_pct", g.canine_pct},
+                          {"working_side_pct", g.working_pct},
+                          {"lateral_mm", lateral_m * 1e3}};
       }
     }
     j["phases"].push_back(pj);
@@ -322,8 +386,8 @@ void RunRecorder::writeSummary(const Simulation& sim, const RunStats& stats, con
 RunStats runToEnd(Simulation& sim, RunRecorder& recorder) {
   const auto start = std::chrono::steady_clock::now();
   auto stats = [&] {
-    return RunStats{std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), sim.stepIndex(),
-                    omp_get_max_threads()};
+    return RunStats{std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+                    sim.stepIndex(), omp_get_max_threads()};
   };
   try {
     while (!sim.done()) sim.step();

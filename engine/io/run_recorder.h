@@ -20,7 +20,7 @@ namespace quern::io {
 struct PhaseSnapshot {
   std::string name;
   double end_s = 0;
-  double t_s = -1;                      // time of the snapshot (the last output at or before end_s)
+  double t_s = -1;  // time of the snapshot (the last output at or before end_s)
   std::vector<RegionResult> regions;
   Vec3 control_displacement_W = Vec3::Zero();  // of the control node since the start
   bool reached() const { return t_s >= 0; }
@@ -35,7 +35,8 @@ struct RunStats {
 class RunRecorder : public StepObserver {
  public:
   using Progress = std::function<void(double t_s, double duration_s)>;
-  RunRecorder(const BuiltModel& built, const Scenario& scenario, const std::string& out_dir, Progress progress = {});
+  RunRecorder(const BuiltModel& built, const Scenario& scenario, const std::string& out_dir,
+              Progress progress = {});
 
   void observe(const Simulation& sim) override;
   // `failure`: why the run stopped early, if it did (the summary then records it).
@@ -56,7 +57,7 @@ class RunRecorder : public StepObserver {
   Progress progress_;
   std::unique_ptr<CsvWriter> resultants_;
   std::unique_ptr<CsvWriter> pose_;
-  std::unique_ptr<CsvWriter> teeth_;      // only when the model has FDI-numbered teeth
+  std::unique_ptr<CsvWriter> teeth_;  // only when the model has FDI-numbered teeth
   std::unique_ptr<CsvWriter> occlusion_;
   std::string first_contact_tooth_;
   double first_contact_s_ = -1;

@@ -73,8 +73,12 @@ std::vector<int> indexList(const YamlMap& m, const std::string& key, const YAML:
   std::vector<int> out;
   for (const YAML::Node& item : list) {
     const std::string text = item.IsScalar() ? item.Scalar() : "";
-    const bool whole = !text.empty() && text.size() < 10 && std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
-    if (!whole) throw m.error(key, "expected a list of whole-number indices, got '" + (text.empty() ? std::string("a non-scalar") : text) + "'");
+    const bool whole =
+        !text.empty() && text.size() < 10 &&
+        std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
+    if (!whole)
+      throw m.error(key, "expected a list of whole-number indices, got '" +
+                             (text.empty() ? std::string("a non-scalar") : text) + "'");
     out.push_back(std::stoi(text));
   }
   return out;
@@ -87,7 +91,9 @@ Jaw readJaw(YamlMap& m, const std::string& key, const std::string& default_value
 std::optional<TimeValue> readTime(YamlMap& m, const std::string& name) {
   const auto dimless = m.number(name + "_t_dimless", Range::nonNegative());
   const auto seconds = m.quantity(name, Dimension::kTime, Range::nonNegative());
-  if (dimless && seconds) throw m.error(name + "_t_dimless", "give either " + name + "_t_dimless or " + name + " in seconds, not both");
+  if (dimless && seconds)
+    throw m.error(name + "_t_dimless",
+                  "give either " + name + "_t_dimless or " + name + " in seconds, not both");
   if (dimless) return TimeValue{*dimless, true};
   if (seconds) return TimeValue{*seconds, false};
   return std::nullopt;
@@ -95,7 +101,8 @@ std::optional<TimeValue> readTime(YamlMap& m, const std::string& name) {
 
 LawSettings readLaw(YamlMap m) {
   LawSettings law;
-  const std::string kind = m.choice("law", {"zero", "constant", "ramp", "sinusoid", "table"}, "constant");
+  const std::string kind =
+      m.choice("law", {"zero", "constant", "ramp", "sinusoid", "table"}, "constant");
   if (kind == "zero") {
     law.kind = LoadLaw::Kind::kZero;
   } else if (kind == "constant") {
@@ -108,7 +115,8 @@ LawSettings readLaw(YamlMap m) {
     law.to_N = m.requiredQuantity("to", Dimension::kForce);
     const auto t0 = readTime(m, "t0");
     const auto t1 = readTime(m, "t1");
-    if (!t0 || !t1) throw m.error("", "a ramp needs t0 and t1 (in s or as t0_t_dimless, t1_t_dimless)");
+    if (!t0 || !t1)
+      throw m.error("", "a ramp needs t0 and t1 (in s or as t0_t_dimless, t1_t_dimless)");
     law.t0 = *t0;
     law.t1 = *t1;
   } else if (kind == "sinusoid") {
@@ -122,7 +130,8 @@ LawSettings readLaw(YamlMap m) {
     law.kind = LoadLaw::Kind::kTable;
     const auto dimless = m.quantityList("t_dimless", Dimension::kDimensionless);
     const auto seconds = m.quantityList("t", Dimension::kTime);
-    if (dimless && seconds) throw m.error("t_dimless", "give the table times either as t_dimless or as t_s");
+    if (dimless && seconds)
+      throw m.error("t_dimless", "give the table times either as t_dimless or as t_s");
     if (!dimless && !seconds) throw m.error("", "a table needs its times as t_s or t_dimless");
     law.table_t = dimless ? *dimless : *seconds;
     law.table_dimless = dimless.has_value();
@@ -132,7 +141,8 @@ LawSettings readLaw(YamlMap m) {
     if (law.table_t.size() != law.table_F_N.size() || law.table_t.empty())
       throw m.error("F_N", "the table needs as many forces as times, at least one");
     for (std::size_t i = 1; i < law.table_t.size(); ++i)
-      if (!(law.table_t[i] > law.table_t[i - 1])) throw m.error(dimless ? "t_dimless" : "t_s", "table times must increase");
+      if (!(law.table_t[i] > law.table_t[i - 1]))
+        throw m.error(dimless ? "t_dimless" : "t_s", "table times must increase");
   }
   m.rejectUnknown();
   return law;
@@ -140,15 +150,21 @@ LawSettings readLaw(YamlMap m) {
 
 void readContactLaw(YamlMap& m, ContactLaw& law) {
   PenaltySettings& p = law.penalty;
-  if (m.has("law")) p.law = m.choice("law", {"per_node", "pressure"}, "per_node") == "pressure" ? StiffnessLaw::kPressure : StiffnessLaw::kPerNode;
-  p.stiffness_N_per_m = m.quantity("stiffness", Dimension::kStiffness, p.stiffness_N_per_m, Range::positive());
-  p.pressure_N_per_m3 = m.quantity("pressure", Dimension::kPressureModulus, p.pressure_N_per_m3, Range::nonNegative());
+  if (m.has("law"))
+    p.law = m.choice("law", {"per_node", "pressure"}, "per_node") == "pressure"
+                ? StiffnessLaw::kPressure
+                : StiffnessLaw::kPerNode;
+  p.stiffness_N_per_m =
+      m.quantity("stiffness", Dimension::kStiffness, p.stiffness_N_per_m, Range::positive());
+  p.pressure_N_per_m3 = m.quantity("pressure", Dimension::kPressureModulus, p.pressure_N_per_m3,
+                                   Range::nonNegative());
   p.damping_s = m.quantity("damping", Dimension::kTime, p.damping_s, Range::nonNegative());
   if (p.law == StiffnessLaw::kPressure && !(p.pressure_N_per_m3 > 0))
     throw m.error("pressure_N_per_m3", "a pressure law needs pressure_N_per_m3 > 0");
   if (auto f = m.map("friction")) {
     law.friction.mu = f->number("mu", law.friction.mu, Range::closed(0.0, 2.0));
-    law.friction.stick_stiffness_ratio = f->number("stick_stiffness_ratio", law.friction.stick_stiffness_ratio, Range::positive());
+    law.friction.stick_stiffness_ratio =
+        f->number("stick_stiffness_ratio", law.friction.stick_stiffness_ratio, Range::positive());
     f->rejectUnknown();
   }
 }
@@ -156,7 +172,9 @@ void readContactLaw(YamlMap& m, ContactLaw& law) {
 ContactMode readMode(YamlMap& m, ContactMode current) {
   if (!m.has("mode")) return current;
   const std::string v = m.choice("mode", {"two_way", "lower_nodes", "upper_nodes"}, "two_way");
-  return v == "two_way" ? ContactMode::kTwoWay : v == "lower_nodes" ? ContactMode::kLowerNodes : ContactMode::kUpperNodes;
+  return v == "two_way"       ? ContactMode::kTwoWay
+         : v == "lower_nodes" ? ContactMode::kLowerNodes
+                              : ContactMode::kUpperNodes;
 }
 
 void applyFile(YamlMap& root, Scenario& s, const std::string& dir) {
@@ -193,14 +211,18 @@ void applyFile(YamlMap& root, Scenario& s, const std::string& dir) {
       part.unit_m = unit == "m" ? 1.0 : unit == "cm" ? 1e-2 : unit == "mm" ? 1e-3 : 1e-6;
       part.closed = p.boolean("closed", true);
       part.flip = p.choice("side", {"front", "back"}, "front") == "back";
-      part.max_depth_m = p.quantity("max_depth", Dimension::kLength, part.max_depth_m, Range::positive());
+      part.max_depth_m =
+          p.quantity("max_depth", Dimension::kLength, part.max_depth_m, Range::positive());
       if (auto sel = p.map("select")) {
         SelectSettings& q = part.select;
         if (auto c = sel->node("components")) {
           if (c->IsScalar()) {
             const std::string v = c->Scalar();
-            if (v != "all" && v != "closed" && v != "open") throw sel->error("components", "expected all, closed, open or a list of indices");
-            q.components = v == "closed" ? SelectSettings::Components::kClosed : v == "open" ? SelectSettings::Components::kOpen : SelectSettings::Components::kAll;
+            if (v != "all" && v != "closed" && v != "open")
+              throw sel->error("components", "expected all, closed, open or a list of indices");
+            q.components = v == "closed" ? SelectSettings::Components::kClosed
+                           : v == "open" ? SelectSettings::Components::kOpen
+                                         : SelectSettings::Components::kAll;
           } else if (c->IsSequence()) {
             q.component_indices = indexList(*sel, "components", *c);
           } else {
@@ -216,7 +238,8 @@ void applyFile(YamlMap& root, Scenario& s, const std::string& dir) {
         for (YamlMap h : sel->mapList("half_spaces")) {
           const auto point = h.vector("point", Dimension::kLength);
           const auto normal = h.vector("normal", Dimension::kDimensionless);
-          if (!point || !normal || normal->norm() == 0) throw h.error("", "a half-space needs point_mm and a non-zero normal");
+          if (!point || !normal || normal->norm() == 0)
+            throw h.error("", "a half-space needs point_mm and a non-zero normal");
           q.half_spaces.push_back({*point, normal->normalized()});
           h.rejectUnknown();
         }
@@ -247,17 +270,21 @@ void applyFile(YamlMap& root, Scenario& s, const std::string& dir) {
 
   if (auto lj = root.map("lower_jaw")) {
     MassSettings& m = s.mass;
-    const std::string from = lj->choice("mass_from", {"meshes", "given"}, m.from_meshes ? "meshes" : "given");
+    const std::string from =
+        lj->choice("mass_from", {"meshes", "given"}, m.from_meshes ? "meshes" : "given");
     m.from_meshes = from == "meshes";
-    m.density_kg_per_m3 = lj->quantity("density", Dimension::kDensity, m.density_kg_per_m3, Range::positive());
+    m.density_kg_per_m3 =
+        lj->quantity("density", Dimension::kDensity, m.density_kg_per_m3, Range::positive());
     m.mass_kg = lj->quantity("mass", Dimension::kMass, m.mass_kg, Range::nonNegative());
     m.p_Wcom = lj->vector("centre_of_mass", Dimension::kLength, m.p_Wcom);
     if (auto inertia = lj->quantityList("inertia", Dimension::kInertia)) {
-      if (inertia->size() != 6) throw lj->error("inertia_kg_mm2", "expected [Ixx, Iyy, Izz, Ixy, Iyz, Izx]");
+      if (inertia->size() != 6)
+        throw lj->error("inertia_kg_mm2", "expected [Ixx, Iyy, Izz, Ixy, Iyz, Izx]");
       const auto& I = *inertia;
       m.inertia_kg_m2 << I[0], I[3], I[5], I[3], I[1], I[4], I[5], I[4], I[2];
     }
-    if (!m.from_meshes && !(m.mass_kg > 0)) throw lj->error("mass_kg", "mass_from: given needs mass_kg > 0");
+    if (!m.from_meshes && !(m.mass_kg > 0))
+      throw lj->error("mass_kg", "mass_from: given needs mass_kg > 0");
     if (!m.from_meshes && m.inertia_kg_m2.determinant() <= 0)
       throw lj->error("inertia_kg_mm2", "mass_from: given needs a positive definite inertia");
     lj->rejectUnknown();
@@ -276,10 +303,13 @@ void applyFile(YamlMap& root, Scenario& s, const std::string& dir) {
       }
       if (auto both = r.quantity("offset", Dimension::kLength, Range::nonNegative()))
         existing->offset_upper_m = existing->offset_lower_m = *both;
-      existing->offset_upper_m = r.quantity("offset_upper", Dimension::kLength, existing->offset_upper_m, Range::nonNegative());
-      existing->offset_lower_m = r.quantity("offset_lower", Dimension::kLength, existing->offset_lower_m, Range::nonNegative());
+      existing->offset_upper_m = r.quantity("offset_upper", Dimension::kLength,
+                                            existing->offset_upper_m, Range::nonNegative());
+      existing->offset_lower_m = r.quantity("offset_lower", Dimension::kLength,
+                                            existing->offset_lower_m, Range::nonNegative());
       existing->seat = r.boolean("seat", existing->seat);
-      existing->seat_upper_fraction = r.number("seat_upper_fraction", existing->seat_upper_fraction, Range::closed(0.0, 1.0));
+      existing->seat_upper_fraction =
+          r.number("seat_upper_fraction", existing->seat_upper_fraction, Range::closed(0.0, 1.0));
       if (existing->seat && (existing->offset_upper_m > 0 || existing->offset_lower_m > 0))
         throw r.error("seat", "give either offsets or seat: true, not both");
       r.rejectUnknown();
@@ -291,7 +321,8 @@ void applyFile(YamlMap& root, Scenario& s, const std::string& dir) {
     readContactLaw(*c, s.default_law);
     s.skin_m = c->quantity("skin", Dimension::kLength, s.skin_m, Range::positive());
     if (auto pairs = c->node("pairs")) {
-      if (!pairs->IsSequence()) throw c->error("pairs", "expected a list of regions or {name, upper, lower} maps");
+      if (!pairs->IsSequence())
+        throw c->error("pairs", "expected a list of regions or {name, upper, lower} maps");
       s.pairs.clear();
       for (std::size_t i = 0; i < pairs->size(); ++i) {
         const YAML::Node item = (*pairs)[i];
@@ -301,7 +332,8 @@ void applyFile(YamlMap& root, Scenario& s, const std::string& dir) {
           pair.name = item.Scalar();
           pair.upper = pair.lower = {pair.name};
         } else {
-          // The pair's own keys: name (or region), sides, and contact overrides (read in resolvePairs).
+          // The pair's own keys: name (or region), sides, and contact overrides (read in
+          // resolvePairs).
           YamlMap pm(item, s.file, "contact.pairs[" + std::to_string(i) + "]");
           const auto region = pm.string("region");
           pair.name = pm.string("name", region.value_or(""));
@@ -326,7 +358,8 @@ void applyFile(YamlMap& root, Scenario& s, const std::string& dir) {
       node.name = name;
       node.landmark = n.string("at", "");
       node.p_W = n.vector("point", Dimension::kLength);
-      if (node.landmark.empty() == !node.p_W.has_value()) throw n.error("", "a node needs either 'at: <landmark>' or 'point_mm: [x, y, z]'");
+      if (node.landmark.empty() == !node.p_W.has_value())
+        throw n.error("", "a node needs either 'at: <landmark>' or 'point_mm: [x, y, z]'");
       n.rejectUnknown();
       std::erase_if(s.nodes, [&](const NodeSettings& e) { return e.name == name; });
       s.nodes.push_back(node);
@@ -337,8 +370,10 @@ void applyFile(YamlMap& root, Scenario& s, const std::string& dir) {
     for (const auto& kv : rr->raw()) {
       const std::string name = kv.first.as<std::string>();
       const std::vector<std::string> labels = rr->stringList(name);
-      if (labels.empty()) throw rr->error(name, "a reported region needs at least one label pattern");
-      std::erase_if(s.report_regions, [&](const ReportRegionSettings& e) { return e.name == name; });
+      if (labels.empty())
+        throw rr->error(name, "a reported region needs at least one label pattern");
+      std::erase_if(s.report_regions,
+                    [&](const ReportRegionSettings& e) { return e.name == name; });
       s.report_regions.push_back({name, labels});
     }
     rr->rejectUnknown();
@@ -348,8 +383,10 @@ void applyFile(YamlMap& root, Scenario& s, const std::string& dir) {
     InitialPenetrationSettings& q = s.initial_penetration;
     // A derived file that leaves the action out keeps its base's, as every other key does.
     const auto& names = InitialPenetrationSettings::kActionNames;
-    const std::string action = ip->choice("action", {std::begin(names), std::end(names)}, names[static_cast<int>(q.action)]);
-    q.action = static_cast<InitialPenetrationSettings::Action>(std::find(std::begin(names), std::end(names), action) - std::begin(names));
+    const std::string action = ip->choice("action", {std::begin(names), std::end(names)},
+                                          names[static_cast<int>(q.action)]);
+    q.action = static_cast<InitialPenetrationSettings::Action>(
+        std::find(std::begin(names), std::end(names), action) - std::begin(names));
     q.open_m = ip->quantity("open", Dimension::kLength, q.open_m, Range::nonNegative());
     q.tolerance_m = ip->quantity("tolerance", Dimension::kLength, q.tolerance_m, Range::positive());
     if (q.action == InitialPenetrationSettings::Action::kOpen && !(q.open_m > 0))
@@ -367,8 +404,10 @@ void applyFile(YamlMap& root, Scenario& s, const std::string& dir) {
       for (YamlMap sp : cl->mapList("springs")) {
         SpringSettings spring;
         spring.node = sp.requiredString("node");
-        spring.stiffness_N_per_m = sp.quantity("stiffness", Dimension::kStiffness, spring.stiffness_N_per_m, Range::nonNegative());
-        spring.prestrain_m = sp.quantity("prestrain", Dimension::kLength, spring.prestrain_m, Range::nonNegative());
+        spring.stiffness_N_per_m = sp.quantity("stiffness", Dimension::kStiffness,
+                                               spring.stiffness_N_per_m, Range::nonNegative());
+        spring.prestrain_m =
+            sp.quantity("prestrain", Dimension::kLength, spring.prestrain_m, Range::nonNegative());
         sp.rejectUnknown();
         s.springs.push_back(spring);
       }
@@ -393,14 +432,17 @@ void applyFile(YamlMap& root, Scenario& s, const std::string& dir) {
     TimeSettings& ts = s.time;
     ts.duration_s = t->quantity("duration", Dimension::kTime, ts.duration_s, Range::positive());
     if (t->has("dt")) {
-      if (t->string("dt") != "auto") throw t->error("dt", "write 'dt: auto' or give the step with its unit, e.g. dt_s: 1e-5");
+      if (t->string("dt") != "auto")
+        throw t->error("dt", "write 'dt: auto' or give the step with its unit, e.g. dt_s: 1e-5");
       ts.dt_s.reset();
     } else if (auto dt = t->quantity("dt", Dimension::kTime, Range::positive())) {
       ts.dt_s = *dt;
     }
     ts.dt_safety = t->number("dt_safety", ts.dt_safety, {0.0, 1.0, false});
-    ts.output_interval_s = t->quantity("output_interval", Dimension::kTime, ts.output_interval_s, Range::positive());
-    ts.mass_damping_per_s = t->quantity("mass_damping", Dimension::kRate, ts.mass_damping_per_s, Range::nonNegative());
+    ts.output_interval_s =
+        t->quantity("output_interval", Dimension::kTime, ts.output_interval_s, Range::positive());
+    ts.mass_damping_per_s =
+        t->quantity("mass_damping", Dimension::kRate, ts.mass_damping_per_s, Range::nonNegative());
     ts.gravity_m_per_s2 = t->vector("gravity", Dimension::kAcceleration, ts.gravity_m_per_s2);
     t->rejectUnknown();
   }
@@ -419,7 +461,8 @@ void applyFile(YamlMap& root, Scenario& s, const std::string& dir) {
   }
 
   if (auto o = root.map("output")) {
-    s.output.vtk_frames = static_cast<int>(o->integer("vtk_frames", s.output.vtk_frames, Range::nonNegative()));
+    s.output.vtk_frames =
+        static_cast<int>(o->integer("vtk_frames", s.output.vtk_frames, Range::nonNegative()));
     o->rejectUnknown();
   }
 
@@ -434,7 +477,8 @@ void applyFile(YamlMap& root, Scenario& s, const std::string& dir) {
       edit.translation_m = move->vector("translate", Dimension::kLength, Vec3::Zero());
       edit.rotation_rad = move->quantity("rotate", Dimension::kAngle, 0.0);
       edit.rotation_axis = move->vector("axis", Dimension::kDimensionless, Vec3::UnitZ());
-      if (edit.rotation_axis.norm() == 0) throw move->error("axis", "the rotation axis must not be zero");
+      if (edit.rotation_axis.norm() == 0)
+        throw move->error("axis", "the rotation axis must not be zero");
       edit.rotation_axis.normalize();
       edit.rotation_centre_m = move->vector("about", Dimension::kLength, Vec3::Zero());
       move->rejectUnknown();
@@ -467,10 +511,13 @@ void applyFile(YamlMap& root, Scenario& s, const std::string& dir) {
       edit.region = crown->requiredString("tooth");
       edit.crown_height_offset_m = crown->quantity("height_offset", Dimension::kLength, 0.0);
       // The offset counts from the original tooth's height or from the crown's first touch.
-      edit.crown_from_touch = crown->choice("height_from", {"original", "touch"}, "original") == "touch";
+      edit.crown_from_touch =
+          crown->choice("height_from", {"original", "touch"}, "original") == "touch";
       edit.crown_mirror = crown->choice("shape", {"generic", "mirror"}, "generic") == "mirror";
-      edit.crown_fossa_depth_m = crown->quantity("fossa_depth", Dimension::kLength, edit.crown_fossa_depth_m, Range::nonNegative());
-      edit.crown_inset_m = crown->quantity("inset", Dimension::kLength, edit.crown_inset_m, Range::nonNegative());
+      edit.crown_fossa_depth_m = crown->quantity("fossa_depth", Dimension::kLength,
+                                                 edit.crown_fossa_depth_m, Range::nonNegative());
+      edit.crown_inset_m =
+          crown->quantity("inset", Dimension::kLength, edit.crown_inset_m, Range::nonNegative());
       crown->rejectUnknown();
     } else {
       throw e.error("", "an edit is one of: move, remove, add_part, crown");
@@ -529,12 +576,14 @@ void resolvePairs(Scenario& s) {
 
 }  // namespace
 
-void applyScenarioKeys(Scenario& s, const YAML::Node& keys, const std::string& file, const std::string& dir) {
+void applyScenarioKeys(Scenario& s, const YAML::Node& keys, const std::string& file,
+                       const std::string& dir) {
   if (!keys || keys.IsNull()) return;
   const std::string chain_file = s.file;
   s.file = file;
   YamlMap root(keys, file);
-  if (root.has("base")) throw root.error("base", "changes cannot name a base: they apply to the case");
+  if (root.has("base"))
+    throw root.error("base", "changes cannot name a base: they apply to the case");
   applyFile(root, s, dir);
   s.file = chain_file;
   resolvePairs(s);

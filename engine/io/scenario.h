@@ -28,15 +28,16 @@ struct SelectSettings {
   std::vector<int> component_indices;        // or by index (order of first appearance in the file)
   std::optional<Vec3> box_min, box_max;      // triangle centroid inside the box (world, m)
   std::vector<std::pair<Vec3, Vec3>> half_spaces;  // (point, normal): centroid on the normal's side
-  std::vector<int> vertices;                 // triangles whose corners are all listed (indices as loaded, welded)
-  std::vector<std::string> groups;           // triangles of the file's named groups (glob patterns)
+  std::vector<int> vertices;  // triangles whose corners are all listed (indices as loaded, welded)
+  std::vector<std::string> groups;  // triangles of the file's named groups (glob patterns)
   bool any() const {
-    return components != Components::kAll || !component_indices.empty() || box_min || !half_spaces.empty() || !vertices.empty() ||
-           !groups.empty();
+    return components != Components::kAll || !component_indices.empty() || box_min ||
+           !half_spaces.empty() || !vertices.empty() || !groups.empty();
   }
 };
 
-// FDI numbering of the teeth of a jaw from their place in the arch (engine/geometry/tooth_numbering.h).
+// FDI numbering of the teeth of a jaw from their place in the arch
+// (engine/geometry/tooth_numbering.h).
 struct FdiSettings {
   Vec3 left_W = Vec3::UnitX();       // toward the subject's left
   Vec3 anterior_W = -Vec3::UnitY();  // toward the incisors
@@ -45,22 +46,23 @@ struct FdiSettings {
 struct PartSettings {
   std::string name;
   Jaw jaw = Jaw::kLower;
-  std::string region;        // the part's label, or "fdi": one part per selected component, labelled T11 ... T48
-  std::string mesh_path;     // resolved
-  double unit_m = 1e-3;      // length of one file unit
-  bool closed = true;        // require a closed solid
+  std::string
+      region;  // the part's label, or "fdi": one part per selected component, labelled T11 ... T48
+  std::string mesh_path;  // resolved
+  double unit_m = 1e-3;   // length of one file unit
+  bool closed = true;     // require a closed solid
   SelectSettings select;
-  bool flip = false;         // side: back (the open patch's other side faces the antagonist)
-  double max_depth_m = 2e-3; // one-sided layer depth for open patches
+  bool flip = false;          // side: back (the open patch's other side faces the antagonist)
+  double max_depth_m = 2e-3;  // one-sided layer depth for open patches
   FdiSettings fdi;
-  std::string file;          // where it was written, for messages
+  std::string file;  // where it was written, for messages
   int line = -1;
 };
 
 struct GeneratorSettings {
-  std::string name;          // registered generator, e.g. "goat_jaw"
-  std::string recipe_path;   // resolved
-  YAML::Node overrides;      // recipe keys given inline in the scenario
+  std::string name;         // registered generator, e.g. "goat_jaw"
+  std::string recipe_path;  // resolved
+  YAML::Node overrides;     // recipe keys given inline in the scenario
   std::string overrides_file;
 };
 
@@ -69,7 +71,7 @@ struct MassSettings {
   double density_kg_per_m3 = 1900.0;
   double mass_kg = 0;
   Vec3 p_Wcom = Vec3::Zero();
-  Mat3 inertia_kg_m2 = Mat3::Zero();   // about the centre of mass, world axes
+  Mat3 inertia_kg_m2 = Mat3::Zero();  // about the centre of mass, world axes
 };
 
 struct RegionSettings {
@@ -106,10 +108,10 @@ struct LawSettings {
 
 struct PairSettings {
   std::string name;
-  std::vector<std::string> upper, lower;   // label patterns (glob: T1?, T*) of each side
-  ContactLaw law;                 // resolved from the scenario's contact defaults and overrides
+  std::vector<std::string> upper, lower;  // label patterns (glob: T1?, T*) of each side
+  ContactLaw law;  // resolved from the scenario's contact defaults and overrides
   ContactMode mode = ContactMode::kTwoWay;
-  YAML::Node overrides;           // the pair's own keys, applied over the defaults
+  YAML::Node overrides;  // the pair's own keys, applied over the defaults
   std::string file;
 };
 
@@ -121,16 +123,17 @@ struct ReportRegionSettings {
 // Teeth that overlap at the start (real scans often do): what a run does about it.
 struct InitialPenetrationSettings {
   enum class Action { kReport, kOpen, kSeparate, kError };
-  static constexpr const char* kActionNames[] = {"report", "open", "separate", "error"};  // as the scenario writes them
+  static constexpr const char* kActionNames[] = {"report", "open", "separate",
+                                                 "error"};  // as the scenario writes them
   Action action = Action::kReport;
-  double open_m = 0;         // kOpen: opening along the clench axis
-  double tolerance_m = 1e-6; // kSeparate: how close to touching the search stops
+  double open_m = 0;          // kOpen: opening along the clench axis
+  double tolerance_m = 1e-6;  // kSeparate: how close to touching the search stops
 };
 
 struct NodeSettings {
   std::string name;
-  std::string landmark;      // either a landmark name ...
-  std::optional<Vec3> p_W;   // ... or a point
+  std::string landmark;     // either a landmark name ...
+  std::optional<Vec3> p_W;  // ... or a point
 };
 
 struct SpringSettings {
@@ -150,25 +153,27 @@ struct EditSettings {
   enum class Kind { kMove, kRemove, kAddPart, kCrown };
   Kind kind = Kind::kMove;
   Jaw jaw = Jaw::kLower;
-  std::string region;        // label (a glob pattern for remove); the tooth for a crown
+  std::string region;  // label (a glob pattern for remove); the tooth for a crown
   Vec3 translation_m = Vec3::Zero();
   Vec3 rotation_axis = Vec3::UnitZ();
   double rotation_rad = 0;
   Vec3 rotation_centre_m = Vec3::Zero();
-  std::optional<PartSettings> part;    // kAddPart
-  double crown_height_offset_m = 0;    // kCrown: crown rim above the original tooth's top ...
-  bool crown_from_touch = false;       // ... or above the height at which the crown touches the antagonist
-  bool crown_mirror = false;           // the contralateral tooth mirrored (CAD practice) instead of the generic shape
+  std::optional<PartSettings> part;  // kAddPart
+  double crown_height_offset_m = 0;  // kCrown: crown rim above the original tooth's top ...
+  bool crown_from_touch =
+      false;  // ... or above the height at which the crown touches the antagonist
+  bool crown_mirror =
+      false;  // the contralateral tooth mirrored (CAD practice) instead of the generic shape
   double crown_fossa_depth_m = 1.5e-3;
   double crown_inset_m = 0.2e-3;
-  std::string file;          // where it was written, for messages
+  std::string file;  // where it was written, for messages
   int line = -1;
 };
 
 struct TimeSettings {
   double duration_s = 0.4;
-  std::optional<double> dt_s;         // empty: automatic (a fraction of the critical step)
-  double dt_safety = 0.5;             // automatic dt = safety x critical
+  std::optional<double> dt_s;  // empty: automatic (a fraction of the critical step)
+  double dt_safety = 0.5;      // automatic dt = safety x critical
   double output_interval_s = 2e-3;
   double mass_damping_per_s = 0;
   Vec3 gravity_m_per_s2 = Vec3::Zero();
@@ -180,18 +185,18 @@ struct PhaseSettings {
 };
 
 struct OutputSettings {
-  int vtk_frames = 40;       // VTK frames over the run (0: none)
+  int vtk_frames = 40;  // VTK frames over the run (0: none)
 };
 
 struct Scenario {
-  std::string file;          // the scenario file (absolute)
+  std::string file;  // the scenario file (absolute)
   std::string name;
   std::string description;
-  std::vector<std::string> bases;   // the chain of base files, nearest first
+  std::vector<std::string> bases;  // the chain of base files, nearest first
   std::optional<GeneratorSettings> generator;
   std::vector<PartSettings> parts;
   MassSettings mass;
-  std::vector<RegionSettings> regions;     // offsets
+  std::vector<RegionSettings> regions;  // offsets
   ContactLaw default_law;
   ContactMode default_mode = ContactMode::kTwoWay;
   double skin_m = 1e-4;
@@ -213,7 +218,8 @@ Scenario loadScenario(const std::string& path);
 
 // Applies scenario keys (a map as a derived scenario file would hold, without `base`) onto s, as
 // if they were the next file in its chain: `file` names them in errors, paths are relative to dir.
-void applyScenarioKeys(Scenario& s, const YAML::Node& keys, const std::string& file, const std::string& dir);
+void applyScenarioKeys(Scenario& s, const YAML::Node& keys, const std::string& file,
+                       const std::string& dir);
 
 // "${VAR:-default}" and "${VAR}" expanded from the environment; relative paths joined to dir.
 std::string resolvePath(const std::string& text, const std::string& relative_to_dir);

@@ -4,19 +4,27 @@ namespace quern::io {
 
 namespace {
 
-nlohmann::json mm(const Vec3& v) { return {v.x() * 1e3, v.y() * 1e3, v.z() * 1e3}; }
-nlohmann::json vec(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+nlohmann::json mm(const Vec3& v) {
+  return {v.x() * 1e3, v.y() * 1e3, v.z() * 1e3};
+}
+nlohmann::json vec(const Vec3& v) {
+  return {v.x(), v.y(), v.z()};
+}
 
 nlohmann::json lawJson(const ContactLaw& law) {
-  return {{"law", law.penalty.law == StiffnessLaw::kPerNode ? "per_node" : "pressure"},
-          {"stiffness_N_per_m", law.penalty.stiffness_N_per_m},
-          {"pressure_N_per_m3", law.penalty.pressure_N_per_m3},
-          {"damping_s", law.penalty.damping_s},
-          {"friction", {{"mu", law.friction.mu}, {"stick_stiffness_ratio", law.friction.stick_stiffness_ratio}}}};
+  return {
+      {"law", law.penalty.law == StiffnessLaw::kPerNode ? "per_node" : "pressure"},
+      {"stiffness_N_per_m", law.penalty.stiffness_N_per_m},
+      {"pressure_N_per_m3", law.penalty.pressure_N_per_m3},
+      {"damping_s", law.penalty.damping_s},
+      {"friction",
+       {{"mu", law.friction.mu}, {"stick_stiffness_ratio", law.friction.stick_stiffness_ratio}}}};
 }
 
 const char* modeName(ContactMode m) {
-  return m == ContactMode::kTwoWay ? "two_way" : m == ContactMode::kLowerNodes ? "lower_nodes" : "upper_nodes";
+  return m == ContactMode::kTwoWay       ? "two_way"
+         : m == ContactMode::kLowerNodes ? "lower_nodes"
+                                         : "upper_nodes";
 }
 
 nlohmann::json timeJson(const TimeValue& t) {
@@ -25,37 +33,65 @@ nlohmann::json timeJson(const TimeValue& t) {
 
 nlohmann::json loadLawJson(const LawSettings& l) {
   switch (l.kind) {
-    case LoadLaw::Kind::kZero: return {{"law", "zero"}};
-    case LoadLaw::Kind::kConstant: return {{"law", "constant"}, {"value_N", l.value_N}, {"start", timeJson(l.start)}};
+    case LoadLaw::Kind::kZero:
+      return {{"law", "zero"}};
+    case LoadLaw::Kind::kConstant:
+      return {{"law", "constant"}, {"value_N", l.value_N}, {"start", timeJson(l.start)}};
     case LoadLaw::Kind::kRamp:
-      return {{"law", "ramp"}, {"from_N", l.from_N}, {"to_N", l.to_N}, {"t0", timeJson(l.t0)}, {"t1", timeJson(l.t1)}};
+      return {{"law", "ramp"},
+              {"from_N", l.from_N},
+              {"to_N", l.to_N},
+              {"t0", timeJson(l.t0)},
+              {"t1", timeJson(l.t1)}};
     case LoadLaw::Kind::kSinusoid:
-      return {{"law", "sinusoid"}, {"amplitude_N", l.amplitude_N}, {"frequency_Hz", l.frequency_Hz},
-              {"phase_rad", l.phase_rad}, {"offset_N", l.offset_N}, {"start", timeJson(l.start)}};
+      return {{"law", "sinusoid"},
+              {"amplitude_N", l.amplitude_N},
+              {"frequency_Hz", l.frequency_Hz},
+              {"phase_rad", l.phase_rad},
+              {"offset_N", l.offset_N},
+              {"start", timeJson(l.start)}};
     case LoadLaw::Kind::kTable:
-      return {{"law", "table"}, {l.table_dimless ? "t_dimless" : "t_s", l.table_t}, {"F_N", l.table_F_N}};
+      return {{"law", "table"},
+              {l.table_dimless ? "t_dimless" : "t_s", l.table_t},
+              {"F_N", l.table_F_N}};
   }
   return {};
 }
 
 nlohmann::json partJson(const PartSettings& p) {
-  return {{"name", p.name}, {"jaw", jawName(p.jaw)}, {"region", p.region}, {"mesh", p.mesh_path}, {"unit_m", p.unit_m},
-          {"closed", p.closed}, {"side", p.flip ? "back" : "front"}, {"max_depth_mm", p.max_depth_m * 1e3}};
+  return {{"name", p.name},
+          {"jaw", jawName(p.jaw)},
+          {"region", p.region},
+          {"mesh", p.mesh_path},
+          {"unit_m", p.unit_m},
+          {"closed", p.closed},
+          {"side", p.flip ? "back" : "front"},
+          {"max_depth_mm", p.max_depth_m * 1e3}};
 }
 
 nlohmann::json editJson(const EditSettings& e) {
   switch (e.kind) {
     case EditSettings::Kind::kMove:
-      return {{"move", {{"jaw", jawName(e.jaw)}, {"region", e.region}, {"translate_mm", mm(e.translation_m)},
-                        {"rotate_deg", e.rotation_rad * 180.0 / 3.14159265358979323846}, {"axis", vec(e.rotation_axis)},
-                        {"about_mm", mm(e.rotation_centre_m)}}}};
-    case EditSettings::Kind::kRemove: return {{"remove", {{"jaw", jawName(e.jaw)}, {"region", e.region}}}};
-    case EditSettings::Kind::kAddPart: return {{"add_part", partJson(*e.part)}};
+      return {{"move",
+               {{"jaw", jawName(e.jaw)},
+                {"region", e.region},
+                {"translate_mm", mm(e.translation_m)},
+                {"rotate_deg", e.rotation_rad * 180.0 / 3.14159265358979323846},
+                {"axis", vec(e.rotation_axis)},
+                {"about_mm", mm(e.rotation_centre_m)}}}};
+    case EditSettings::Kind::kRemove:
+      return {{"remove", {{"jaw", jawName(e.jaw)}, {"region", e.region}}}};
+    case EditSettings::Kind::kAddPart:
+      return {{"add_part", partJson(*e.part)}};
     case EditSettings::Kind::kCrown:
       return {{"crown",
-               {{"jaw", jawName(e.jaw)}, {"tooth", e.region}, {"height_offset_mm", e.crown_height_offset_m * 1e3},
-                {"height_from", e.crown_from_touch ? "touch" : "original"}, {"shape", e.crown_mirror ? "mirror" : "generic"},
-                {"fossa_depth_mm", e.crown_fossa_depth_m * 1e3}, {"inset_mm", e.crown_inset_m * 1e3}}}};
+               {{"jaw", jawName(e.jaw)},
+                {"tooth", e.region},
+                {"height_offset_mm", e.crown_height_offset_m * 1e3},
+                {"height_from", e.crown_from_touch ? "touch" : "original"},
+                {"shape", e.crown_mirror ? "mirror" : "generic"},
+                {"fossa_depth_mm", e.crown_fossa_depth_m * 1e3},
+                {"inset_mm", e.crown_inset_m * 1e3}}}};
   }
   return {};
 }
@@ -77,7 +113,8 @@ nlohmann::json toJson(const Scenario& s) {
     }
   }
   for (const PartSettings& p : s.parts) j["parts"].push_back(partJson(p));
-  j["lower_jaw"] = {{"mass_from", s.mass.from_meshes ? "meshes" : "given"}, {"density_kg_per_m3", s.mass.density_kg_per_m3}};
+  j["lower_jaw"] = {{"mass_from", s.mass.from_meshes ? "meshes" : "given"},
+                    {"density_kg_per_m3", s.mass.density_kg_per_m3}};
   if (!s.mass.from_meshes) {
     j["lower_jaw"]["mass_kg"] = s.mass.mass_kg;
     j["lower_jaw"]["centre_of_mass_mm"] = mm(s.mass.p_Wcom);
@@ -86,8 +123,10 @@ nlohmann::json toJson(const Scenario& s) {
     j["lower_jaw"]["inertia_kg_m2"] = {I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(1, 2), I(2, 0)};
   }
   for (const RegionSettings& r : s.regions)
-    j["regions"][r.name] = {{"offset_upper_mm", r.offset_upper_m * 1e3}, {"offset_lower_mm", r.offset_lower_m * 1e3},
-                            {"seat", r.seat}, {"seat_upper_fraction", r.seat_upper_fraction}};
+    j["regions"][r.name] = {{"offset_upper_mm", r.offset_upper_m * 1e3},
+                            {"offset_lower_mm", r.offset_lower_m * 1e3},
+                            {"seat", r.seat},
+                            {"seat_upper_fraction", r.seat_upper_fraction}};
   j["contact"] = lawJson(s.default_law);
   j["contact"]["mode"] = modeName(s.default_mode);
   j["contact"]["skin_mm"] = s.skin_m * 1e3;
@@ -102,24 +141,37 @@ nlohmann::json toJson(const Scenario& s) {
   for (const ReportRegionSettings& r : s.report_regions) j["report_regions"][r.name] = r.labels;
   {
     const auto& q = s.initial_penetration;
-    j["initial_penetration"] = {{"action", InitialPenetrationSettings::kActionNames[static_cast<int>(q.action)]}, {"open_mm", q.open_m * 1e3}, {"tolerance_mm", q.tolerance_m * 1e3}};
+    j["initial_penetration"] = {
+        {"action", InitialPenetrationSettings::kActionNames[static_cast<int>(q.action)]},
+        {"open_mm", q.open_m * 1e3},
+        {"tolerance_mm", q.tolerance_m * 1e3}};
   }
   for (const NodeSettings& n : s.nodes)
-    j["nodes"][n.name] = n.p_W ? nlohmann::json{{"point_mm", mm(*n.p_W)}} : nlohmann::json{{"at", n.landmark}};
+    j["nodes"][n.name] =
+        n.p_W ? nlohmann::json{{"point_mm", mm(*n.p_W)}} : nlohmann::json{{"at", n.landmark}};
   j["clench"]["axis"] = vec(s.clench_axis_W);
   for (const SpringSettings& sp : s.springs)
-    j["clench"]["springs"].push_back({{"node", sp.node}, {"stiffness_N_per_m", sp.stiffness_N_per_m}, {"prestrain_mm", sp.prestrain_m * 1e3}});
+    j["clench"]["springs"].push_back({{"node", sp.node},
+                                      {"stiffness_N_per_m", sp.stiffness_N_per_m},
+                                      {"prestrain_mm", sp.prestrain_m * 1e3}});
   for (const LoadSettings& l : s.loads)
-    j["loads"].push_back({{"node", l.node}, {"Fx", loadLawJson(l.force[0])}, {"Fy", loadLawJson(l.force[1])}, {"Fz", loadLawJson(l.force[2])}});
+    j["loads"].push_back({{"node", l.node},
+                          {"Fx", loadLawJson(l.force[0])},
+                          {"Fy", loadLawJson(l.force[1])},
+                          {"Fz", loadLawJson(l.force[2])}});
   for (const EditSettings& e : s.edits) j["edits"].push_back(editJson(e));
-  j["time"] = {{"duration_s", s.time.duration_s}, {"dt_safety", s.time.dt_safety}, {"output_interval_s", s.time.output_interval_s},
-               {"mass_damping_per_s", s.time.mass_damping_per_s}, {"gravity_m_per_s2", vec(s.time.gravity_m_per_s2)}};
+  j["time"] = {{"duration_s", s.time.duration_s},
+               {"dt_safety", s.time.dt_safety},
+               {"output_interval_s", s.time.output_interval_s},
+               {"mass_damping_per_s", s.time.mass_damping_per_s},
+               {"gravity_m_per_s2", vec(s.time.gravity_m_per_s2)}};
   // As a scenario writes it: the step with its unit, or the word auto under the bare key.
   if (s.time.dt_s)
     j["time"]["dt_s"] = *s.time.dt_s;
   else
     j["time"]["dt"] = "auto";
-  for (const PhaseSettings& p : s.phases) j["phases"].push_back({{"name", p.name}, {"end", timeJson(p.end)}});
+  for (const PhaseSettings& p : s.phases)
+    j["phases"].push_back({{"name", p.name}, {"end", timeJson(p.end)}});
   j["output"] = {{"vtk_frames", s.output.vtk_frames}};
   return j;
 }

@@ -33,7 +33,8 @@ std::vector<ParameterValues> SweepStudy::combinations() const {
   if (!grid) {
     for (std::size_t k = 0; k < parameter_values.front().size(); ++k) {
       ParameterValues v;
-      for (std::size_t p = 0; p < parameter_names.size(); ++p) v[parameter_names[p]] = parameter_values[p][k];
+      for (std::size_t p = 0; p < parameter_names.size(); ++p)
+        v[parameter_names[p]] = parameter_values[p][k];
       out.push_back(v);
     }
     return out;
@@ -41,7 +42,8 @@ std::vector<ParameterValues> SweepStudy::combinations() const {
   std::vector<std::size_t> index(parameter_names.size(), 0);
   while (true) {
     ParameterValues v;
-    for (std::size_t p = 0; p < parameter_names.size(); ++p) v[parameter_names[p]] = parameter_values[p][index[p]];
+    for (std::size_t p = 0; p < parameter_names.size(); ++p)
+      v[parameter_names[p]] = parameter_values[p][index[p]];
     out.push_back(v);
     std::size_t p = parameter_names.size();
     while (p > 0) {
@@ -75,7 +77,8 @@ SweepStudy loadSweepStudy(const std::string& path) {
         }
       } else if (n.IsMap()) {
         YamlMap r(n, s.file, "parameters." + name);
-        const double from = r.number("from", 0.0), to = r.number("to", 0.0), step = r.number("step", 1.0, Range::positive());
+        const double from = r.number("from", 0.0), to = r.number("to", 0.0),
+                     step = r.number("step", 1.0, Range::positive());
         r.rejectUnknown();
         if (to < from) throw r.error("to", "must not be below 'from'");
         const long count = std::lround(std::floor((to - from) / step + 1e-9)) + 1;
@@ -90,11 +93,13 @@ SweepStudy loadSweepStudy(const std::string& path) {
   }
   if (!s.grid)
     for (const auto& v : s.parameter_values)
-      if (v.size() != s.parameter_values.front().size()) throw root.error("mode", "zip needs every parameter to have as many values");
+      if (v.size() != s.parameter_values.front().size())
+        throw root.error("mode", "zip needs every parameter to have as many values");
   root.rejectUnknown();
   // A typo in a placeholder is found now, not after the first case ran.
   ParameterValues probe;
-  for (std::size_t p = 0; p < s.parameter_names.size(); ++p) probe[s.parameter_names[p]] = s.parameter_values[p].front();
+  for (std::size_t p = 0; p < s.parameter_names.size(); ++p)
+    probe[s.parameter_names[p]] = s.parameter_values[p].front();
   substitute(s.cases.changes, probe, s.file);
   return s;
 }
@@ -112,28 +117,33 @@ RehabStudy loadRehabStudy(const std::string& path) {
     q.lower = p.number("lower", -std::numeric_limits<double>::infinity());
     q.upper = p.number("upper", std::numeric_limits<double>::infinity());
     q.step = p.number("step", 0.0, Range::nonNegative());
-    if (!(q.lower <= q.initial && q.initial <= q.upper)) throw p.error("initial", "must lie within [lower, upper]");
+    if (!(q.lower <= q.initial && q.initial <= q.upper))
+      throw p.error("initial", "must lie within [lower, upper]");
     p.rejectUnknown();
     s.parameters.push_back(q);
   }
-  if (s.parameters.empty()) throw root.error("", "a rehabilitation needs at least one free parameter");
+  if (s.parameters.empty())
+    throw root.error("", "a rehabilitation needs at least one free parameter");
   auto target = root.map("target");
   if (!target) throw root.error("", "missing 'target'");
   if (auto sc = target->string("scenario")) s.target.scenario = resolvePath(*sc, s.cases.dir);
   if (auto tc = target->node("changes")) s.target.changes = *tc;
   if (auto run = target->string("run")) s.target.run_dir = resolvePath(*run, s.cases.dir);
   if (auto shares = target->map("shares")) {
-    for (const auto& kv : shares->raw()) s.target.shares[kv.first.as<std::string>()] = shares->number(kv.first.as<std::string>(), 0.0);
+    for (const auto& kv : shares->raw())
+      s.target.shares[kv.first.as<std::string>()] = shares->number(kv.first.as<std::string>(), 0.0);
     shares->rejectUnknown();
   }
   s.target.phases = target->stringList("phases");
   s.target.regions = target->stringList("regions");
   s.target.teeth = target->boolean("teeth", false);
-  const int sources = !s.target.scenario.empty() + !s.target.run_dir.empty() + !s.target.shares.empty();
+  const int sources =
+      !s.target.scenario.empty() + !s.target.run_dir.empty() + !s.target.shares.empty();
   if (sources != 1) throw target->error("", "give exactly one of scenario, run or shares");
   target->rejectUnknown();
   if (auto opt = root.map("optimizer")) {
-    s.algorithm = opt->choice("algorithm", {"bobyqa", "cobyla", "neldermead", "sbplx", "direct"}, s.algorithm);
+    s.algorithm = opt->choice("algorithm", {"bobyqa", "cobyla", "neldermead", "sbplx", "direct"},
+                              s.algorithm);
     s.polish = opt->choice("polish", {"", "bobyqa", "cobyla", "neldermead", "sbplx"}, s.polish);
     s.global_share = opt->number("global_share", s.global_share, {0.0, 1.0, false});
     if (!s.polish.empty() && s.algorithm != "direct")
@@ -141,8 +151,11 @@ RehabStudy loadRehabStudy(const std::string& path) {
     if (s.algorithm == "direct")
       for (const RehabParameter& p : s.parameters)
         if (!std::isfinite(p.lower) || !std::isfinite(p.upper))
-          throw opt->error("algorithm", "direct searches within the bounds: give every parameter lower and upper");
-    s.max_evaluations = static_cast<int>(opt->integer("max_evaluations", s.max_evaluations, Range::positive()));
+          throw opt->error(
+              "algorithm",
+              "direct searches within the bounds: give every parameter lower and upper");
+    s.max_evaluations =
+        static_cast<int>(opt->integer("max_evaluations", s.max_evaluations, Range::positive()));
     s.x_tolerance = opt->number("x_tolerance", s.x_tolerance, Range::positive());
     s.f_tolerance = opt->number("f_tolerance", s.f_tolerance, Range::positive());
     opt->rejectUnknown();

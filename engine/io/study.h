@@ -8,7 +8,8 @@
 //     lift_mm: [0, 0.5, 1.0]                        # sweep: a list ...
 //     mu: {from: 0, to: 0.1, step: 0.05}            # ... or a range
 //   mode: grid                                      # grid (every combination) or zip (in step)
-//   changes:                                        # derived-scenario keys, ${parameter} placeholders
+//   changes:                                        # derived-scenario keys, ${parameter}
+//   placeholders
 //     edits: [{move: {jaw: lower, region: RDA, translate_mm: [0, "${lift_mm}", 0]}}]
 //     contact: {friction: {mu: "${mu}"}}
 #pragma once
@@ -36,15 +37,15 @@ SweepStudy loadSweepStudy(const std::string& path);
 struct RehabParameter {
   std::string name;
   double initial = 0, lower = 0, upper = 0;
-  double step = 0;   // the optimiser's first step (0: a quarter of the range, or 1)
+  double step = 0;  // the optimiser's first step (0: a quarter of the range, or 1)
 };
 
 // The target a rehabilitation must restore: a healthy scenario's shares (or a run folder's), or
 // explicit shares; compared per phase and region (teeth included when `teeth` is set).
 struct RehabTarget {
-  std::string scenario;          // run first ...
-  YAML::Node changes;            // ... with these (non-parametric) changes, e.g. the study's resolution
-  std::string run_dir;           // or read
+  std::string scenario;  // run first ...
+  YAML::Node changes;    // ... with these (non-parametric) changes, e.g. the study's resolution
+  std::string run_dir;   // or read
   std::map<std::string, double> shares;  // or given: region -> vertical share %, at every phase
   std::vector<std::string> phases;       // empty: all phases of the case
   std::vector<std::string> regions;      // empty: every region
@@ -60,11 +61,11 @@ struct RehabStudy {
   // NLopt's derivative-free optimisers: local bobyqa, cobyla, neldermead, sbplx; global direct
   // (DIRECT-L, deterministic, within the bounds), which `polish` (a local one) then refines.
   std::string algorithm = "bobyqa";
-  std::string polish;                // after a global search: the local optimiser that refines
-  double global_share = 0.6;         // the part of the evaluations the global search may take
+  std::string polish;         // after a global search: the local optimiser that refines
+  double global_share = 0.6;  // the part of the evaluations the global search may take
   int max_evaluations = 100;
-  double x_tolerance = 1e-3;         // in the parameters' own units
-  double f_tolerance = 1e-6;         // on the residual
+  double x_tolerance = 1e-3;  // in the parameters' own units
+  double f_tolerance = 1e-6;  // on the residual
 };
 
 RehabStudy loadRehabStudy(const std::string& path);

@@ -31,9 +31,10 @@ class Appended {
   std::vector<char> bytes_;
 };
 
-void dataArray(std::ostream& xml, const char* type, const char* name, int components, std::size_t offset) {
-  xml << "        <DataArray type=\"" << type << "\" Name=\"" << name << "\" NumberOfComponents=\"" << components
-      << "\" format=\"appended\" offset=\"" << offset << "\"/>\n";
+void dataArray(std::ostream& xml, const char* type, const char* name, int components,
+               std::size_t offset) {
+  xml << "        <DataArray type=\"" << type << "\" Name=\"" << name << "\" NumberOfComponents=\""
+      << components << "\" format=\"appended\" offset=\"" << offset << "\"/>\n";
 }
 
 }  // namespace
@@ -42,7 +43,8 @@ void writeVtp(const std::string& path, const std::vector<VtkPiece>& pieces, doub
   Appended data;
   std::ostringstream xml;
   xml << "<?xml version=\"1.0\"?>\n"
-      << "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
+      << "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" "
+         "header_type=\"UInt64\">\n"
       << "  <PolyData>\n";
   for (const VtkPiece& piece : pieces) {
     const TriMesh& mesh = *piece.mesh;
@@ -56,13 +58,15 @@ void writeVtp(const std::string& path, const std::vector<VtkPiece>& pieces, doub
       if (i < piece.pressure_MPa.size()) pressure[i] = piece.pressure_MPa[i];
     }
     std::vector<std::int32_t> connectivity(3 * nt), offsets(nt), cell_region(nt, -1);
-    for (std::size_t t = 0; t < nt && t < piece.cell_label.size(); ++t) cell_region[t] = piece.cell_label[t];
+    for (std::size_t t = 0; t < nt && t < piece.cell_label.size(); ++t)
+      cell_region[t] = piece.cell_label[t];
     for (std::size_t t = 0; t < nt; ++t) {
       for (int k = 0; k < 3; ++k) connectivity[3 * t + k] = mesh.triangles[t][k];
       offsets[t] = static_cast<std::int32_t>(3 * (t + 1));
     }
     std::vector<std::int32_t> point_region(nv, -1), point_jaw(nv, piece.jaw);
-    for (std::size_t i = 0; i < nv && i < piece.point_label.size(); ++i) point_region[i] = piece.point_label[i];
+    for (std::size_t i = 0; i < nv && i < piece.point_label.size(); ++i)
+      point_region[i] = piece.point_label[i];
     xml << "    <Piece NumberOfPoints=\"" << nv << "\" NumberOfPolys=\"" << nt << "\">\n";
     xml << "      <PointData Scalars=\"pressure_MPa\" Vectors=\"force_N\">\n";
     dataArray(xml, "Float64", "pressure_MPa", 1, data.add(pressure));
@@ -90,9 +94,11 @@ void writeVtp(const std::string& path, const std::vector<VtkPiece>& pieces, doub
 void writePvd(const std::string& path, const std::vector<PvdEntry>& entries) {
   std::ofstream out(path);
   if (!out) throw InputError(path, "", -1, "cannot write this file");
-  out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"1.0\" byte_order=\"LittleEndian\">\n  <Collection>\n";
+  out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"1.0\" "
+         "byte_order=\"LittleEndian\">\n  <Collection>\n";
   for (const PvdEntry& e : entries)
-    out << "    <DataSet timestep=\"" << formatNumber(e.time_s) << "\" part=\"0\" file=\"" << e.file << "\"/>\n";
+    out << "    <DataSet timestep=\"" << formatNumber(e.time_s) << "\" part=\"0\" file=\"" << e.file
+        << "\"/>\n";
   out << "  </Collection>\n</VTKFile>\n";
 }
 

@@ -11,20 +11,20 @@
 namespace quern::io {
 
 struct VtkPiece {
-  const TriMesh* mesh = nullptr;   // vertices in the piece's own frame
-  Iso3 X_W = Iso3::Identity();     // maps them to world
+  const TriMesh* mesh = nullptr;  // vertices in the piece's own frame
+  Iso3 X_W = Iso3::Identity();    // maps them to world
   std::vector<double> pressure_MPa;
   std::vector<Vec3> force_N;
-  std::vector<int> point_label;    // label id of each node (region_id in the file)
-  std::vector<int> cell_label;     // label id of each triangle
-  int jaw = 0;                     // 0 upper, 1 lower
+  std::vector<int> point_label;  // label id of each node (region_id in the file)
+  std::vector<int> cell_label;   // label id of each triangle
+  int jaw = 0;                   // 0 upper, 1 lower
 };
 
 void writeVtp(const std::string& path, const std::vector<VtkPiece>& pieces, double length_unit_m);
 
 struct PvdEntry {
   double time_s;
-  std::string file;   // relative to the .pvd
+  std::string file;  // relative to the .pvd
 };
 void writePvd(const std::string& path, const std::vector<PvdEntry>& entries);
 

@@ -21,41 +21,66 @@ YAML::Node loadYamlFile(const std::string& path, const std::string& what) {
 
 const std::vector<std::pair<std::string, double>>& unitsOf(Dimension d) {
   using namespace units;
-  static const std::vector<std::pair<std::string, double>> length{{"m", 1.0}, {"mm", kMillimetre}, {"um", kMicrometre}, {"cm", 1e-2}};
+  static const std::vector<std::pair<std::string, double>> length{
+      {"m", 1.0}, {"mm", kMillimetre}, {"um", kMicrometre}, {"cm", 1e-2}};
   static const std::vector<std::pair<std::string, double>> area{{"m2", 1.0}, {"mm2", 1e-6}};
   static const std::vector<std::pair<std::string, double>> force{{"N", 1.0}, {"kN", 1e3}};
-  static const std::vector<std::pair<std::string, double>> stiffness{{"N_per_m", 1.0}, {"N_per_mm", 1e3}};
-  static const std::vector<std::pair<std::string, double>> pressure_modulus{{"N_per_m3", 1.0}, {"N_per_mm3", 1e9}, {"MPa_per_mm", 1e9}};
-  static const std::vector<std::pair<std::string, double>> pressure{{"Pa", 1.0}, {"kPa", 1e3}, {"MPa", 1e6}};
-  static const std::vector<std::pair<std::string, double>> time{{"s", 1.0}, {"ms", 1e-3}, {"us", 1e-6}};
+  static const std::vector<std::pair<std::string, double>> stiffness{{"N_per_m", 1.0},
+                                                                     {"N_per_mm", 1e3}};
+  static const std::vector<std::pair<std::string, double>> pressure_modulus{
+      {"N_per_m3", 1.0}, {"N_per_mm3", 1e9}, {"MPa_per_mm", 1e9}};
+  static const std::vector<std::pair<std::string, double>> pressure{
+      {"Pa", 1.0}, {"kPa", 1e3}, {"MPa", 1e6}};
+  static const std::vector<std::pair<std::string, double>> time{
+      {"s", 1.0}, {"ms", 1e-3}, {"us", 1e-6}};
   static const std::vector<std::pair<std::string, double>> angle{{"rad", 1.0}, {"deg", kDegree}};
   static const std::vector<std::pair<std::string, double>> mass{{"kg", 1.0}, {"g", 1e-3}};
-  static const std::vector<std::pair<std::string, double>> density{{"kg_per_m3", 1.0}, {"g_per_cm3", 1e3}};
+  static const std::vector<std::pair<std::string, double>> density{{"kg_per_m3", 1.0},
+                                                                   {"g_per_cm3", 1e3}};
   static const std::vector<std::pair<std::string, double>> frequency{{"Hz", 1.0}};
   static const std::vector<std::pair<std::string, double>> rate{{"per_s", 1.0}};
-  static const std::vector<std::pair<std::string, double>> inertia{{"kg_m2", 1.0}, {"kg_mm2", 1e-6}};
-  static const std::vector<std::pair<std::string, double>> velocity{{"m_per_s", 1.0}, {"mm_per_s", 1e-3}};
+  static const std::vector<std::pair<std::string, double>> inertia{{"kg_m2", 1.0},
+                                                                   {"kg_mm2", 1e-6}};
+  static const std::vector<std::pair<std::string, double>> velocity{{"m_per_s", 1.0},
+                                                                    {"mm_per_s", 1e-3}};
   static const std::vector<std::pair<std::string, double>> acceleration{{"m_per_s2", 1.0}};
   static const std::vector<std::pair<std::string, double>> torque{{"N_m", 1.0}, {"N_mm", 1e-3}};
   static const std::vector<std::pair<std::string, double>> none{{"", 1.0}};
   switch (d) {
-    case Dimension::kLength: return length;
-    case Dimension::kArea: return area;
-    case Dimension::kForce: return force;
-    case Dimension::kStiffness: return stiffness;
-    case Dimension::kPressureModulus: return pressure_modulus;
-    case Dimension::kPressure: return pressure;
-    case Dimension::kTime: return time;
-    case Dimension::kAngle: return angle;
-    case Dimension::kMass: return mass;
-    case Dimension::kDensity: return density;
-    case Dimension::kFrequency: return frequency;
-    case Dimension::kRate: return rate;
-    case Dimension::kInertia: return inertia;
-    case Dimension::kVelocity: return velocity;
-    case Dimension::kAcceleration: return acceleration;
-    case Dimension::kTorque: return torque;
-    case Dimension::kDimensionless: return none;
+    case Dimension::kLength:
+      return length;
+    case Dimension::kArea:
+      return area;
+    case Dimension::kForce:
+      return force;
+    case Dimension::kStiffness:
+      return stiffness;
+    case Dimension::kPressureModulus:
+      return pressure_modulus;
+    case Dimension::kPressure:
+      return pressure;
+    case Dimension::kTime:
+      return time;
+    case Dimension::kAngle:
+      return angle;
+    case Dimension::kMass:
+      return mass;
+    case Dimension::kDensity:
+      return density;
+    case Dimension::kFrequency:
+      return frequency;
+    case Dimension::kRate:
+      return rate;
+    case Dimension::kInertia:
+      return inertia;
+    case Dimension::kVelocity:
+      return velocity;
+    case Dimension::kAcceleration:
+      return acceleration;
+    case Dimension::kTorque:
+      return torque;
+    case Dimension::kDimensionless:
+      return none;
   }
   return none;
 }
@@ -80,7 +105,9 @@ YamlMap::YamlMap(YAML::Node node, std::string file, std::string path)
     throw InputError(file_, path_, line(), "expected a map of keys");
 }
 
-bool YamlMap::has(const std::string& key) const { return node_ && node_.IsMap() && node_[key]; }
+bool YamlMap::has(const std::string& key) const {
+  return node_ && node_.IsMap() && node_[key];
+}
 
 int YamlMap::lineOf(const std::string& key) const {
   if (!node_ || !node_.IsMap()) return line();
@@ -108,8 +135,8 @@ void YamlMap::checkRange(double v_si, double factor, const Range& r, const std::
   const bool low = r.min_inclusive ? v_si < r.min : v_si <= r.min;
   if (low || v_si > r.max) {
     std::ostringstream m;
-    m << "value " << v_si / factor << " is out of range: must be " << (r.min_inclusive ? ">= " : "> ")
-      << r.min / factor;
+    m << "value " << v_si / factor << " is out of range: must be "
+      << (r.min_inclusive ? ">= " : "> ") << r.min / factor;
     if (std::isfinite(r.max)) m << " and <= " << r.max / factor;
     throw error(key, m.str());
   }
@@ -161,7 +188,8 @@ std::optional<Vec3> YamlMap::vector(const std::string& name, Dimension d) {
     if (!has(key)) continue;
     used_.insert(key);
     const YAML::Node n = node_[key];
-    if (!n.IsSequence() || n.size() != 3) throw error(key, "expected a list of three numbers [x, y, z]");
+    if (!n.IsSequence() || n.size() != 3)
+      throw error(key, "expected a list of three numbers [x, y, z]");
     return Vec3(toDouble(n[0], key), toDouble(n[1], key), toDouble(n[2], key)) * f;
   }
   if (d != Dimension::kDimensionless && has(name))
@@ -262,7 +290,8 @@ std::vector<YamlMap> YamlMap::mapList(const std::string& key) {
   if (!n.IsSequence()) throw error(key, "expected a list");
   for (std::size_t i = 0; i < n.size(); ++i) {
     if (!n[i].IsMap())
-      throw InputError(file_, dotted(key) + "[" + std::to_string(i) + "]", n[i].Mark().line + 1, "expected a map of keys");
+      throw InputError(file_, dotted(key) + "[" + std::to_string(i) + "]", n[i].Mark().line + 1,
+                       "expected a map of keys");
     out.emplace_back(n[i], file_, dotted(key) + "[" + std::to_string(i) + "]");
   }
   return out;

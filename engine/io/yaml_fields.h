@@ -19,8 +19,23 @@
 namespace quern::io {
 
 enum class Dimension {
-  kLength, kArea, kForce, kStiffness, kPressureModulus, kPressure, kTime, kAngle, kMass, kDensity,
-  kFrequency, kRate, kInertia, kVelocity, kAcceleration, kTorque, kDimensionless
+  kLength,
+  kArea,
+  kForce,
+  kStiffness,
+  kPressureModulus,
+  kPressure,
+  kTime,
+  kAngle,
+  kMass,
+  kDensity,
+  kFrequency,
+  kRate,
+  kInertia,
+  kVelocity,
+  kAcceleration,
+  kTorque,
+  kDimensionless
 };
 
 struct Range {

@@ -44,11 +44,21 @@ TriMesh patch(bool facing_down) {
 
 // Upper jaw: a 40 x 10 x 40 mm box with its top face at y = 0 (world). Lower jaw: `lower` in its
 // frame, placed at height `height` above the world origin.
-Model model(const TriMesh& lower, double height, double upper_offset = 0.0, double lower_offset = 0.0) {
+Model model(const TriMesh& lower, double height, double upper_offset = 0.0,
+            double lower_offset = 0.0) {
   Model m;
-  const TriMesh upper = makeBox(Vec3(-20, -10, -20) * kMm, Vec3(20, 0, 20) * kMm, Eigen::Vector3i(20, 5, 20));
-  m.surfaces.push_back({"R", Jaw::kUpper, ContactSurface(upper, std::vector<double>(upper.vertexCount(), upper_offset)), {}});
-  m.surfaces.push_back({"R", Jaw::kLower, ContactSurface(lower, std::vector<double>(lower.vertexCount(), lower_offset)), {}});
+  const TriMesh upper =
+      makeBox(Vec3(-20, -10, -20) * kMm, Vec3(20, 0, 20) * kMm, Eigen::Vector3i(20, 5, 20));
+  m.surfaces.push_back(
+      {"R",
+       Jaw::kUpper,
+       ContactSurface(upper, std::vector<double>(upper.vertexCount(), upper_offset)),
+       {}});
+  m.surfaces.push_back(
+      {"R",
+       Jaw::kLower,
+       ContactSurface(lower, std::vector<double>(lower.vertexCount(), lower_offset)),
+       {}});
   ContactPairModel pair;
   pair.name = "R";
   m.labels = {"R"};
@@ -66,7 +76,8 @@ TEST(FunctionalSurface, NodesWithinTheBandAndFacingTheAntagonist) {
   EXPECT_EQ(functionalNodes(m, Jaw::kLower, {"R"}, 1.0 * kMm).size(), 36u);
   EXPECT_EQ(functionalNodes(m, Jaw::kLower, {"R"}, 0.4 * kMm).size(), 0u);
   // World positions of the lower nodes, at the initial pose.
-  for (const Vec3& p : functionalNodes(m, Jaw::kLower, {"R"}, 1.0 * kMm)) EXPECT_NEAR(p.y(), 0.5 * kMm, 1e-18);
+  for (const Vec3& p : functionalNodes(m, Jaw::kLower, {"R"}, 1.0 * kMm))
+    EXPECT_NEAR(p.y(), 0.5 * kMm, 1e-18);
   // Other regions are not asked for.
   EXPECT_TRUE(functionalNodes(m, Jaw::kLower, {"LJ"}, 1.0 * kMm).empty());
 }

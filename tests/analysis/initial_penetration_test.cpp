@@ -21,10 +21,10 @@
 namespace quern {
 namespace {
 
-using ::testing::ElementsAre;
-using ::testing::Pair;
 using quern::testing::buildScene;
 using quern::testing::makePart;
+using ::testing::ElementsAre;
+using ::testing::Pair;
 
 constexpr double kMm = 1e-3;
 constexpr double kPi = 3.14159265358979323846;
@@ -41,8 +41,13 @@ constexpr double kOnset_m = 1e-9;
 // With the top above 0 (overlap delta < 0.5 mm): the lower box's 6 x 6 top nodes are delta
 // inside the upper box, and the upper box's 5 x 5 bottom nodes with |x|, |z| < 2.5 are delta
 // inside the lower one; every other node is clear.
-TriMesh upperBox() { return makeBox(Vec3(-5, 0, -5) * kMm, Vec3(5, 5, 5) * kMm, Eigen::Vector3i(10, 5, 10)); }
-TriMesh lowerBox(double top_mm) { return makeBox(Vec3(-2.5, -5, -2.5) * kMm, Vec3(2.5, top_mm, 2.5) * kMm, Eigen::Vector3i(5, 5, 5)); }
+TriMesh upperBox() {
+  return makeBox(Vec3(-5, 0, -5) * kMm, Vec3(5, 5, 5) * kMm, Eigen::Vector3i(10, 5, 10));
+}
+TriMesh lowerBox(double top_mm) {
+  return makeBox(Vec3(-2.5, -5, -2.5) * kMm, Vec3(2.5, top_mm, 2.5) * kMm,
+                 Eigen::Vector3i(5, 5, 5));
+}
 constexpr std::size_t kLowerTopNodes = 36, kUpperBottomNodesInside = 25;
 
 PartSet boxes(double top_mm, const std::string& label = "R") {
@@ -65,7 +70,8 @@ Iso3 moved(const Model& model, double along_vertical_m) {
 }
 
 int labelId(const Model& model, const std::string& label) {
-  return static_cast<int>(std::find(model.labels.begin(), model.labels.end(), label) - model.labels.begin());
+  return static_cast<int>(std::find(model.labels.begin(), model.labels.end(), label) -
+                          model.labels.begin());
 }
 
 TEST(InitialPenetration, CountsTheNodesPastOnsetPerPass) {
@@ -73,12 +79,15 @@ TEST(InitialPenetration, CountsTheNodesPastOnsetPerPass) {
   const io::BuiltModel built = buildScene(boxes(0.3), scenario());
   const PenetrationReport r = initialPenetration(built.model, built.model.lower_body.X_WB0);
   EXPECT_EQ(r.nodes, kLowerTopNodes + kUpperBottomNodesInside);
-  EXPECT_THAT(r.per_pass, ElementsAre(Pair("R: lower nodes", kLowerTopNodes), Pair("R: upper nodes", kUpperBottomNodesInside)));
+  EXPECT_THAT(r.per_pass, ElementsAre(Pair("R: lower nodes", kLowerTopNodes),
+                                      Pair("R: upper nodes", kUpperBottomNodesInside)));
   EXPECT_NEAR(r.deepest_m, delta, kGap_m);
   EXPECT_EQ(r.deepest_label, "R");
   // Every node is delta deep: the deepest is one of them, on the lower top face or the upper
   // bottom face inside the overlap.
-  EXPECT_TRUE(std::abs(r.deepest_p_W.y() - delta) <= kGap_m || std::abs(r.deepest_p_W.y()) <= kGap_m) << r.deepest_p_W.transpose();
+  EXPECT_TRUE(std::abs(r.deepest_p_W.y() - delta) <= kGap_m ||
+              std::abs(r.deepest_p_W.y()) <= kGap_m)
+      << r.deepest_p_W.transpose();
   EXPECT_LE(std::abs(r.deepest_p_W.x()), 2.5 * kMm + kGap_m);
   EXPECT_LE(std::abs(r.deepest_p_W.z()), 2.5 * kMm + kGap_m);
   // The builder reported the same at rest (action: report, so nothing opened).
@@ -136,16 +145,23 @@ TEST(InitialPenetration, OffsetsCountAsOverlap) {
   EXPECT_EQ(r.nodes, kLowerTopNodes + kUpperBottomNodesInside);
   EXPECT_NEAR(r.deepest_m, 0.05 * kMm, kGap_m);
   // Without the offsets the same geometry is clear.
-  EXPECT_EQ(initialPenetration(buildScene(boxes(-0.2), scenario()).model, built.model.lower_body.X_WB0).nodes, 0u);
+  EXPECT_EQ(
+      initialPenetration(buildScene(boxes(-0.2), scenario()).model, built.model.lower_body.X_WB0)
+          .nodes,
+      0u);
 }
 
 TEST(InitialPenetration, DeepestNodeCarriesItsLabel) {
   // One upper tooth T26 over two lower teeth: T36 overlapping 0.2 mm and T37 (a 0.6 x 0.8 mm
   // post between the upper box's grid lines, so no upper node enters it) overlapping 0.5 mm.
   PartSet set;
-  set.parts.push_back(makePart("u26", Jaw::kUpper, "T26", makeBox(Vec3(-5, 0, -5) * kMm, Vec3(10, 5, 5) * kMm, Eigen::Vector3i(15, 5, 10))));
+  set.parts.push_back(
+      makePart("u26", Jaw::kUpper, "T26",
+               makeBox(Vec3(-5, 0, -5) * kMm, Vec3(10, 5, 5) * kMm, Eigen::Vector3i(15, 5, 10))));
   set.parts.push_back(makePart("l36", Jaw::kLower, "T36", lowerBox(0.2)));
-  set.parts.push_back(makePart("l37", Jaw::kLower, "T37", makeBox(Vec3(6.2, -5, -0.4) * kMm, Vec3(6.8, 0.5, 0.4) * kMm, Eigen::Vector3i(1, 5, 1))));
+  set.parts.push_back(makePart(
+      "l37", Jaw::kLower, "T37",
+      makeBox(Vec3(6.2, -5, -0.4) * kMm, Vec3(6.8, 0.5, 0.4) * kMm, Eigen::Vector3i(1, 5, 1))));
   io::Scenario s = scenario();
   io::PairSettings teeth;
   teeth.name = "teeth";
@@ -155,12 +171,14 @@ TEST(InitialPenetration, DeepestNodeCarriesItsLabel) {
   s.pairs = {teeth};
   const io::BuiltModel built = buildScene(set, s);
   const PenetrationReport r = initialPenetration(built.model, built.model.lower_body.X_WB0);
-  EXPECT_THAT(r.per_pass, ElementsAre(Pair("teeth: lower nodes", kLowerTopNodes + 4), Pair("teeth: upper nodes", kUpperBottomNodesInside)));
+  EXPECT_THAT(r.per_pass, ElementsAre(Pair("teeth: lower nodes", kLowerTopNodes + 4),
+                                      Pair("teeth: upper nodes", kUpperBottomNodesInside)));
   EXPECT_NEAR(r.deepest_m, 0.5 * kMm, kGap_m);
   EXPECT_EQ(r.deepest_label, "T37");
   // A top corner of T37, in world coordinates.
   EXPECT_NEAR(r.deepest_p_W.y(), 0.5 * kMm, kGap_m);
-  EXPECT_TRUE(std::abs(r.deepest_p_W.x() - 6.2 * kMm) <= kGap_m || std::abs(r.deepest_p_W.x() - 6.8 * kMm) <= kGap_m);
+  EXPECT_TRUE(std::abs(r.deepest_p_W.x() - 6.2 * kMm) <= kGap_m ||
+              std::abs(r.deepest_p_W.x() - 6.8 * kMm) <= kGap_m);
   EXPECT_NEAR(std::abs(r.deepest_p_W.z()), 0.4 * kMm, kGap_m);
 }
 
@@ -168,15 +186,18 @@ TEST(InitialPenetration, DeepestNodeCarriesItsLabel) {
 // tolerance), and the opening within the tolerance of the closed form.
 void expectSeparation(const Model& m, double tolerance_m, double expected_m) {
   const double d = separationDistance(m, m.lower_body.X_WB0, tolerance_m);
-  EXPECT_EQ(initialPenetration(m, moved(m, -d)).nodes, 0u) << "still overlapping at the returned opening " << d;
-  EXPECT_GT(initialPenetration(m, moved(m, -(d - tolerance_m))).nodes, 0u) << "clear already one tolerance below " << d;
+  EXPECT_EQ(initialPenetration(m, moved(m, -d)).nodes, 0u)
+      << "still overlapping at the returned opening " << d;
+  EXPECT_GT(initialPenetration(m, moved(m, -(d - tolerance_m))).nodes, 0u)
+      << "clear already one tolerance below " << d;
   EXPECT_GE(d, expected_m - kGap_m);
   EXPECT_LE(d, expected_m + tolerance_m + kGap_m);
 }
 
 TEST(SeparationDistance, SmallestOpeningThatClearsEverything) {
   const io::BuiltModel built = buildScene(boxes(0.3), scenario());
-  for (double tolerance : {1e-6, 1e-8, 3e-5}) expectSeparation(built.model, tolerance, 0.3 * kMm - kOnset_m);
+  for (double tolerance : {1e-6, 1e-8, 3e-5})
+    expectSeparation(built.model, tolerance, 0.3 * kMm - kOnset_m);
 }
 
 TEST(SeparationDistance, NoOverlapNeedsNoOpening) {
@@ -186,8 +207,9 @@ TEST(SeparationDistance, NoOverlapNeedsNoOpening) {
 
 TEST(SeparationDistance, OpensAlongTheModelsVerticalAxis) {
   // The clench axis tilted 30 degrees from y in the x-y plane: opening by d lowers the box by
-  // d cos 30 and slides it by d sin 30 (the overlap stays inside the faces), so d = (delta - 1 nm) / cos 30.
-  // The search's first guess (the deepest depth, delta) then still overlaps: it has to widen.
+  // d cos 30 and slides it by d sin 30 (the overlap stays inside the faces), so d = (delta - 1 nm)
+  // / cos 30. The search's first guess (the deepest depth, delta) then still overlaps: it has to
+  // widen.
   io::Scenario s = scenario();
   const double theta = kPi / 6;
   s.clench_axis_W = Vec3(std::sin(theta), std::cos(theta), 0);
@@ -221,7 +243,8 @@ TEST(MinimumGap, SeparatedBoxesGiveTheAnalyticGap) {
   EXPECT_NEAR(minimumGap(m, moved(m, 0.15 * kMm), R, 10 * kMm), 0.25 * kMm, kGap_m);
   EXPECT_NEAR(minimumGap(m, moved(m, -1.0 * kMm), R, 10 * kMm), 1.4 * kMm, kGap_m);
   // Beyond the search distance the surfaces do not face each other.
-  EXPECT_EQ(minimumGap(m, m.lower_body.X_WB0, R, 0.3 * kMm), std::numeric_limits<double>::infinity());
+  EXPECT_EQ(minimumGap(m, m.lower_body.X_WB0, R, 0.3 * kMm),
+            std::numeric_limits<double>::infinity());
   // Overlapping: the gap is minus the depth.
   EXPECT_NEAR(minimumGap(m, moved(m, 0.5 * kMm), R, 10 * kMm), -0.1 * kMm, kGap_m);
 }
@@ -230,7 +253,9 @@ TEST(MinimumGap, IsTakenPastTheOffsets) {
   io::Scenario s = scenario();
   s.regions.push_back({"R", 0.1 * kMm, 0.05 * kMm, false, 0.5});
   const io::BuiltModel built = buildScene(boxes(-0.4), s);
-  EXPECT_NEAR(minimumGap(built.model, built.model.lower_body.X_WB0, labelId(built.model, "R"), 10 * kMm), 0.25 * kMm, kGap_m);
+  EXPECT_NEAR(
+      minimumGap(built.model, built.model.lower_body.X_WB0, labelId(built.model, "R"), 10 * kMm),
+      0.25 * kMm, kGap_m);
 }
 
 TEST(MinimumGap, EachLabelSeesOnlyItsOwnSurfaces) {

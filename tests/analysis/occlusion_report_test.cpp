@@ -17,9 +17,9 @@
 namespace quern {
 namespace {
 
+using quern::testing::IsNearVec;
 using ::testing::ElementsAre;
 using ::testing::IsEmpty;
-using quern::testing::IsNearVec;
 
 // Shares are a handful of products and quotients of forces of ~100 N: each rounds by 1e-16
 // relative, so a percentage is exact to ~1e-13 percentage points.
@@ -42,7 +42,8 @@ Model modelWithVertical() {
 
 // A tooth region carrying `vertical_N` along the clench axis plus a tangential part (which must
 // not count), with its contact centroid at c.
-RegionResult tooth(const std::string& name, double vertical_N, const Vec3& c = Vec3::Zero(), bool has_centroid = true) {
+RegionResult tooth(const std::string& name, double vertical_N, const Vec3& c = Vec3::Zero(),
+                   bool has_centroid = true) {
   RegionResult r;
   r.region = name;
   const Vec3 tangent = kVertical.unitOrthogonal();
@@ -77,20 +78,23 @@ TEST(ToothNumber, ParsesFdiRegionNames) {
   EXPECT_EQ(toothNumber("T11"), 11);
   EXPECT_EQ(toothNumber("T28"), 28);
   EXPECT_EQ(toothNumber("T48"), 48);
-  for (const char* not_a_tooth : {"T9", "T59", "LJ", "T3x", "T30", "T49", "T06", "T", "", "t36", "36", "T360", "X36", "T 6"})
+  for (const char* not_a_tooth :
+       {"T9", "T59", "LJ", "T3x", "T30", "T49", "T06", "T", "", "t36", "36", "T360", "X36", "T 6"})
     EXPECT_FALSE(toothNumber(not_a_tooth).has_value()) << "'" << not_a_tooth << "'";
 }
 
 TEST(OcclusionReport, SharesPerJawSumToOneHundred) {
   const Model model = modelWithVertical();
-  const std::vector<RegionResult> regions{tooth("T36", 30), tooth("T46", 45), tooth("T33", 25), tooth("T16", 10),
-                                          tooth("T26", 30), tooth("T21", 20), tooth("LJ", 500)};  // not a tooth
+  const std::vector<RegionResult> regions{tooth("T36", 30), tooth("T46", 45), tooth("T33", 25),
+                                          tooth("T16", 10), tooth("T26", 30), tooth("T21", 20),
+                                          tooth("LJ", 500)};  // not a tooth
   const OcclusionReport report = reduceOcclusion(model, regions);
   ASSERT_EQ(report.teeth.size(), 6u);  // LJ left out, order kept
   EXPECT_EQ(report.teeth[0].fdi, 36);
   EXPECT_EQ(report.teeth[0].region, &regions[0]);
   EXPECT_EQ(report.teeth[5].region, &regions[5]);
-  const std::map<int, double> expected{{36, 30.0}, {46, 45.0}, {33, 25.0}, {16, 100.0 / 6}, {26, 50.0}, {21, 100.0 / 3}};
+  const std::map<int, double> expected{{36, 30.0},      {46, 45.0}, {33, 25.0},
+                                       {16, 100.0 / 6}, {26, 50.0}, {21, 100.0 / 3}};
   double lower = 0, upper = 0;
   for (const ToothForce& t : report.teeth) {
     EXPECT_EQ(t.jaw, t.fdi / 10 <= 2 ? Jaw::kUpper : Jaw::kLower) << t.fdi;
@@ -123,7 +127,8 @@ TEST(OcclusionReport, LeftRightAndAnteriorPosteriorSplits) {
   EXPECT_EQ(&report.arch(Jaw::kLower), &report.lower);
   EXPECT_EQ(&report.arch(Jaw::kUpper), &report.upper);
   // Anterior is positions 1-3 in every quadrant.
-  const OcclusionReport front = reduceOcclusion(model, {tooth("T41", 10), tooth("T32", 10), tooth("T43", 10), tooth("T34", 30)});
+  const OcclusionReport front = reduceOcclusion(
+      model, {tooth("T41", 10), tooth("T32", 10), tooth("T43", 10), tooth("T34", 30)});
   EXPECT_NEAR(front.lower.anterior_pct, 50.0, kPct);
   EXPECT_NEAR(front.lower.left_pct, 200.0 / 3, kPct);
 }
@@ -133,11 +138,13 @@ TEST(OcclusionReport, CentreOfForceIsTheVerticalForceWeightedMeanOfTheCentroids)
   const Vec3 a(0.02, 0.001, -0.01), b(-0.02, 0.0, -0.01), c(0.0, 0.003, 0.03);
   const std::vector<RegionResult> regions{
       tooth("T36", 30, a), tooth("T46", 10, b), tooth("T31", 60, c),
-      tooth("T47", 40, Vec3(5, 5, 5), false),  // no contact centroid: counts in the shares, not here
+      tooth("T47", 40, Vec3(5, 5, 5),
+            false),  // no contact centroid: counts in the shares, not here
       tooth("T16", 20, Vec3(0.01, 0.02, 0.0))};
   const OcclusionReport report = reduceOcclusion(model, regions);
   EXPECT_TRUE(report.lower.has_centre);
-  EXPECT_THAT(report.lower.centre_of_force_W, IsNearVec(Vec3((30 * a + 10 * b + 60 * c) / 100), kPosition_m));
+  EXPECT_THAT(report.lower.centre_of_force_W,
+              IsNearVec(Vec3((30 * a + 10 * b + 60 * c) / 100), kPosition_m));
   EXPECT_NEAR(report.lower.total_vertical_N, 140.0, kForce_N);
   EXPECT_NEAR(find(report, 47)->share_pct, 100.0 * 40 / 140, kPct);
   EXPECT_TRUE(report.upper.has_centre);
@@ -146,7 +153,8 @@ TEST(OcclusionReport, CentreOfForceIsTheVerticalForceWeightedMeanOfTheCentroids)
 
 TEST(OcclusionReport, AJawWithoutTeethHasNoSharesAndNoCentre) {
   const Model model = modelWithVertical();
-  const OcclusionReport report = reduceOcclusion(model, {tooth("T36", 30, Vec3(0.01, 0, 0)), tooth("RJ", 200)});
+  const OcclusionReport report =
+      reduceOcclusion(model, {tooth("T36", 30, Vec3(0.01, 0, 0)), tooth("RJ", 200)});
   EXPECT_EQ(report.upper.total_vertical_N, 0.0);
   EXPECT_FALSE(report.upper.has_centre);
   EXPECT_EQ(report.upper.left_pct, 0.0);
@@ -162,11 +170,13 @@ Guidance guidance(const std::vector<RegionResult>& regions) {
 
 TEST(Guidance, CanineCarryingHalfTheWorkingSideIsCanineGuidance) {
   // Right excursion: lower right (quadrant 4) carries 100 of 110; its canine 60 of them.
-  const Guidance g = guidance({tooth("T43", 60), tooth("T46", 40), tooth("T36", 10), tooth("T13", 500)});
+  const Guidance g =
+      guidance({tooth("T43", 60), tooth("T46", 40), tooth("T36", 10), tooth("T13", 500)});
   EXPECT_EQ(g.working_side, "right");
   EXPECT_EQ(g.kind, "canine guidance");
   EXPECT_NEAR(g.canine_pct, 60.0, kPct);
-  EXPECT_THAT(g.guiding_teeth, ElementsAre(43, 46));  // the working side only, sorted; upper teeth ignored
+  EXPECT_THAT(g.guiding_teeth,
+              ElementsAre(43, 46));  // the working side only, sorted; upper teeth ignored
   // Exactly half is still canine guidance (at least 50 %).
   const Guidance half = guidance({tooth("T46", 50), tooth("T43", 50)});
   EXPECT_EQ(half.kind, "canine guidance");
@@ -182,7 +192,8 @@ TEST(Guidance, LeftWorkingSide) {
 }
 
 TEST(Guidance, CanineAmongSeveralGuidingTeethIsGroupFunction) {
-  const Guidance g = guidance({tooth("T46", 15), tooth("T45", 25), tooth("T44", 30), tooth("T43", 30), tooth("T36", 5)});
+  const Guidance g = guidance(
+      {tooth("T46", 15), tooth("T45", 25), tooth("T44", 30), tooth("T43", 30), tooth("T36", 5)});
   EXPECT_EQ(g.working_side, "right");
   EXPECT_EQ(g.kind, "group function");
   EXPECT_NEAR(g.canine_pct, 30.0, kPct);
@@ -250,9 +261,16 @@ TEST(LeftDirection, PointsFromTheLowerRightTeethToTheLowerLeftTeeth) {
   // Lower T36 on +x, T46 on -x (4 mm higher), upper teeth above: left is +x, tilted by the
   // height difference of the two teeth's node centroids.
   PartSet set;
-  set.parts.push_back(quern::testing::makePart("u", Jaw::kUpper, "T16", makeBox(Vec3(-0.02, 0, -0.005), Vec3(0.02, 0.005, 0.005), Eigen::Vector3i(2, 1, 1))));
-  set.parts.push_back(quern::testing::makePart("l36", Jaw::kLower, "T36", makeBox(Vec3(0.005, -0.009, -0.005), Vec3(0.015, -0.005, 0.005), Eigen::Vector3i(1, 1, 1))));
-  set.parts.push_back(quern::testing::makePart("l46", Jaw::kLower, "T46", makeBox(Vec3(-0.015, -0.005, -0.005), Vec3(-0.005, -0.001, 0.005), Eigen::Vector3i(1, 1, 1))));
+  set.parts.push_back(quern::testing::makePart(
+      "u", Jaw::kUpper, "T16",
+      makeBox(Vec3(-0.02, 0, -0.005), Vec3(0.02, 0.005, 0.005), Eigen::Vector3i(2, 1, 1))));
+  set.parts.push_back(quern::testing::makePart(
+      "l36", Jaw::kLower, "T36",
+      makeBox(Vec3(0.005, -0.009, -0.005), Vec3(0.015, -0.005, 0.005), Eigen::Vector3i(1, 1, 1))));
+  set.parts.push_back(
+      quern::testing::makePart("l46", Jaw::kLower, "T46",
+                               makeBox(Vec3(-0.015, -0.005, -0.005), Vec3(-0.005, -0.001, 0.005),
+                                       Eigen::Vector3i(1, 1, 1))));
   io::Scenario s;
   s.time.dt_s = 1e-5;
   io::PairSettings teeth;
@@ -262,7 +280,8 @@ TEST(LeftDirection, PointsFromTheLowerRightTeethToTheLowerLeftTeeth) {
   s.pairs = {teeth};
   const io::BuiltModel built = quern::testing::buildScene(set, s);
   // Centroids (0.010, -0.007, 0) and (-0.010, -0.003, 0): the direction (0.020, -0.004, 0).
-  EXPECT_THAT(leftDirection(built.model), IsNearVec(Vec3(Vec3(0.020, -0.004, 0).normalized()), kDirection));
+  EXPECT_THAT(leftDirection(built.model),
+              IsNearVec(Vec3(Vec3(0.020, -0.004, 0).normalized()), kDirection));
   // Without teeth on one side there is no direction.
   PartSet one = set;
   one.parts.pop_back();

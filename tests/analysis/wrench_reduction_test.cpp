@@ -20,7 +20,8 @@ using testing::IsRelNear;
 constexpr double kPosition_m = 1e-15;
 constexpr double kMoment_Nm = 1e-13;
 
-CentralAxis reduce(const std::vector<std::pair<Vec3, Vec3>>& forces_at, const Vec3& about = Vec3::Zero()) {
+CentralAxis reduce(const std::vector<std::pair<Vec3, Vec3>>& forces_at,
+                   const Vec3& about = Vec3::Zero()) {
   Vec3 F = Vec3::Zero(), M = Vec3::Zero();
   for (const auto& [f, r] : forces_at) {
     F += f;
@@ -54,7 +55,8 @@ TEST(WrenchReduction, InvariantsDoNotDependOnTheOrigin) {
   testing::Random rng(2);
   for (int i = 0; i < 200; ++i) {
     std::vector<std::pair<Vec3, Vec3>> system;
-    for (int k = 0; k < 5; ++k) system.push_back({rng.unitVector() * rng.uniform(1, 50), rng.inBall(0.05)});
+    for (int k = 0; k < 5; ++k)
+      system.push_back({rng.unitVector() * rng.uniform(1, 50), rng.inBall(0.05)});
     const Vec3 Q = rng.inBall(0.1);
     const CentralAxis o = reduce(system);
     const CentralAxis q = reduce(system, Q);
@@ -76,7 +78,8 @@ TEST(WrenchReduction, InvariantsDoNotDependOnTheOrigin) {
 
 TEST(WrenchReduction, PureCoupleIsACoupleWithoutActionPoint) {
   // Two opposite 10 N forces 2 cm apart: F = 0, M = 0.2 N m.
-  const CentralAxis a = reduce({{Vec3(10, 0, 0), Vec3(0, 0.01, 0)}, {Vec3(-10, 0, 0), Vec3(0, -0.01, 0)}});
+  const CentralAxis a =
+      reduce({{Vec3(10, 0, 0), Vec3(0, 0.01, 0)}, {Vec3(-10, 0, 0), Vec3(0, -0.01, 0)}});
   EXPECT_EQ(a.kind, ResultantKind::kCouple);
   EXPECT_TRUE(a.r.allFinite());
   EXPECT_TRUE(a.M_c.allFinite());

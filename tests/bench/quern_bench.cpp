@@ -5,10 +5,10 @@
 //
 // Both benchmarks drive the goat model (scenarios/goat_grinding.yaml at edge 0.2 mm) through the
 // same prescribed motion: the lower jaw lifted 15 um into clench and swaying laterally (0.2 mm
-// amplitude, up to 20 mm/s), one step of 10 us per iteration over one full sway. The kernel's candidate lists rebuild as the
-// motion requires. The Bullet benchmark queries, every step, the same candidate nodes (those the
-// kernel keeps within the skin), with an AABB of each node's contact reach, and computes the
-// exact closest point on the triangles Bullet returns.
+// amplitude, up to 20 mm/s), one step of 10 us per iteration over one full sway. The kernel's
+// candidate lists rebuild as the motion requires. The Bullet benchmark queries, every step, the
+// same candidate nodes (those the kernel keeps within the skin), with an AABB of each node's
+// contact reach, and computes the exact closest point on the triangles Bullet returns.
 #include <benchmark/benchmark.h>
 #include <btBulletCollisionCommon.h>
 #include <omp.h>
@@ -16,8 +16,8 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <thread>
@@ -31,12 +31,13 @@ namespace quern {
 namespace {
 
 constexpr double kSeedEdge_mm = 0.2;
-constexpr double kLift_m = 15e-6;          // into clench: penetrations of the order of the seed's
+constexpr double kLift_m = 15e-6;  // into clench: penetrations of the order of the seed's
 constexpr double kSwayAmplitude_m = 0.2e-3;
 constexpr double kSwaySpeed_m_per_s = 0.02;
 constexpr double kStep_s = 1e-5;
 // One full sway: 2 pi A / v_max = 62.8 ms, 6283 steps.
-const long kStepsPerSway = std::lround(2.0 * 3.14159265358979323846 * kSwayAmplitude_m / kSwaySpeed_m_per_s / kStep_s);
+const long kStepsPerSway =
+    std::lround(2.0 * 3.14159265358979323846 * kSwayAmplitude_m / kSwaySpeed_m_per_s / kStep_s);
 // Bullet takes about a second per step: it samples the same sway at 20 evenly spaced poses.
 constexpr long kBulletSamples = 20;
 
@@ -48,7 +49,8 @@ struct SeedModel {
 const SeedModel& seedModel() {
   static const SeedModel model = [] {
     generators::registerProjectGenerators();
-    io::Scenario s = io::loadScenario((std::filesystem::path(QUERN_SOURCE_DIR) / "scenarios" / "goat_grinding.yaml").string());
+    io::Scenario s = io::loadScenario(
+        (std::filesystem::path(QUERN_SOURCE_DIR) / "scenarios" / "goat_grinding.yaml").string());
     YAML::Node overrides;
     overrides["edge_mm"] = kSeedEdge_mm;
     s.generator->overrides = overrides;
@@ -91,7 +93,8 @@ void contactSteps(benchmark::State& state) {
   std::vector<std::vector<int>> rebuilds_seen;
   for (const auto& pair : kernel.passStates()) {
     rebuilds_seen.emplace_back();
-    for (const ContactPassState& pass : pair) rebuilds_seen.back().push_back(pass.candidates.rebuildCount());
+    for (const ContactPassState& pass : pair)
+      rebuilds_seen.back().push_back(pass.candidates.rebuildCount());
   }
   constexpr long kCountEvery = 64;  // counting walks every entry: sample it, outside the timing
   for (auto _ : state) {
@@ -106,7 +109,8 @@ void contactSteps(benchmark::State& state) {
       for (std::size_t k = 0; k < kernel.passStates()[i].size(); ++k) {
         const CandidateList& list = kernel.passStates()[i][k].candidates;
         int& seen = rebuilds_seen[i][k];
-        if (list.rebuildCount() != seen) searched += list.searchedAtLastRebuild(), ++pass_rebuilds, seen = list.rebuildCount();
+        if (list.rebuildCount() != seen)
+          searched += list.searchedAtLastRebuild(), ++pass_rebuilds, seen = list.rebuildCount();
       }
     if (output_step) {
       state.PauseTiming();
@@ -120,16 +124,21 @@ void contactSteps(benchmark::State& state) {
   const double steps = static_cast<double>(state.iterations());
   state.counters["active_nodes"] = active / counted;
   state.counters["candidates"] = candidates / counted;
-  state.counters["rebuilds_per_1000_steps"] = 1000.0 * (kernel.candidateRebuilds() - rebuilds0) / steps;
+  state.counters["rebuilds_per_1000_steps"] =
+      1000.0 * (kernel.candidateRebuilds() - rebuilds0) / steps;
   // Slave nodes one pass's rebuild searched (the others' clearance held), against its node count.
   state.counters["searched_per_pass_rebuild"] = pass_rebuilds > 0 ? searched / pass_rebuilds : 0;
   long walks = 0, shortcuts = 0;
   for (const auto& pair : kernel.passStates())
-    for (const ContactPassState& pass : pair) walks += pass.searches.walks, shortcuts += pass.searches.shortcuts;
-  state.counters["walk_fraction"] = static_cast<double>(walks) / static_cast<double>(walks + shortcuts);
+    for (const ContactPassState& pass : pair)
+      walks += pass.searches.walks, shortcuts += pass.searches.shortcuts;
+  state.counters["walk_fraction"] =
+      static_cast<double>(walks) / static_cast<double>(walks + shortcuts);
 }
 
-void BM_ContactStep_SeedSize(benchmark::State& state) { contactSteps(state); }
+void BM_ContactStep_SeedSize(benchmark::State& state) {
+  contactSteps(state);
+}
 
 // The same steps while another thread (as another process would) keeps one of the two cores
 // busy: a step must not wait for a descheduled OpenMP thread at a barrier per pass.
@@ -175,7 +184,8 @@ class BulletSurface {
     void processTriangle(btVector3* t, int, int index) override {
       ++tested;
       const ClosestOnTriangle q = closestPointOnTriangle(p, Vec3(t[0].x(), t[0].y(), t[0].z()),
-                                                         Vec3(t[1].x(), t[1].y(), t[1].z()), Vec3(t[2].x(), t[2].y(), t[2].z()));
+                                                         Vec3(t[1].x(), t[1].y(), t[1].z()),
+                                                         Vec3(t[2].x(), t[2].y(), t[2].z()));
       const double d2 = (q.point - p).squaredNorm();
       if (d2 < best_d2) best_d2 = d2, triangle = index;
     }
@@ -203,7 +213,8 @@ void bulletPerNodeQuery(benchmark::State& state, bool quantized) {
   const SeedModel& m = seedModel();
   const Model& model = m.built.model;
   std::vector<std::unique_ptr<BulletSurface>> shapes;
-  for (const SurfaceModel& sm : model.surfaces) shapes.push_back(std::make_unique<BulletSurface>(sm.surface, quantized));
+  for (const SurfaceModel& sm : model.surfaces)
+    shapes.push_back(std::make_unique<BulletSurface>(sm.surface, quantized));
   // The kernel supplies the candidate nodes (the same set the contact step examines).
   ContactKernel kernel(model);
   long n = 0;
@@ -229,11 +240,13 @@ void bulletPerNodeQuery(benchmark::State& state, bool quantized) {
         for (int e = 0; e < count; ++e) {
           const int node = entries[e].node;
           const Vec3 p_M = X_MS * slave.node(node);
-          const double reach = slave.nodeOffset(node) + master.surface().maxOffset() + model.integrator.skin_m;
+          const double reach =
+              slave.nodeOffset(node) + master.surface().maxOffset() + model.integrator.skin_m;
           const BulletSurface::Closest c = master.query(p_M, reach);
           tested_here += c.tested;
           if (c.triangle < 0) continue;
-          const double gap = std::sqrt(c.best_d2) - slave.nodeOffset(node) - master.surface().maxOffset();
+          const double gap =
+              std::sqrt(c.best_d2) - slave.nodeOffset(node) - master.surface().maxOffset();
           active_here += gap < 0;
         }
         tested += static_cast<double>(tested_here);
@@ -249,17 +262,23 @@ void bulletPerNodeQuery(benchmark::State& state, bool quantized) {
   state.counters["active_nodes"] = active / steps;
 }
 
-void BM_BulletPerNodeQuery_SeedSize(benchmark::State& state) { bulletPerNodeQuery(state, true); }
-void BM_BulletPerNodeQuery_SeedSize_NonQuantized(benchmark::State& state) { bulletPerNodeQuery(state, false); }
+void BM_BulletPerNodeQuery_SeedSize(benchmark::State& state) {
+  bulletPerNodeQuery(state, true);
+}
+void BM_BulletPerNodeQuery_SeedSize_NonQuantized(benchmark::State& state) {
+  bulletPerNodeQuery(state, false);
+}
 
 // The F1 grinding run (real CT jaw, 27k + 18k triangles, tests/validation/human_f1_grinding.yaml):
 // one simulated second with all its outputs, as `quern run` does it. Target: under 20 s.
 void BM_F1Grinding_OneSecond(benchmark::State& state) {
   generators::registerProjectGenerators();
-  const io::Scenario scenario =
-      io::loadScenario((std::filesystem::path(QUERN_SOURCE_DIR) / "tests" / "validation" / "human_f1_grinding.yaml").string());
+  const io::Scenario scenario = io::loadScenario(
+      (std::filesystem::path(QUERN_SOURCE_DIR) / "tests" / "validation" / "human_f1_grinding.yaml")
+          .string());
   const io::BuiltModel built = io::buildModel(scenario);
-  const std::filesystem::path out = std::filesystem::temp_directory_path() / "quern_bench_f1_grinding";
+  const std::filesystem::path out =
+      std::filesystem::temp_directory_path() / "quern_bench_f1_grinding";
   double simulated = 0;
   for (auto _ : state) {
     io::RunRecorder recorder(built, scenario, out.string());
@@ -277,9 +296,12 @@ void BM_F1Grinding_OneSecond(benchmark::State& state) {
 // with one case at a time and with two: parallel efficiency = T(1 job) / (2 T(2 jobs)), target
 // >= 80 % on 2 cores.
 double sweepSeconds(int jobs) {
-  const std::string out = (std::filesystem::temp_directory_path() / ("quern_bench_sweep_" + std::to_string(jobs))).string();
+  const std::string out =
+      (std::filesystem::temp_directory_path() / ("quern_bench_sweep_" + std::to_string(jobs)))
+          .string();
   const std::string command = std::string(QUERN_BINARY_DIR) + "/quern sweep " + QUERN_SOURCE_DIR +
-                              "/studies/goat_rda_offset_sweep.yaml --threads 1 --jobs " + std::to_string(jobs) + " --out " + out + " > /dev/null 2>&1";
+                              "/studies/goat_rda_offset_sweep.yaml --threads 1 --jobs " +
+                              std::to_string(jobs) + " --out " + out + " > /dev/null 2>&1";
   const auto start = std::chrono::steady_clock::now();
   if (std::system(command.c_str()) != 0) throw std::runtime_error("the sweep failed: " + command);
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -301,9 +323,16 @@ void BM_Sweep9_ParallelEfficiency(benchmark::State& state) {
 
 // Fixed iteration counts: every run measures the same path, rebuilds included.
 BENCHMARK(BM_ContactStep_SeedSize)->Unit(benchmark::kMillisecond)->Iterations(kStepsPerSway);
-BENCHMARK(BM_ContactStep_SeedSize_OneCoreBusy)->Unit(benchmark::kMillisecond)->Iterations(kStepsPerSway)->UseRealTime();
-BENCHMARK(BM_BulletPerNodeQuery_SeedSize)->Unit(benchmark::kMillisecond)->Iterations(kBulletSamples);
-BENCHMARK(BM_BulletPerNodeQuery_SeedSize_NonQuantized)->Unit(benchmark::kMillisecond)->Iterations(kBulletSamples);
+BENCHMARK(BM_ContactStep_SeedSize_OneCoreBusy)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(kStepsPerSway)
+    ->UseRealTime();
+BENCHMARK(BM_BulletPerNodeQuery_SeedSize)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(kBulletSamples);
+BENCHMARK(BM_BulletPerNodeQuery_SeedSize_NonQuantized)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(kBulletSamples);
 BENCHMARK(BM_F1Grinding_OneSecond)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
 BENCHMARK(BM_Sweep9_ParallelEfficiency)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 

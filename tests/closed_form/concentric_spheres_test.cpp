@@ -17,7 +17,7 @@ using testing::buildScene;
 using testing::makePart;
 
 constexpr double kRadius_m = 10e-3;
-constexpr double kClearance_m = 10e-6;   // the ball starts 10 um clear of the socket all round
+constexpr double kClearance_m = 10e-6;  // the ball starts 10 um clear of the socket all round
 constexpr double kLoad_N = 100.0;
 // The issue's bound: the line of action within 0.01 mm of the centre.
 constexpr double kAxisTolerance_m = 1e-5;
@@ -26,7 +26,8 @@ double axisMissDistance(const Vec3& push_direction) {
   const Vec3 centre(0.01, -0.02, 0.005);
   PartSet parts;
   // Socket finer than the ball, so that each ball node sees a locally spherical socket.
-  parts.parts.push_back(makePart("socket", Jaw::kUpper, "R", makeSphericalShell(centre, kRadius_m + kClearance_m, 14e-3, 6)));
+  parts.parts.push_back(makePart("socket", Jaw::kUpper, "R",
+                                 makeSphericalShell(centre, kRadius_m + kClearance_m, 14e-3, 6)));
   parts.parts.push_back(makePart("ball", Jaw::kLower, "R", makeIcosphere(centre, kRadius_m, 5)));
   io::Scenario s;
   s.mass.density_kg_per_m3 = 7800.0;
@@ -57,7 +58,8 @@ double axisMissDistance(const Vec3& push_direction) {
 }
 
 TEST(ConcentricSpheres, ResultantPassesThroughTheCentre) {
-  for (const Vec3& dir : {Vec3(0, 1, 0), Vec3(1, 2, 3), Vec3(-0.3, -1, 0.2)}) EXPECT_LT(axisMissDistance(dir), kAxisTolerance_m) << dir.transpose();
+  for (const Vec3& dir : {Vec3(0, 1, 0), Vec3(1, 2, 3), Vec3(-0.3, -1, 0.2)})
+    EXPECT_LT(axisMissDistance(dir), kAxisTolerance_m) << dir.transpose();
 }
 
 }  // namespace

@@ -23,12 +23,15 @@ constexpr long kSteps = 100000;
 
 TEST(Energy, UndampedContactConservesEnergy) {
   PartSet parts;
-  parts.parts.push_back(makePart("plane", Jaw::kUpper, "R", makeBox(Vec3(-0.03, -0.01, -0.03), Vec3(0.03, 0, 0.03), {4, 1, 4})));
+  parts.parts.push_back(
+      makePart("plane", Jaw::kUpper, "R",
+               makeBox(Vec3(-0.03, -0.01, -0.03), Vec3(0.03, 0, 0.03), {4, 1, 4})));
   // The load rests the block slightly inside the plane; it oscillates about that rest.
   const double n_nodes = 11 * 11;
   const double rest = kLoad_N / (n_nodes * kStiffness_N_per_m);
-  parts.parts.push_back(makePart("block", Jaw::kLower, "R",
-                                 makeBox(Vec3(-0.005, -rest, -0.005), Vec3(0.005, 0.004 - rest, 0.005), {10, 2, 10})));
+  parts.parts.push_back(makePart(
+      "block", Jaw::kLower, "R",
+      makeBox(Vec3(-0.005, -rest, -0.005), Vec3(0.005, 0.004 - rest, 0.005), {10, 2, 10})));
   io::Scenario s;
   s.mass.density_kg_per_m3 = 7800.0;
   s.default_mode = io::ContactMode::kLowerNodes;
@@ -48,7 +51,8 @@ TEST(Energy, UndampedContactConservesEnergy) {
   // Vertical and rocking motion whose amplitude stays below the rest penetration, so every node
   // remains in contact and the system stays linear.
   const double amplitude = 0.3 * rest;
-  sim.setVelocity(Vec3(0, amplitude * omega, 0), Vec3(0.3 * rest / 0.005 * omega, 0, 0.2 * rest / 0.005 * omega));
+  sim.setVelocity(Vec3(0, amplitude * omega, 0),
+                  Vec3(0.3 * rest / 0.005 * omega, 0, 0.2 * rest / 0.005 * omega));
   const Vec3 load_W(0, -kLoad_N, 0);
   const Vec3 p_LC = built.model.loads[0].p_LN;
   const Vec3 p_WC0 = built.model.lower_body.X_WB0 * p_LC;

@@ -21,14 +21,17 @@ constexpr double kBlockHalf_m = 5e-3;
 constexpr int kCellsPerSide = 10;               // 11 x 11 = 121 bottom nodes
 constexpr double kStiffness_N_per_m = 60000.0;  // the seed's per-node stiffness
 constexpr double kLoad_N = 50.0;
-const Vec3 kCentre_W(0.02, 0.0, 0.01);          // off the origin so the action point is not trivial
+const Vec3 kCentre_W(0.02, 0.0, 0.01);  // off the origin so the action point is not trivial
 
 io::BuiltModel punchModel(StiffnessLaw law, double pressure_N_per_m3) {
   PartSet parts;
-  parts.parts.push_back(makePart("ground", Jaw::kUpper, "R", makeBox(Vec3(-0.05, -0.01, -0.05), Vec3(0.05, 0.0, 0.05), {4, 1, 4})));
+  parts.parts.push_back(
+      makePart("ground", Jaw::kUpper, "R",
+               makeBox(Vec3(-0.05, -0.01, -0.05), Vec3(0.05, 0.0, 0.05), {4, 1, 4})));
   const Vec3 lo = kCentre_W + Vec3(-kBlockHalf_m, 0.0, -kBlockHalf_m);
   const Vec3 hi = kCentre_W + Vec3(kBlockHalf_m, 4e-3, kBlockHalf_m);
-  parts.parts.push_back(makePart("block", Jaw::kLower, "R", makeBox(lo, hi, {kCellsPerSide, 2, kCellsPerSide})));
+  parts.parts.push_back(
+      makePart("block", Jaw::kLower, "R", makeBox(lo, hi, {kCellsPerSide, 2, kCellsPerSide})));
 
   io::Scenario s;
   s.mass.density_kg_per_m3 = 7800.0;
@@ -76,9 +79,11 @@ TEST(FlatPunch, SettlesAtLoadOverNodesTimesStiffness) {
   EXPECT_THAT(r.axis.F, testing::IsNearVec(Vec3(0, -kLoad_N, 0), 1e-9 * kLoad_N));
   // The central axis is the vertical through the centroid of the bottom face; its point nearest
   // the origin is (x_c, 0, z_c). 1e-9 of the block size, as for the penetration.
-  EXPECT_THAT(r.axis.r, testing::IsNearVec(Vec3(kCentre_W.x(), 0, kCentre_W.z()), 1e-9 * kBlockHalf_m));
+  EXPECT_THAT(r.axis.r,
+              testing::IsNearVec(Vec3(kCentre_W.x(), 0, kCentre_W.z()), 1e-9 * kBlockHalf_m));
   // The contact points are the block's bottom nodes, a penetration below the plane.
-  EXPECT_THAT(r.centroid_W, testing::IsNearVec(Vec3(kCentre_W - expected * Vec3::UnitY()), 1e-9 * kBlockHalf_m));
+  EXPECT_THAT(r.centroid_W,
+              testing::IsNearVec(Vec3(kCentre_W - expected * Vec3::UnitY()), 1e-9 * kBlockHalf_m));
   ASSERT_TRUE(r.has_pierce);
   EXPECT_THAT(r.pierce_W, testing::IsNearVec(kCentre_W, 1e-9 * kBlockHalf_m));
   EXPECT_EQ(r.contact_nodes, 121);

@@ -17,14 +17,14 @@ using testing::makePart;
 
 constexpr double kGravity_m_per_s2 = 9.81;
 constexpr double kDensity_kg_per_m3 = 7800.0;
-constexpr double kHalf_m = 5e-3;         // block 10 x 4 x 10 mm
+constexpr double kHalf_m = 5e-3;  // block 10 x 4 x 10 mm
 constexpr double kHeight_m = 4e-3;
 constexpr int kNodesPerSide = 11;
 constexpr double kStiffness_N_per_m = 1e5;
 constexpr double kDuration_s = 0.1;
 
 struct SlideResult {
-  double displacement_m;      // along the slope, down-hill positive
+  double displacement_m;  // along the slope, down-hill positive
   double acceleration_m_per_s2;
 };
 
@@ -34,16 +34,19 @@ SlideResult slide(double mu, double tan_theta) {
   // The incline rises toward -x: rotating a flat ground by +theta about z lifts +x, so gravity
   // pulls the block toward -x along the slope.
   PartSet parts;
-  parts.parts.push_back(makePart("incline", Jaw::kUpper, "R",
-                                 transformed(makeBox(Vec3(-0.05, -0.01, -0.05), Vec3(0.05, 0.0, 0.05), {4, 1, 4}), X_WI)));
+  parts.parts.push_back(makePart(
+      "incline", Jaw::kUpper, "R",
+      transformed(makeBox(Vec3(-0.05, -0.01, -0.05), Vec3(0.05, 0.0, 0.05), {4, 1, 4}), X_WI)));
   const double mass = kDensity_kg_per_m3 * (2 * kHalf_m) * (2 * kHalf_m) * kHeight_m;
   const double n_nodes = kNodesPerSide * kNodesPerSide;
   // Start at the static penetration so the normal force does not ring.
   const double sink = mass * kGravity_m_per_s2 * std::cos(theta) / (n_nodes * kStiffness_N_per_m);
   const Iso3 X_WB = X_WI * Eigen::Translation3d(0, -sink, 0);
-  parts.parts.push_back(makePart("block", Jaw::kLower, "R",
-                                 transformed(makeBox(Vec3(-kHalf_m, 0, -kHalf_m), Vec3(kHalf_m, kHeight_m, kHalf_m),
-                                                     {kNodesPerSide - 1, 2, kNodesPerSide - 1}), X_WB)));
+  parts.parts.push_back(
+      makePart("block", Jaw::kLower, "R",
+               transformed(makeBox(Vec3(-kHalf_m, 0, -kHalf_m), Vec3(kHalf_m, kHeight_m, kHalf_m),
+                                   {kNodesPerSide - 1, 2, kNodesPerSide - 1}),
+                           X_WB)));
   io::Scenario s;
   s.mass.density_kg_per_m3 = kDensity_kg_per_m3;
   s.default_mode = io::ContactMode::kLowerNodes;
@@ -68,7 +71,8 @@ SlideResult slide(double mu, double tan_theta) {
   }
   const double d = (sim.X_WL().translation() - start).dot(downhill_W);
   // The acceleration over the second half, after the stick springs have loaded.
-  const double a = (sim.linearVelocity_W().dot(downhill_W) - v_half) / (sim.time_s() - static_cast<double>(half) * built.model.integrator.dt_s);
+  const double a = (sim.linearVelocity_W().dot(downhill_W) - v_half) /
+                   (sim.time_s() - static_cast<double>(half) * built.model.integrator.dt_s);
   return {d, a};
 }
 
@@ -76,7 +80,8 @@ class Incline : public ::testing::TestWithParam<double> {};
 
 // Below the threshold the block may only shift by the elastic stretch of the stick springs,
 // at most about twice m g sin(theta) / (N k_t) ~ 0.05 um here; 1 um separates that clearly from
-// sliding, which covers 0.14 mm (mu = 0.3) and 10 um (mu = 0.02) in 0.1 s at 1 % above the threshold.
+// sliding, which covers 0.14 mm (mu = 0.3) and 10 um (mu = 0.02) in 0.1 s at 1 % above the
+// threshold.
 constexpr double kStickBound_m = 1e-6;
 
 TEST_P(Incline, HoldsJustBelowTheFrictionAngle) {

@@ -12,7 +12,7 @@ namespace {
 using testing::buildScene;
 using testing::makePart;
 
-constexpr double kOffsetUpper_m = 0.5e-3;   // two cartilage layers, as on the seed's joints
+constexpr double kOffsetUpper_m = 0.5e-3;  // two cartilage layers, as on the seed's joints
 constexpr double kOffsetLower_m = 0.9e-3;
 // The block's edges fall between the plane's 5 mm grid lines, so no node sits on an edge.
 constexpr double kBlockHalf_m = 4.5e-3;
@@ -28,8 +28,13 @@ struct Probe {
 
 Probe probe(double gap_m) {
   PartSet parts;
-  parts.parts.push_back(makePart("plane", Jaw::kUpper, "R", makeBox(Vec3(-0.02, -0.01, -0.02), Vec3(0.02, 0, 0.02), {8, 1, 8})));
-  parts.parts.push_back(makePart("block", Jaw::kLower, "R", makeBox(Vec3(-kBlockHalf_m, gap_m, -kBlockHalf_m), Vec3(kBlockHalf_m, gap_m + 0.004, kBlockHalf_m), {5, 2, 5})));
+  parts.parts.push_back(
+      makePart("plane", Jaw::kUpper, "R",
+               makeBox(Vec3(-0.02, -0.01, -0.02), Vec3(0.02, 0, 0.02), {8, 1, 8})));
+  parts.parts.push_back(
+      makePart("block", Jaw::kLower, "R",
+               makeBox(Vec3(-kBlockHalf_m, gap_m, -kBlockHalf_m),
+                       Vec3(kBlockHalf_m, gap_m + 0.004, kBlockHalf_m), {5, 2, 5})));
   io::Scenario s;
   s.regions.push_back({"R", kOffsetUpper_m, kOffsetLower_m});
   s.time.dt_s = 1e-6;
@@ -64,8 +69,12 @@ TEST(Offsets, ContactStartsAtTheSumOfTheOffsets) {
 TEST(Offsets, WithoutOffsetsContactStartsAtTouch) {
   // Regression guard for the offset bookkeeping: the same geometry with zero offsets.
   PartSet parts;
-  parts.parts.push_back(makePart("plane", Jaw::kUpper, "R", makeBox(Vec3(-0.02, -0.01, -0.02), Vec3(0.02, 0, 0.02), {8, 1, 8})));
-  parts.parts.push_back(makePart("block", Jaw::kLower, "R", makeBox(Vec3(-kBlockHalf_m, -kStep_m, -kBlockHalf_m), Vec3(kBlockHalf_m, 0.004, kBlockHalf_m), {5, 2, 5})));
+  parts.parts.push_back(
+      makePart("plane", Jaw::kUpper, "R",
+               makeBox(Vec3(-0.02, -0.01, -0.02), Vec3(0.02, 0, 0.02), {8, 1, 8})));
+  parts.parts.push_back(makePart("block", Jaw::kLower, "R",
+                                 makeBox(Vec3(-kBlockHalf_m, -kStep_m, -kBlockHalf_m),
+                                         Vec3(kBlockHalf_m, 0.004, kBlockHalf_m), {5, 2, 5})));
   io::Scenario s;
   s.time.dt_s = 1e-6;
   s.time.duration_s = 1e-6;

@@ -24,14 +24,16 @@ TriMesh triangleSoup(testing::Random& rng, int n) {
   TriMesh m;
   for (int i = 0; i < n; ++i) {
     const Vec3 centre = rng.inBox(Vec3::Constant(-0.01), Vec3::Constant(0.01));
-    for (int k = 0; k < 3; ++k) m.vertices.push_back(centre + rng.inBox(Vec3::Constant(-2e-3), Vec3::Constant(2e-3)));
+    for (int k = 0; k < 3; ++k)
+      m.vertices.push_back(centre + rng.inBox(Vec3::Constant(-2e-3), Vec3::Constant(2e-3)));
     m.triangles.emplace_back(3 * i, 3 * i + 1, 3 * i + 2);
   }
   return m;
 }
 
 std::vector<TriMesh> testMeshes(testing::Random& rng) {
-  return {makeIcosphere(Vec3(1e-3, 0, -2e-3), 0.01, 3), makeBox(Vec3(-0.01, -0.005, -0.002), Vec3(0.01, 0.005, 0.002), Eigen::Vector3i(8, 4, 2)),
+  return {makeIcosphere(Vec3(1e-3, 0, -2e-3), 0.01, 3),
+          makeBox(Vec3(-0.01, -0.005, -0.002), Vec3(0.01, 0.005, 0.002), Eigen::Vector3i(8, 4, 2)),
           triangleSoup(rng, 400), makeSphericalShell(Vec3::Zero(), 0.006, 0.01, 2)};
 }
 
@@ -49,7 +51,8 @@ TEST(AabbTree, ClosestEqualsBruteForce) {
         // Same corners, same arithmetic: the squared distance is bitwise the brute-force minimum
         // (the triangle may differ only on an exact tie).
         EXPECT_EQ(hit.distance_sq, brute) << "leaf " << leaf << ", point " << i;
-        const Vec3 a = mesh.corner(hit.triangle, 0), b = mesh.corner(hit.triangle, 1), c = mesh.corner(hit.triangle, 2);
+        const Vec3 a = mesh.corner(hit.triangle, 0), b = mesh.corner(hit.triangle, 1),
+                   c = mesh.corner(hit.triangle, 2);
         EXPECT_EQ(squaredDistanceToTriangle(p, a, b, c), hit.distance_sq);
         EXPECT_EQ((hit.closest.point - p).squaredNorm(), hit.distance_sq);
       }
@@ -70,7 +73,8 @@ TEST(AabbTree, MaxDistanceCutsOffFartherTriangles) {
       ASSERT_TRUE(beyond.found()) << i;
       EXPECT_EQ(beyond.distance_sq, tree.closest(p).distance_sq);
       const AabbTree::Hit short_of = tree.closest(p, d * (1 - 1e-12));
-      EXPECT_FALSE(short_of.found()) << i << ": d = " << d << ", got " << std::sqrt(short_of.distance_sq);
+      EXPECT_FALSE(short_of.found())
+          << i << ": d = " << d << ", got " << std::sqrt(short_of.distance_sq);
       EXPECT_EQ(short_of.triangle, -1);
     }
     // Zero reach finds nothing even on the surface.
@@ -104,7 +108,8 @@ std::vector<double> bruteForceCrossings(const TriMesh& mesh, const Vec3& p0, con
     if (den == 0.0) continue;
     const double si = n.dot(a - p0) / den;
     const Vec3 x = p0 + si * d;
-    const double e0 = (b - a).cross(x - a).dot(n), e1 = (c - b).cross(x - b).dot(n), e2 = (a - c).cross(x - c).dot(n);
+    const double e0 = (b - a).cross(x - a).dot(n), e1 = (c - b).cross(x - b).dot(n),
+                 e2 = (a - c).cross(x - c).dot(n);
     if (e0 >= 0 && e1 >= 0 && e2 >= 0) s.push_back(si);
   }
   std::sort(s.begin(), s.end());
@@ -177,7 +182,9 @@ TEST(AabbTree, IntersectLineEqualsBruteForceOnTriangleSoup) {
       EXPECT_NEAR(hits[k].s, expected[k], 1e-15) << "line " << i;
       const Vec3 x = p0 + hits[k].s * d;
       const int t = hits[k].triangle;
-      EXPECT_LT(squaredDistanceToTriangle(x, mesh.corner(t, 0), mesh.corner(t, 1), mesh.corner(t, 2)), 1e-28);
+      EXPECT_LT(
+          squaredDistanceToTriangle(x, mesh.corner(t, 0), mesh.corner(t, 1), mesh.corner(t, 2)),
+          1e-28);
     }
   }
 }

@@ -31,10 +31,12 @@ struct Surfaces {
 Surfaces makeSurfaces(testing::Random& rng) {
   const TriMesh box = makeBox(kLo, kHi, Eigen::Vector3i(8, 2, 8));
   std::vector<double> master_offsets;
-  for (std::size_t i = 0; i < box.vertexCount(); ++i) master_offsets.push_back(rng.uniform(0.0, 3e-4));
+  for (std::size_t i = 0; i < box.vertexCount(); ++i)
+    master_offsets.push_back(rng.uniform(0.0, 3e-4));
   const TriMesh ball = makeIcosphere(Vec3::Zero(), 0.004, 3);
   std::vector<double> slave_offsets;
-  for (std::size_t i = 0; i < ball.vertexCount(); ++i) slave_offsets.push_back(rng.uniform(0.0, 2e-4));
+  for (std::size_t i = 0; i < ball.vertexCount(); ++i)
+    slave_offsets.push_back(rng.uniform(0.0, 2e-4));
   return {ContactSurface(box, master_offsets), ContactSurface(ball, slave_offsets)};
 }
 
@@ -59,10 +61,12 @@ TEST(CandidateList, RebuildListsExactlyTheNodesUnderTheSkin) {
     std::size_t e = 0;
     for (std::size_t i = 0; i < s.slave.nodeCount(); ++i) {
       const Vec3 p_M = X_MS * s.slave.node(i);
-      const double bound = testing::boxSignedDistance(p_M, kLo, kHi) - s.slave.nodeOffset(i) - s.master.maxOffset();
+      const double bound =
+          testing::boxSignedDistance(p_M, kLo, kHi) - s.slave.nodeOffset(i) - s.master.maxOffset();
       const bool listed = e < list.entries.size() && list.entries[e].node == int(i);
       if (std::abs(bound - kSkin_m) > kRounding_m) {
-        EXPECT_EQ(listed, bound < kSkin_m) << "trial " << trial << ", node " << i << ", bound " << bound;
+        EXPECT_EQ(listed, bound < kSkin_m)
+            << "trial " << trial << ", node " << i << ", bound " << bound;
       }
       if (!listed) continue;
       const CandidateList::Entry& entry = list.entries[e++];
@@ -71,7 +75,9 @@ TEST(CandidateList, RebuildListsExactlyTheNodesUnderTheSkin) {
       EXPECT_EQ(entry.checked_at_m, 0.0);
       // The stored triangle is a closest one.
       const TriMesh& m = s.master.mesh();
-      const double d2 = squaredDistanceToTriangle(p_M, m.corner(entry.triangle, 0), m.corner(entry.triangle, 1), m.corner(entry.triangle, 2));
+      const double d2 =
+          squaredDistanceToTriangle(p_M, m.corner(entry.triangle, 0), m.corner(entry.triangle, 1),
+                                    m.corner(entry.triangle, 2));
       EXPECT_EQ(d2, testing::bruteForceDistanceSq(m, p_M));
       // Everything listed is examined at the next evaluation.
       EXPECT_TRUE(list.due(entry));
@@ -87,7 +93,8 @@ TEST(CandidateList, EntriesAreSortedByNode) {
   CandidateList list;
   list.rebuild(s.slave, s.master, poseAbove(rng, -5e-5), kSkin_m);
   ASSERT_GT(list.entries.size(), 5u);
-  for (std::size_t k = 1; k < list.entries.size(); ++k) EXPECT_LT(list.entries[k - 1].node, list.entries[k].node);
+  for (std::size_t k = 1; k < list.entries.size(); ++k)
+    EXPECT_LT(list.entries[k - 1].node, list.entries[k].node);
 }
 
 TEST(CandidateList, FarAwayGivesAnEmptyList) {
@@ -114,7 +121,8 @@ TEST(CandidateList, DeeplyPenetratingNodesAreListed) {
   std::size_t e = 0;
   for (std::size_t i = 0; i < s.slave.nodeCount(); ++i) {
     const Vec3 p_M = X_MS * s.slave.node(i);
-    const double bound = testing::boxSignedDistance(p_M, kLo, kHi) - s.slave.nodeOffset(i) - s.master.maxOffset();
+    const double bound =
+        testing::boxSignedDistance(p_M, kLo, kHi) - s.slave.nodeOffset(i) - s.master.maxOffset();
     const bool listed = e < list.entries.size() && list.entries[e].node == int(i);
     if (listed) ++e;
     if (bound < kSkin_m - kRounding_m) {
@@ -123,9 +131,11 @@ TEST(CandidateList, DeeplyPenetratingNodesAreListed) {
     }
   }
   EXPECT_GT(expected, 0);
-  EXPECT_TRUE(missing.empty()) << missing.size() << " of " << expected << " nodes under the skin are missing, e.g. node "
-                               << missing.front() << " at depth "
-                               << -testing::boxSignedDistance(X_MS * s.slave.node(missing.front()), kLo, kHi);
+  EXPECT_TRUE(missing.empty()) << missing.size() << " of " << expected
+                               << " nodes under the skin are missing, e.g. node " << missing.front()
+                               << " at depth "
+                               << -testing::boxSignedDistance(X_MS * s.slave.node(missing.front()),
+                                                              kLo, kHi);
 }
 
 TEST(CandidateList, StaleOnceTheMotionSinceTheBuildReachesTheSkin) {

@@ -57,11 +57,14 @@ TEST(ContactSurface, BoxCornerRegionsSignFromVertexPseudoNormal) {
   // pseudo-normal gets these right (each face normal alone would call some of them inside).
   const ContactSurface s = boxSurface(Eigen::Vector3i(1, 1, 1));
   for (int corner = 0; corner < 8; ++corner) {
-    const Vec3 v((corner & 1) ? kHi.x() : kLo.x(), (corner & 2) ? kHi.y() : kLo.y(), (corner & 4) ? kHi.z() : kLo.z());
+    const Vec3 v((corner & 1) ? kHi.x() : kLo.x(), (corner & 2) ? kHi.y() : kLo.y(),
+                 (corner & 4) ? kHi.z() : kLo.z());
     const Vec3 out = (v - 0.5 * (kLo + kHi)).cwiseSign();
     for (double eps : {1e-9, 1e-6, 1e-3}) {
-      EXPECT_GT(s.closestByTree(v + eps * out.normalized(), kInf).signed_distance, 0.0) << corner << " " << eps;
-      EXPECT_LT(s.closestByTree(v - eps * out.normalized(), kInf).signed_distance, 0.0) << corner << " " << eps;
+      EXPECT_GT(s.closestByTree(v + eps * out.normalized(), kInf).signed_distance, 0.0)
+          << corner << " " << eps;
+      EXPECT_LT(s.closestByTree(v - eps * out.normalized(), kInf).signed_distance, 0.0)
+          << corner << " " << eps;
     }
   }
 }
@@ -170,7 +173,8 @@ TEST(ContactSurface, NodeVectorAreasCloseOnAClosedSurface) {
 
 TEST(ContactSurface, BoundingSphereContainsEveryNode) {
   const ContactSurface s(makeIcosphere(Vec3(0.01, 0.02, 0.03), 0.005, 2), {});
-  for (std::size_t i = 0; i < s.nodeCount(); ++i) EXPECT_LE((s.node(i) - s.boundCentre()).norm(), s.boundRadius());
+  for (std::size_t i = 0; i < s.nodeCount(); ++i)
+    EXPECT_LE((s.node(i) - s.boundCentre()).norm(), s.boundRadius());
   // About the box centre of a sphere it is the sphere, give or take the box centre's offset.
   EXPECT_NEAR(s.boundRadius(), 0.005, 1e-4);
 }
@@ -183,7 +187,8 @@ TEST(ContactSurface, OpenPatchIsOneSided) {
   const ContactSurface s(patch, {});
   EXPECT_NEAR(s.closestByTree(Vec3(0.004, 0.006, 2e-3), kInf).signed_distance, 2e-3, kExact_m);
   EXPECT_NEAR(s.closestByTree(Vec3(0.004, 0.006, -2e-3), kInf).signed_distance, -2e-3, kExact_m);
-  EXPECT_THAT(s.closestByTree(Vec3(0.004, 0.006, -2e-3), kInf).normal, IsNearVec(Vec3::UnitZ(), 1e-12));
+  EXPECT_THAT(s.closestByTree(Vec3(0.004, 0.006, -2e-3), kInf).normal,
+              IsNearVec(Vec3::UnitZ(), 1e-12));
   // Past the boundary edge, in front: the boundary edge's normal is the face's, still positive.
   EXPECT_GT(s.closestByTree(Vec3(0.015, 0.005, 1e-3), kInf).signed_distance, 0.0);
 }
@@ -249,7 +254,8 @@ TEST(ContactSurface, WalkMatchesTreeOnABoxFromStartsOnTheNearestFace) {
     if (triangleNormal(mesh, start).dot(face_normal) < 0.99) continue;  // another face
     const SurfacePoint walk = s.closestByWalk(p, start, 1000);
     ASSERT_TRUE(walk.found());
-    EXPECT_EQ(std::abs(walk.signed_distance), std::abs(tree.signed_distance)) << p.transpose() << " from " << start;
+    EXPECT_EQ(std::abs(walk.signed_distance), std::abs(tree.signed_distance))
+        << p.transpose() << " from " << start;
     EXPECT_EQ(walk.signed_distance > 0, tree.signed_distance > 0);
     ++tested;
   }
@@ -271,7 +277,8 @@ TEST(ContactSurface, WalkFromAnAdjacentFaceCanDescendIntoTheOppositeFace) {
   const SurfacePoint walk = s.closestByWalk(p, start.triangle, 1000);
   ASSERT_TRUE(walk.found());
   EXPECT_NEAR(tree.signed_distance, p.z() - kHi.z(), kExact_m);
-  EXPECT_NEAR(walk.signed_distance, -(p.z() - kLo.z()), kExact_m) << "walk ended on triangle " << walk.triangle;
+  EXPECT_NEAR(walk.signed_distance, -(p.z() - kLo.z()), kExact_m)
+      << "walk ended on triangle " << walk.triangle;
   EXPECT_LT(triangleNormal(mesh, walk.triangle).z(), -0.99);  // on the -z face
 }
 

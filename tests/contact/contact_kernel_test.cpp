@@ -43,8 +43,10 @@ std::unique_ptr<Scene> makeScene(const Iso3& G = Iso3::Identity(), double dampin
   auto scene = std::make_unique<Scene>();
   scene->G = G;
   Model& m = scene->model;
-  const TriMesh upper = transformed(makeBox(Vec3(-6, -2, -6) * kMm, Vec3(6, 0, 6) * kMm, Eigen::Vector3i(6, 1, 6)), G);
-  const TriMesh lower = makeBox(Vec3(-5, -1, -5) * kMm, Vec3(5, 1, 5) * kMm, Eigen::Vector3i(5, 1, 5));
+  const TriMesh upper = transformed(
+      makeBox(Vec3(-6, -2, -6) * kMm, Vec3(6, 0, 6) * kMm, Eigen::Vector3i(6, 1, 6)), G);
+  const TriMesh lower =
+      makeBox(Vec3(-5, -1, -5) * kMm, Vec3(5, 1, 5) * kMm, Eigen::Vector3i(5, 1, 5));
   m.surfaces.push_back({"R", Jaw::kUpper, ContactSurface(upper, {}), {"upper"}});
   m.surfaces.push_back({"R", Jaw::kLower, ContactSurface(lower, {}), {"lower"}});
   ContactPairModel pair;
@@ -125,12 +127,14 @@ TEST(ContactKernel, SpinAboutTheCentreOfMassGivesEachPassItsPointVelocity) {
   kernel.gatherCandidates({scene->X_WL(), Vec3::Zero(), Vec3(0, 0, w)});
   kernel.computeContactForces();
   const double extra_upper = kK_N_per_m * beta * w * (25 * 0.5 * kMm);
-  EXPECT_NEAR(kernel.force_W().y(), 61 * kK_N_per_m * kDelta_m + extra_upper, 1e-12 * 61 * kK_N_per_m * kDelta_m);
+  EXPECT_NEAR(kernel.force_W().y(), 61 * kK_N_per_m * kDelta_m + extra_upper,
+              1e-12 * 61 * kK_N_per_m * kDelta_m);
   double upper_pass = 0;
   for (const NodeContact& c : kernel.passStates()[0][1].results) {
     if (c.active) upper_pass -= c.f_W.y();
   }
-  EXPECT_NEAR(upper_pass, 25 * kK_N_per_m * kDelta_m + extra_upper, 1e-12 * 25 * kK_N_per_m * kDelta_m);
+  EXPECT_NEAR(upper_pass, 25 * kK_N_per_m * kDelta_m + extra_upper,
+              1e-12 * 25 * kK_N_per_m * kDelta_m);
 }
 
 TEST(ContactKernel, WrenchIsCovariantUnderARigidMotionOfTheScene) {
@@ -149,7 +153,8 @@ TEST(ContactKernel, WrenchIsCovariantUnderARigidMotionOfTheScene) {
   // Transforming the meshes rounds the vertices at 1e-17 m, which moves penetrations of 20 um by
   // as much: relative 1e-12 on the force; the torque's arms likewise.
   EXPECT_THAT(k1.force_W(), IsNearVec(Vec3(G.linear() * k0.force_W()), 1e-9 * k0.force_W().norm()));
-  EXPECT_THAT(k1.torque_W(), IsNearVec(Vec3(G.linear() * k0.torque_W()), 1e-9 * k0.force_W().norm() * 0.01));
+  EXPECT_THAT(k1.torque_W(),
+              IsNearVec(Vec3(G.linear() * k0.torque_W()), 1e-9 * k0.force_W().norm() * 0.01));
 }
 
 TEST(ContactKernel, SumsOnlyStepsGiveTheSameWrenchAndLeaveTheRecordsToOutputSteps) {

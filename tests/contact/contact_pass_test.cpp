@@ -39,9 +39,13 @@ constexpr double kNodeForce_N = kK_N_per_m * kDelta_m;
 // Master: a 10 x 2 x 10 cm box with its top face at y = 0 (frame M). Slave: a 1 cm block
 // 2 mm high, its bottom face at y = 0 of frame S.
 ContactSurface master(std::vector<double> offsets = {}) {
-  return ContactSurface(makeBox(Vec3(-0.05, -0.02, -0.05), Vec3(0.05, 0.0, 0.05), Eigen::Vector3i(4, 1, 4)), offsets);
+  return ContactSurface(
+      makeBox(Vec3(-0.05, -0.02, -0.05), Vec3(0.05, 0.0, 0.05), Eigen::Vector3i(4, 1, 4)), offsets);
 }
-TriMesh blockMesh() { return makeBox(Vec3(-0.005, 0.0, -0.005), Vec3(0.005, 0.002, 0.005), Eigen::Vector3i(kCells, 1, kCells)); }
+TriMesh blockMesh() {
+  return makeBox(Vec3(-0.005, 0.0, -0.005), Vec3(0.005, 0.002, 0.005),
+                 Eigen::Vector3i(kCells, 1, kCells));
+}
 
 Iso3 pressedBy(double delta, const Vec3& lateral = Vec3(0.0031, 0, -0.0017)) {
   Iso3 X = Iso3::Identity();
@@ -63,7 +67,8 @@ struct Pass {
   RelativeMotion motion;
   Iso3 X_WM = Iso3::Identity();
 
-  void run(const ContactSurface& slave, const ContactSurface& m, const ContactLaw& law, const Iso3& X_MS) {
+  void run(const ContactSurface& slave, const ContactSurface& m, const ContactLaw& law,
+           const Iso3& X_MS) {
     motion.X_MS = X_MS;
     gatherCandidates(slave, m, X_MS, kSkin_m, state);
     computeContactForces(slave, m, model, law, motion, X_WM, state);
@@ -96,9 +101,12 @@ TEST(ContactPass, FlatGridPressedIntoABoxActivatesItsBottomNodes) {
     EXPECT_EQ(c.stiffness_N_per_m, kK_N_per_m);
     EXPECT_THAT(c.n_W, IsNearVec(Vec3::UnitY(), 1e-12));
     EXPECT_THAT(c.f_W, IsNearVec(Vec3(0, kK_N_per_m * kDelta_m, 0), kForce_N));
-    EXPECT_THAT(c.p_W, IsNearVec(pressedBy(kDelta_m) * slave.node(pass.state.candidates.entries[i].node), 0.0));
+    EXPECT_THAT(
+        c.p_W,
+        IsNearVec(pressedBy(kDelta_m) * slave.node(pass.state.candidates.entries[i].node), 0.0));
   }
-  EXPECT_THAT(pass.total(), IsNearVec(Vec3(0, kBottomNodes * kK_N_per_m * kDelta_m, 0), kBottomNodes * kForce_N));
+  EXPECT_THAT(pass.total(),
+              IsNearVec(Vec3(0, kBottomNodes * kK_N_per_m * kDelta_m, 0), kBottomNodes * kForce_N));
   EXPECT_EQ(pass.state.searches.walk_fallbacks, 0);
 }
 
@@ -108,7 +116,7 @@ TEST(ContactPass, ClearOfTheSurfaceNothingIsActive) {
   Pass pass;
   pass.run(slave, m, perNodeLaw(), pressedBy(-5e-5));  // 50 um above, inside the skin
   EXPECT_EQ(int(pass.state.candidates.entries.size()), kBottomNodes);  // listed ...
-  EXPECT_EQ(pass.active(), 0);                                        // ... but not touching
+  EXPECT_EQ(pass.active(), 0);                                         // ... but not touching
   EXPECT_EQ(pass.total(), Vec3::Zero());
 }
 
@@ -117,7 +125,8 @@ TEST(ContactPass, OffsetsStartContactEarlyAndAddToThePenetration) {
   // 30 um with t_s = 20 um and t_m = 15 um every bottom node penetrates by 5 um.
   const TriMesh mesh = blockMesh();
   const ContactSurface slave(mesh, std::vector<double>(mesh.vertexCount(), 2e-5));
-  const TriMesh mm = makeBox(Vec3(-0.05, -0.02, -0.05), Vec3(0.05, 0.0, 0.05), Eigen::Vector3i(4, 1, 4));
+  const TriMesh mm =
+      makeBox(Vec3(-0.05, -0.02, -0.05), Vec3(0.05, 0.0, 0.05), Eigen::Vector3i(4, 1, 4));
   const ContactSurface m(mm, std::vector<double>(mm.vertexCount(), 1.5e-5));
   Pass pass;
   pass.run(slave, m, perNodeLaw(), pressedBy(-3e-5));
@@ -257,7 +266,8 @@ std::vector<NodeContact> runWithThreads(int threads) {
   // friction and damping over a few steps that include a rebuild, so that every branch runs.
   omp_set_num_threads(threads);
   testing::Random rng(7);
-  const TriMesh block = makeBox(Vec3(-0.006, 0.0, -0.006), Vec3(0.006, 0.002, 0.006), Eigen::Vector3i(60, 1, 60));
+  const TriMesh block =
+      makeBox(Vec3(-0.006, 0.0, -0.006), Vec3(0.006, 0.002, 0.006), Eigen::Vector3i(60, 1, 60));
   std::vector<double> offsets;
   for (std::size_t i = 0; i < block.vertexCount(); ++i) offsets.push_back(rng.uniform(0, 1e-5));
   const ContactSurface slave(block, offsets);

@@ -40,10 +40,12 @@ TEST(Friction, FirstContactSetsTheAnchorWithZeroForce) {
 
 TEST(Friction, NoFrictionOrNoNormalForceReleasesTheAnchor) {
   FrictionAnchor anchor{Vec3(1, 2, 3), true};
-  EXPECT_EQ(frictionForce(settings(0.0), kK_N_per_m, 1.0, Vec3::Zero(), Vec3::UnitY(), anchor).f_M, Vec3::Zero());
+  EXPECT_EQ(frictionForce(settings(0.0), kK_N_per_m, 1.0, Vec3::Zero(), Vec3::UnitY(), anchor).f_M,
+            Vec3::Zero());
   EXPECT_FALSE(anchor.valid);
   anchor.valid = true;
-  EXPECT_EQ(frictionForce(settings(0.3), kK_N_per_m, 0.0, Vec3::Zero(), Vec3::UnitY(), anchor).f_M, Vec3::Zero());
+  EXPECT_EQ(frictionForce(settings(0.3), kK_N_per_m, 0.0, Vec3::Zero(), Vec3::UnitY(), anchor).f_M,
+            Vec3::Zero());
   EXPECT_FALSE(anchor.valid);
 }
 
@@ -88,7 +90,8 @@ TEST(Friction, SlipIsCappedAtExactlyMuTimesNormalForce) {
     EXPECT_THAT(again, IsNearVec(f, kForceFp_N)) << trial;
     EXPECT_THAT(anchor.a_M, IsNearVec(anchor_after, kPositionFp_m));
     // Moving back toward the anchor by half the limit unloads the spring: stick at half the cap.
-    const Vec3 back = frictionForce(settings(mu), kK_N_per_m, f_n, p - 0.5 * limit * t, n, anchor).f_M;
+    const Vec3 back =
+        frictionForce(settings(mu), kK_N_per_m, f_n, p - 0.5 * limit * t, n, anchor).f_M;
     EXPECT_THAT(back.norm(), IsRelNear(0.5 * mu * f_n, 1e-9));
   }
 }
@@ -122,7 +125,8 @@ TEST(Friction, NormalForceDropBelowTheSpringMakesItSlip) {
   FrictionAnchor anchor;
   frictionForce(settings(0.5), kK_N_per_m, 1.0, a, n, anchor);
   const Vec3 p(5e-6, 0, 0);  // k u = 0.3 N < 0.5 N
-  EXPECT_THAT(frictionForce(settings(0.5), kK_N_per_m, 1.0, p, n, anchor).f_M.x(), IsRelNear(-0.3, kRelFp));
+  EXPECT_THAT(frictionForce(settings(0.5), kK_N_per_m, 1.0, p, n, anchor).f_M.x(),
+              IsRelNear(-0.3, kRelFp));
   const Vec3 f = frictionForce(settings(0.5), kK_N_per_m, 0.3, p, n, anchor).f_M;
   EXPECT_THAT(f.x(), IsRelNear(-0.15, kRelFp));
   EXPECT_NEAR(anchor.a_M.x(), 5e-6 - 0.15 / kK_N_per_m, kPositionFp_m);

@@ -20,9 +20,11 @@ constexpr double kSeedStiffness_N_per_m = 60000.0;
 
 TEST(Penalty, ElasticForceIsStiffnessTimesPenetration) {
   for (const double delta : {1e-6, 1e-5, 5e-5}) {
-    EXPECT_THAT(normalForce(kSeedStiffness_N_per_m, 0.0, delta, 0.0), IsRelNear(kSeedStiffness_N_per_m * delta, kRelFp));
+    EXPECT_THAT(normalForce(kSeedStiffness_N_per_m, 0.0, delta, 0.0),
+                IsRelNear(kSeedStiffness_N_per_m * delta, kRelFp));
     // Without damping the speed does not matter.
-    EXPECT_THAT(normalForce(kSeedStiffness_N_per_m, 0.0, delta, 0.3), IsRelNear(kSeedStiffness_N_per_m * delta, kRelFp));
+    EXPECT_THAT(normalForce(kSeedStiffness_N_per_m, 0.0, delta, 0.3),
+                IsRelNear(kSeedStiffness_N_per_m * delta, kRelFp));
   }
   EXPECT_EQ(normalForce(kSeedStiffness_N_per_m, 0.0, 0.0, 0.0), 0.0);
 }
@@ -70,7 +72,8 @@ TEST(Penalty, PressureLawGivesKappaDeltaWhateverTheMeshDensity) {
   const double delta = 3e-5, side = 0.01;
   for (const int cells : {1, 3, 10, 40}) {
     // The top face of a thin box is the patch: take its triangles only.
-    const TriMesh box = makeBox(Vec3(0, -1e-3, 0), Vec3(side, 0, side), Eigen::Vector3i(cells, 1, cells));
+    const TriMesh box =
+        makeBox(Vec3(0, -1e-3, 0), Vec3(side, 0, side), Eigen::Vector3i(cells, 1, cells));
     TriMesh patch;
     patch.vertices = box.vertices;
     for (std::size_t t = 0; t < box.triangleCount(); ++t)
@@ -79,7 +82,8 @@ TEST(Penalty, PressureLawGivesKappaDeltaWhateverTheMeshDensity) {
     const std::vector<double> areas = vertexAreas(patch);
     for (double a : areas) force += normalForce(nodeStiffness(s, a, 1.0), 0.0, delta, 0.0);
     // Sums of (cells + 1)^2 terms: 1e-12 relative.
-    EXPECT_THAT(force / (side * side), IsRelNear(s.pressure_N_per_m3 * delta, 1e-12)) << cells << " cells";
+    EXPECT_THAT(force / (side * side), IsRelNear(s.pressure_N_per_m3 * delta, 1e-12))
+        << cells << " cells";
   }
 }
 

@@ -30,7 +30,9 @@ ClenchSpringSettings settings(const Vec3& p_WN0, const Vec3& axis) {
 }
 
 // A lower-jaw pose: its frame L somewhere in the world.
-Iso3 jawPose(testing::Random& rng) { return rng.transform(0.05); }
+Iso3 jawPose(testing::Random& rng) {
+  return rng.transform(0.05);
+}
 
 TEST(ClenchSpring, InitialForceIsKSAlongTheAxis) {
   testing::Random rng(1);

@@ -59,7 +59,8 @@ TEST(LoadLaw, SinusoidFollowsItsFormulaFromItsStart) {
   EXPECT_EQ(law.at(0.0), 0.0);
   EXPECT_EQ(law.at(0.049), 0.0);
   for (double t = 0.05; t < 1.0; t += 0.0371) {
-    const double expected = 1.0 + 3.0 * std::sin(2 * units::kPi * 2.5 * (t - 0.05) + 0.25 * units::kPi);
+    const double expected =
+        1.0 + 3.0 * std::sin(2 * units::kPi * 2.5 * (t - 0.05) + 0.25 * units::kPi);
     EXPECT_NEAR(law.at(t), expected, kForceFp_N) << t;
   }
   // A quarter period after the start with zero phase the sine peaks.
@@ -121,7 +122,9 @@ TEST(LoadLaw, TableIsPiecewiseLinearBetweenEveryPairOfKnots) {
     while (k < law.table_t_s.size() - 1 && law.table_t_s[k] < t) ++k;
     const double t0 = law.table_t_s[k - 1], t1 = law.table_t_s[k];
     const double s = std::clamp((t - t0) / (t1 - t0), 0.0, 1.0);
-    EXPECT_NEAR(law.at(t), law.table_value[k - 1] + s * (law.table_value[k] - law.table_value[k - 1]), 1e-14) << t;
+    EXPECT_NEAR(law.at(t),
+                law.table_value[k - 1] + s * (law.table_value[k] - law.table_value[k - 1]), 1e-14)
+        << t;
   }
 }
 

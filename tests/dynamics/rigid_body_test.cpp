@@ -55,9 +55,12 @@ TEST(RigidBody, ConstantForceFollowsSemiImplicitEulerExactly) {
   for (int n = 1; n <= 1000; ++n) {
     body.step(kDt_s, F, Vec3::Zero());
     if (n % 100 == 0 || n <= 3) {
-      EXPECT_THAT(body.linearVelocity(), IsNearVec(Vec3(a * kDt_s * n), 1e-12 * a.norm() * kDt_s * n)) << n;
+      EXPECT_THAT(body.linearVelocity(),
+                  IsNearVec(Vec3(a * kDt_s * n), 1e-12 * a.norm() * kDt_s * n))
+          << n;
       const Vec3 dx = a * kDt_s * kDt_s * 0.5 * n * (n + 1);
-      EXPECT_THAT(Vec3(body.pose().translation() - x0), IsNearVec(dx, 1e-12 * dx.norm() + 1e-17)) << n;
+      EXPECT_THAT(Vec3(body.pose().translation() - x0), IsNearVec(dx, 1e-12 * dx.norm() + 1e-17))
+          << n;
     }
   }
   EXPECT_EQ(body.angularVelocity(), Vec3::Zero());
@@ -76,7 +79,9 @@ TEST(RigidBody, TorqueAboutAPrincipalAxisGivesTOverI) {
     const int steps = 500;
     for (int n = 0; n < steps; ++n) body.step(kDt_s, Vec3::Zero(), T * axis_W);
     const double alpha = T / kInertia[k];
-    EXPECT_THAT(body.angularVelocity(), IsNearVec(Vec3(alpha * kDt_s * steps * axis_W), 1e-10 * alpha * kDt_s * steps)) << k;
+    EXPECT_THAT(body.angularVelocity(),
+                IsNearVec(Vec3(alpha * kDt_s * steps * axis_W), 1e-10 * alpha * kDt_s * steps))
+        << k;
     const Eigen::AngleAxisd turned(body.pose().linear() * X0.linear().transpose());
     const double angle = alpha * kDt_s * kDt_s * 0.5 * steps * (steps + 1);
     // Bullet integrates the orientation by the exponential map of omega dt: the angle adds up

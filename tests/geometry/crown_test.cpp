@@ -39,14 +39,19 @@ struct Extrema {
 
 Extrema along(const TriMesh& mesh, const Vec3& a) {
   Extrema e;
-  for (const Vec3& v : mesh.vertices) e.lo = std::min(e.lo, v.dot(a)), e.hi = std::max(e.hi, v.dot(a));
+  for (const Vec3& v : mesh.vertices)
+    e.lo = std::min(e.lo, v.dot(a)), e.hi = std::max(e.hi, v.dot(a));
   return e;
 }
 
 // A molar-sized box off the origin, not square in plan (10.5 x 9 x 7 mm).
-TriMesh molarBox() { return makeBox(Vec3(10e-3, -4e-3, 0.5e-3), Vec3(20.5e-3, 5e-3, 7.5e-3), Eigen::Vector3i(4, 4, 3)); }
+TriMesh molarBox() {
+  return makeBox(Vec3(10e-3, -4e-3, 0.5e-3), Vec3(20.5e-3, 5e-3, 7.5e-3), Eigen::Vector3i(4, 4, 3));
+}
 
-TriMesh transformedBox(const Iso3& X) { return transformed(molarBox(), X); }
+TriMesh transformedBox(const Iso3& X) {
+  return transformed(molarBox(), X);
+}
 
 // A tooth, the occlusal direction its crown faces, and (for boxes) its face normals.
 struct ToothCase {
@@ -61,7 +66,8 @@ std::vector<ToothCase> toothCases() {
   const std::vector<Vec3> box_axes{Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()};
   cases.push_back({"LowerToothOcclusalPlusZ", molarBox(), Vec3::UnitZ(), box_axes});
   cases.push_back({"UpperToothOcclusalMinusZ", molarBox(), -Vec3::UnitZ(), box_axes});
-  cases.push_back({"TiltedOcclusalDirection", molarBox(), Vec3(0.3, -0.2, 1.0).normalized(), box_axes});
+  cases.push_back(
+      {"TiltedOcclusalDirection", molarBox(), Vec3(0.3, -0.2, 1.0).normalized(), box_axes});
   {
     // A tooth turned 30 degrees in the occlusal plane and moved, occlusal direction +z.
     Iso3 X = Iso3::Identity();
@@ -79,12 +85,17 @@ std::vector<ToothCase> toothCases() {
     for (const Vec3& e : box_axes) axes.push_back(X.linear() * e);
     cases.push_back({"RandomPoseRandomDirection", transformedBox(X), rng.unitVector(), axes});
   }
-  cases.push_back({"RoundToothAlongMinusY", makeIcosphere(Vec3(2e-3, 30e-3, -5e-3), 4e-3, 3), -Vec3::UnitY(), {}});
+  cases.push_back({"RoundToothAlongMinusY",
+                   makeIcosphere(Vec3(2e-3, 30e-3, -5e-3), 4e-3, 3),
+                   -Vec3::UnitY(),
+                   {}});
   return cases;
 }
 
 // Failure messages name the case instead of dumping its bytes.
-void PrintTo(const ToothCase& c, std::ostream* os) { *os << c.name; }
+void PrintTo(const ToothCase& c, std::ostream* os) {
+  *os << c.name;
+}
 
 class CrownOnTooth : public ::testing::TestWithParam<ToothCase> {};
 
@@ -133,7 +144,9 @@ TEST_P(CrownOnTooth, FossaHasItsDepthAndTheRelativeRadiusLaw) {
   const double top_height = 6e-3;
   const TriMesh crown = makeCrown(c.tooth, top_height, s);
   const double base = along(c.tooth, a).lo, top = base + top_height;
-  auto flat = [&](const Vec3& v) { return Vec3(v - v.dot(a) * a); };  // projection on the occlusal plane
+  auto flat = [&](const Vec3& v) {
+    return Vec3(v - v.dot(a) * a);
+  };  // projection on the occlusal plane
 
   Vec3 centre = Vec3::Zero();
   std::vector<Vec3> rim;
@@ -150,14 +163,17 @@ TEST_P(CrownOnTooth, FossaHasItsDepthAndTheRelativeRadiusLaw) {
     // Its ring from its height, which must be a ring level.
     const double r = std::sqrt(std::max(0.0, 1.0 - (top - h) / s.fossa_depth_m));
     const int ring = static_cast<int>(std::lround(r * s.rings));
-    EXPECT_NEAR(h, top - s.fossa_depth_m * (1.0 - static_cast<double>(ring * ring) / (s.rings * s.rings)), kPosition_m)
+    EXPECT_NEAR(
+        h, top - s.fossa_depth_m * (1.0 - static_cast<double>(ring * ring) / (s.rings * s.rings)),
+        kPosition_m)
         << "not on a ring level";
     if (ring == 0) continue;
     // Scaled out to the rim it lands on a rim vertex.
     const Vec3 out = centre + (flat(v) - centre) * (static_cast<double>(s.rings) / ring);
     double nearest = std::numeric_limits<double>::infinity();
     for (const Vec3& q : rim) nearest = std::min(nearest, (q - out).norm());
-    EXPECT_LE(nearest, s.rings * kPosition_m) << "ring " << ring << " vertex not at its relative radius";
+    EXPECT_LE(nearest, s.rings * kPosition_m)
+        << "ring " << ring << " vertex not at its relative radius";
   }
   EXPECT_EQ(occlusal, 1 + s.rings * s.segments);
 }
@@ -175,7 +191,8 @@ TEST_P(CrownOnTooth, FootprintLiesInsideTheProjectedHullShrunkByTheInset) {
   const TriMesh crown = makeCrown(c.tooth, 6e-3, s);
   const Vec3 u = a.unitOrthogonal(), w = a.cross(u);
   std::vector<Vec3> directions;
-  for (int k = 0; k < 720; ++k) directions.push_back(std::cos(kPi * k / 360) * u + std::sin(kPi * k / 360) * w);
+  for (int k = 0; k < 720; ++k)
+    directions.push_back(std::cos(kPi * k / 360) * u + std::sin(kPi * k / 360) * w);
   for (const Vec3& n : c.face_normals) {
     const Vec3 p = n - n.dot(a) * a;
     if (p.norm() > 1e-6)  // a face parallel to the plane has no in-plane normal
@@ -187,7 +204,8 @@ TEST_P(CrownOnTooth, FootprintLiesInsideTheProjectedHullShrunkByTheInset) {
     for (const Vec3& v : c.tooth.vertices) support = std::max(support, v.dot(n));
     for (const Vec3& v : crown.vertices) worst = std::max(worst, v.dot(n) + s.inset_m - support);
   }
-  EXPECT_LE(worst, kPosition_m) << "a crown vertex lies " << worst * 1e6 << " um outside the hull shrunk by the inset";
+  EXPECT_LE(worst, kPosition_m) << "a crown vertex lies " << worst * 1e6
+                                << " um outside the hull shrunk by the inset";
 }
 
 INSTANTIATE_TEST_SUITE_P(Teeth, CrownOnTooth, ::testing::ValuesIn(toothCases()),
@@ -219,9 +237,12 @@ TEST(Crown, FlatTableWithoutFossa) {
   const double base = 0.5e-3, top = base + top_height;
   int at_top = 0, at_base = 0;
   for (const Vec3& v : crown.vertices) {
-    if (std::abs(v.z() - top) <= kPosition_m) ++at_top;
-    else if (std::abs(v.z() - base) <= kPosition_m) ++at_base;
-    else ADD_FAILURE() << "vertex at z = " << v.z() << " is neither on the table nor on the base";
+    if (std::abs(v.z() - top) <= kPosition_m)
+      ++at_top;
+    else if (std::abs(v.z() - base) <= kPosition_m)
+      ++at_base;
+    else
+      ADD_FAILURE() << "vertex at z = " << v.z() << " is neither on the table nor on the base";
   }
   EXPECT_EQ(at_top, 1 + s.rings * s.segments);
   EXPECT_EQ(at_base, s.segments + 1);
@@ -235,8 +256,10 @@ TEST(Crown, ResolutionFollowsTheSettings) {
   s.rings = 5;
   s.segments = 16;
   const TriMesh crown = makeCrown(molarBox(), 6e-3, s);
-  EXPECT_EQ(crown.vertexCount(), static_cast<std::size_t>(1 + s.rings * s.segments + s.segments + 1));
-  EXPECT_EQ(crown.triangleCount(), static_cast<std::size_t>(s.segments + 2 * s.segments * (s.rings - 1) + 3 * s.segments));
+  EXPECT_EQ(crown.vertexCount(),
+            static_cast<std::size_t>(1 + s.rings * s.segments + s.segments + 1));
+  EXPECT_EQ(crown.triangleCount(),
+            static_cast<std::size_t>(s.segments + 2 * s.segments * (s.rings - 1) + 3 * s.segments));
   EXPECT_TRUE(diagnose(crown).closedSolid());
 }
 
@@ -259,7 +282,8 @@ TEST(ToothHeight, BoxHeightIsTheSumOfItsProjectedEdges) {
     const Iso3 X = rng.transform(0.02);
     const Vec3 a = rng.unitVector();
     const TriMesh tooth = transformedBox(X);
-    const double expected = L * std::abs(a.dot(X.linear().col(0))) + W * std::abs(a.dot(X.linear().col(1))) +
+    const double expected = L * std::abs(a.dot(X.linear().col(0))) +
+                            W * std::abs(a.dot(X.linear().col(1))) +
                             H * std::abs(a.dot(X.linear().col(2)));
     EXPECT_NEAR(toothHeight(tooth, a), expected, kHeight_m) << "trial " << trial;
     EXPECT_NEAR(toothHeight(tooth, -a), expected, kHeight_m) << "trial " << trial;

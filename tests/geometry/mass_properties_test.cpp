@@ -26,16 +26,22 @@ constexpr double kDensity_kg_per_m3 = 1900.0;  // bone, the scenario default
 // relative (with 1e-16 x 100 of cancellation) holds.
 constexpr double kRelExact = 1e-11;
 
-double maxAbs(const Mat3& m) { return m.cwiseAbs().maxCoeff(); }
+double maxAbs(const Mat3& m) {
+  return m.cwiseAbs().maxCoeff();
+}
 
 Mat3 boxInertia(double mass, const Vec3& e) {
-  return (mass / 12.0 * Vec3(e.y() * e.y() + e.z() * e.z(), e.z() * e.z() + e.x() * e.x(), e.x() * e.x() + e.y() * e.y())).asDiagonal();
+  return (mass / 12.0 *
+          Vec3(e.y() * e.y() + e.z() * e.z(), e.z() * e.z() + e.x() * e.x(),
+               e.x() * e.x() + e.y() * e.y()))
+      .asDiagonal();
 }
 
 TEST(MassProperties, BoxMatchesClosedForm) {
   const Vec3 lo(-0.01, -0.005, 0.002), hi(0.03, 0.01, 0.008);
   const Vec3 e = hi - lo;
-  const MassProperties mp = massProperties(makeBox(lo, hi, Eigen::Vector3i(3, 2, 4)), kDensity_kg_per_m3);
+  const MassProperties mp =
+      massProperties(makeBox(lo, hi, Eigen::Vector3i(3, 2, 4)), kDensity_kg_per_m3);
   EXPECT_THAT(mp.volume_m3, IsRelNear(e.prod(), kRelExact));
   EXPECT_THAT(mp.mass_kg, IsRelNear(kDensity_kg_per_m3 * e.prod(), kRelExact));
   EXPECT_THAT(mp.p_com, IsNearVec(0.5 * (lo + hi), kRelExact * e.norm()));
@@ -52,7 +58,8 @@ TEST(MassProperties, TranslationLeavesInertiaAboutCentreOfMassUnchanged) {
   const MassProperties moved = massProperties(transformed(box, X), kDensity_kg_per_m3);
   EXPECT_THAT(moved.p_com, IsNearVec(at_origin.p_com + X.translation(), 1e-15));
   EXPECT_THAT(moved.mass_kg, IsRelNear(at_origin.mass_kg, kRelExact));
-  EXPECT_LE(maxAbs(moved.inertia_com - at_origin.inertia_com), kRelExact * maxAbs(at_origin.inertia_com));
+  EXPECT_LE(maxAbs(moved.inertia_com - at_origin.inertia_com),
+            kRelExact * maxAbs(at_origin.inertia_com));
 }
 
 TEST(MassProperties, RotationRotatesTheTensor) {
@@ -62,9 +69,12 @@ TEST(MassProperties, RotationRotatesTheTensor) {
   for (int i = 0; i < 10; ++i) {
     const Iso3 X = rng.transform(0.05);
     const MassProperties mp = massProperties(transformed(box, X), kDensity_kg_per_m3);
-    const Mat3 expected = X.linear() * boxInertia(kDensity_kg_per_m3 * e.prod(), e) * X.linear().transpose();
+    const Mat3 expected =
+        X.linear() * boxInertia(kDensity_kg_per_m3 * e.prod(), e) * X.linear().transpose();
     EXPECT_THAT(mp.p_com, IsNearVec(X.translation(), 1e-15));
-    EXPECT_LE(maxAbs(mp.inertia_com - expected), kRelExact * maxAbs(expected)) << mp.inertia_com << "\n" << expected;
+    EXPECT_LE(maxAbs(mp.inertia_com - expected), kRelExact * maxAbs(expected))
+        << mp.inertia_com << "\n"
+        << expected;
     EXPECT_LE(maxAbs(mp.inertia_com - mp.inertia_com.transpose()), 1e-15 * maxAbs(expected));
   }
 }
@@ -82,7 +92,8 @@ TEST(MassProperties, IcosphereIsBracketedByItsInsphereAndCircumsphere) {
     const TriMesh mesh = makeIcosphere(c, r, level);
     const double r_in = testing::inRadius(mesh, c);
     const MassProperties mp = massProperties(mesh, kDensity_kg_per_m3);
-    const double v_out = 4.0 / 3.0 * units::kPi * std::pow(r, 3), v_in = 4.0 / 3.0 * units::kPi * std::pow(r_in, 3);
+    const double v_out = 4.0 / 3.0 * units::kPi * std::pow(r, 3),
+                 v_in = 4.0 / 3.0 * units::kPi * std::pow(r_in, 3);
     // 1e-12 relative of rounding in the sums on either side of the bracket.
     EXPECT_LE(mp.volume_m3, v_out * (1 + 1e-12)) << "level " << level;
     EXPECT_GE(mp.volume_m3, v_in * (1 - 1e-12)) << "level " << level;
@@ -111,20 +122,25 @@ TEST(MassProperties, IcosphereIsBracketedByItsInsphereAndCircumsphere) {
 
 TEST(MassProperties, CombineTwoHalfBoxesEqualsWholeBox) {
   const Vec3 lo(0.01, 0.0, -0.01), mid(0.025, 0.02, 0.005), hi(0.04, 0.02, 0.005);
-  const MassProperties a = massProperties(makeBox(lo, Vec3(mid.x(), hi.y(), hi.z()), Eigen::Vector3i(1, 1, 1)), kDensity_kg_per_m3);
-  const MassProperties b = massProperties(makeBox(Vec3(mid.x(), lo.y(), lo.z()), hi, Eigen::Vector3i(1, 1, 1)), kDensity_kg_per_m3);
-  const MassProperties whole = massProperties(makeBox(lo, hi, Eigen::Vector3i(2, 1, 1)), kDensity_kg_per_m3);
+  const MassProperties a = massProperties(
+      makeBox(lo, Vec3(mid.x(), hi.y(), hi.z()), Eigen::Vector3i(1, 1, 1)), kDensity_kg_per_m3);
+  const MassProperties b = massProperties(
+      makeBox(Vec3(mid.x(), lo.y(), lo.z()), hi, Eigen::Vector3i(1, 1, 1)), kDensity_kg_per_m3);
+  const MassProperties whole =
+      massProperties(makeBox(lo, hi, Eigen::Vector3i(2, 1, 1)), kDensity_kg_per_m3);
   const MassProperties sum = combine(a, b);
   EXPECT_THAT(sum.mass_kg, IsRelNear(whole.mass_kg, kRelExact));
   EXPECT_THAT(sum.volume_m3, IsRelNear(whole.volume_m3, kRelExact));
   EXPECT_THAT(sum.p_com, IsNearVec(whole.p_com, 1e-15));
   EXPECT_LE(maxAbs(sum.inertia_com - whole.inertia_com), kRelExact * maxAbs(whole.inertia_com));
   // And the closed form of the whole box.
-  EXPECT_LE(maxAbs(sum.inertia_com - boxInertia(whole.mass_kg, hi - lo)), kRelExact * maxAbs(whole.inertia_com));
+  EXPECT_LE(maxAbs(sum.inertia_com - boxInertia(whole.mass_kg, hi - lo)),
+            kRelExact * maxAbs(whole.inertia_com));
 }
 
 TEST(MassProperties, CombineWithNothingIsIdentity) {
-  const MassProperties a = massProperties(makeBox(Vec3::Zero(), Vec3(1, 2, 3), Eigen::Vector3i(1, 1, 1)), 2.0);
+  const MassProperties a =
+      massProperties(makeBox(Vec3::Zero(), Vec3(1, 2, 3), Eigen::Vector3i(1, 1, 1)), 2.0);
   const MassProperties sum = combine(a, MassProperties{});
   EXPECT_DOUBLE_EQ(sum.mass_kg, a.mass_kg);
   EXPECT_THAT(sum.p_com, IsNearVec(a.p_com, 0.0));
@@ -159,7 +175,8 @@ TEST(MassProperties, PrincipalAxesAreARotationThatDiagonalises) {
 
 TEST(MassProperties, PrincipalAxesOfABoxAreItsEdges) {
   const Vec3 e(0.01, 0.03, 0.02);
-  const MassProperties mp = massProperties(makeBox(Vec3::Zero(), e, Eigen::Vector3i(1, 1, 1)), kDensity_kg_per_m3);
+  const MassProperties mp =
+      massProperties(makeBox(Vec3::Zero(), e, Eigen::Vector3i(1, 1, 1)), kDensity_kg_per_m3);
   const PrincipalAxes pa = principalAxes(mp.inertia_com);
   EXPECT_NEAR(pa.R_FP.determinant(), 1.0, 1e-13);
   // The longest edge (y) has the smallest moment, the shortest (x) the largest.

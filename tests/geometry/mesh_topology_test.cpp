@@ -18,7 +18,9 @@ using testing::IsRelNear;
 // The signed volume is a sum of one triple product per triangle: 1e-12 relative for < 10^4 terms.
 constexpr double kRelVolume = 1e-12;
 
-std::vector<int> row(const Adjacency& adj, std::size_t i) { return std::vector<int>(adj.begin(i), adj.end(i)); }
+std::vector<int> row(const Adjacency& adj, std::size_t i) {
+  return std::vector<int>(adj.begin(i), adj.end(i));
+}
 
 TEST(MeshTopology, VertexTrianglesListsExactlyTheIncidentTriangles) {
   const TriMesh mesh = makeBox(Vec3::Zero(), Vec3(1, 2, 3), Eigen::Vector3i(2, 3, 1));
@@ -27,7 +29,8 @@ TEST(MeshTopology, VertexTrianglesListsExactlyTheIncidentTriangles) {
   for (std::size_t v = 0; v < mesh.vertexCount(); ++v) {
     std::vector<int> expected;
     for (std::size_t t = 0; t < mesh.triangleCount(); ++t)
-      if ((mesh.triangles[t].array() == static_cast<int>(v)).any()) expected.push_back(static_cast<int>(t));
+      if ((mesh.triangles[t].array() == static_cast<int>(v)).any())
+        expected.push_back(static_cast<int>(t));
     std::vector<int> got = row(vt, v);
     std::sort(got.begin(), got.end());
     EXPECT_EQ(got, expected) << "vertex " << v;
@@ -52,7 +55,8 @@ TEST(MeshTopology, TriangleNeighbourhoodIsEveryTriangleSharingAVertex) {
     }
     EXPECT_EQ(row(nb, i), expected) << "triangle " << i;  // sorted, unique, itself excluded
   }
-  // On a closed triangulation with valence 5 and 6 vertices a triangle's 1-ring has 9 to 12 members.
+  // On a closed triangulation with valence 5 and 6 vertices a triangle's 1-ring has 9 to 12
+  // members.
   for (std::size_t i = 0; i < mesh.triangleCount(); ++i) {
     EXPECT_GE(nb.size(i), 9u);
     EXPECT_LE(nb.size(i), 12u);

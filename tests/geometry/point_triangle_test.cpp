@@ -45,7 +45,8 @@ TEST(PointTriangle, EachOfTheSevenRegions) {
     EXPECT_EQ(q.feature, k.feature) << k.name;
     EXPECT_NEAR(q.u + q.v + q.w, 1.0, kUnitFp) << k.name;
     EXPECT_THAT(Vec3(q.u * a + q.v * b + q.w * c), IsNearVec(k.closest, kUnitFp)) << k.name;
-    EXPECT_NEAR(squaredDistanceToTriangle(k.p, a, b, c), (k.p - k.closest).squaredNorm(), kUnitFp) << k.name;
+    EXPECT_NEAR(squaredDistanceToTriangle(k.p, a, b, c), (k.p - k.closest).squaredNorm(), kUnitFp)
+        << k.name;
   }
 }
 
@@ -63,7 +64,8 @@ TEST(PointTriangle, PointOnTheTriangleIsItsOwnClosestPoint) {
 TEST(PointTriangle, CollinearTriangleGivesDistanceToItsSegment) {
   // A fully degenerate triangle (a zero-area sliver) still answers with its hull segment [a, c].
   const Vec3 a(0, 0, 0), b(1, 0, 0), c(2, 0, 0);
-  for (const Vec3& p : {Vec3(0.5, 1, 0), Vec3(1.5, 1, 0.3), Vec3(-1, 0.2, 0), Vec3(3, -1, 0), Vec3(1, 0, 2)}) {
+  for (const Vec3& p :
+       {Vec3(0.5, 1, 0), Vec3(1.5, 1, 0.3), Vec3(-1, 0.2, 0), Vec3(3, -1, 0), Vec3(1, 0, 2)}) {
     const ClosestOnTriangle q = closestPointOnTriangle(p, a, b, c);
     const Vec3 expected(std::clamp(p.x(), 0.0, 2.0), 0, 0);
     EXPECT_TRUE(q.point.allFinite());
@@ -80,7 +82,8 @@ std::array<Vec3, 3> randomTriangle(testing::Random& rng, Shape shape) {
   Vec3 a = rng.inBox(lo, hi), b = rng.inBox(lo, hi), c = rng.inBox(lo, hi);
   const double s = 1e-4;
   if (shape == Shape::kNeedle) b = a + s * (b - a).norm() * rng.unitVector();
-  if (shape == Shape::kCap) c = a + rng.uniform(0.1, 0.9) * (b - a) + s * (b - a).norm() * rng.unitVector();
+  if (shape == Shape::kCap)
+    c = a + rng.uniform(0.1, 0.9) * (b - a) + s * (b - a).norm() * rng.unitVector();
   return {a, b, c};
 }
 
@@ -110,7 +113,8 @@ TEST(PointTriangle, NeverFartherThanDenseSamplingAndOptimal) {
           const Vec3 s = a + (double(i) / kGrid) * (b - a) + (double(j) / kGrid) * (c - a);
           brute = std::min(brute, (s - p).norm());
         }
-      ASSERT_GE(brute, exact - kRounding_m * 100) << "trial " << trial << ": a sample is closer than the exact point";
+      ASSERT_GE(brute, exact - kRounding_m * 100)
+          << "trial " << trial << ": a sample is closer than the exact point";
       ASSERT_LE(brute, exact + max_edge / kGrid + kRounding_m) << "trial " << trial;
       // Barycentric weights: a convex combination reproducing the point.
       EXPECT_NEAR(q.u + q.v + q.w, 1.0, 1e-12);
@@ -137,16 +141,34 @@ TEST(PointTriangle, ResidualIsOrthogonalToTheReportedFeature) {
     const ClosestOnTriangle q = closestPointOnTriangle(p, a, b, c);
     const Vec3 r = p - q.point;
     const double scale = 1e-12 * r.norm();
-    auto orthogonal = [&](const Vec3& e) { EXPECT_NEAR(r.dot(e), 0.0, scale * e.norm()) << "trial " << trial; };
-    auto obtuse = [&](const Vec3& e) { EXPECT_LE(r.dot(e), scale * e.norm()) << "trial " << trial; };
+    auto orthogonal = [&](const Vec3& e) {
+      EXPECT_NEAR(r.dot(e), 0.0, scale * e.norm()) << "trial " << trial;
+    };
+    auto obtuse = [&](const Vec3& e) {
+      EXPECT_LE(r.dot(e), scale * e.norm()) << "trial " << trial;
+    };
     switch (q.feature) {
-      case TriangleFeature::kFace: orthogonal(b - a), orthogonal(c - a); break;
-      case TriangleFeature::kEdge01: orthogonal(b - a), obtuse(c - q.point); break;
-      case TriangleFeature::kEdge12: orthogonal(c - b), obtuse(a - q.point); break;
-      case TriangleFeature::kEdge20: orthogonal(a - c), obtuse(b - q.point); break;
-      case TriangleFeature::kVertex0: obtuse(b - a), obtuse(c - a); break;
-      case TriangleFeature::kVertex1: obtuse(a - b), obtuse(c - b); break;
-      case TriangleFeature::kVertex2: obtuse(a - c), obtuse(b - c); break;
+      case TriangleFeature::kFace:
+        orthogonal(b - a), orthogonal(c - a);
+        break;
+      case TriangleFeature::kEdge01:
+        orthogonal(b - a), obtuse(c - q.point);
+        break;
+      case TriangleFeature::kEdge12:
+        orthogonal(c - b), obtuse(a - q.point);
+        break;
+      case TriangleFeature::kEdge20:
+        orthogonal(a - c), obtuse(b - q.point);
+        break;
+      case TriangleFeature::kVertex0:
+        obtuse(b - a), obtuse(c - a);
+        break;
+      case TriangleFeature::kVertex1:
+        obtuse(a - b), obtuse(c - b);
+        break;
+      case TriangleFeature::kVertex2:
+        obtuse(a - c), obtuse(b - c);
+        break;
     }
   }
 }

@@ -23,11 +23,14 @@ constexpr double kRelSum = 1e-12;
 // A vertex is c + r u with |u| = 1 to an ulp: |v - c| = r within a few ulps of 1 cm, 1e-16 m.
 constexpr double kOnSphere_m = 1e-16;
 
-double ballVolume(double r) { return 4.0 / 3.0 * units::kPi * r * r * r; }
+double ballVolume(double r) {
+  return 4.0 / 3.0 * units::kPi * r * r * r;
+}
 
 TEST(Primitives, BoxIsAClosedSolidWithGridCounts) {
   const Vec3 lo(-2e-3, 1e-3, 3e-3), hi(5e-3, 4e-3, 1.1e-2);
-  for (const Eigen::Vector3i& n : {Eigen::Vector3i(1, 1, 1), Eigen::Vector3i(3, 2, 5), Eigen::Vector3i(7, 1, 2)}) {
+  for (const Eigen::Vector3i& n :
+       {Eigen::Vector3i(1, 1, 1), Eigen::Vector3i(3, 2, 5), Eigen::Vector3i(7, 1, 2)}) {
     const TriMesh box = makeBox(lo, hi, n);
     const MeshDiagnosis d = diagnose(box);
     EXPECT_TRUE(d.closedSolid()) << d.problems();
@@ -85,7 +88,8 @@ TEST(Primitives, UvSphereIsAClosedSolidOnItsSphere) {
     EXPECT_GE(d.signed_volume_m3, ballVolume(testing::inRadius(s, c)) * (1 - kRelSum));
   }
   // Fine enough, within 0.5 % of the ball (chordal error ~ (pi / rings)^2 / 2 for 31 x 64).
-  EXPECT_THAT(diagnose(makeUvSphere(c, r, 31, 64)).signed_volume_m3, IsRelNear(ballVolume(r), 5e-3));
+  EXPECT_THAT(diagnose(makeUvSphere(c, r, 31, 64)).signed_volume_m3,
+              IsRelNear(ballVolume(r), 5e-3));
 }
 
 TEST(Primitives, ShellIsAClosedSolidWithAnInwardFacingSocket) {
@@ -121,7 +125,8 @@ TEST(Primitives, ShellIsAClosedSolidWithAnInwardFacingSocket) {
   // And the mass properties of a hollow ball: I = 2/5 m (R^5 - r^5) / (R^3 - r^3), within the
   // 2 % that the level-3 facets (in-radius 0.5 % short) allow.
   const MassProperties mp = massProperties(shell, 1000.0);
-  const double expected = 0.4 * mp.mass_kg * (std::pow(r_out, 5) - std::pow(r_in, 5)) / (std::pow(r_out, 3) - std::pow(r_in, 3));
+  const double expected = 0.4 * mp.mass_kg * (std::pow(r_out, 5) - std::pow(r_in, 5)) /
+                          (std::pow(r_out, 3) - std::pow(r_in, 3));
   EXPECT_THAT(mp.inertia_com(1, 1), IsRelNear(expected, 2e-2));
 }
 

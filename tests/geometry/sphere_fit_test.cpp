@@ -22,8 +22,9 @@ using testing::IsRelNear;
 // length (1 nm) leaves eight orders of margin while still being 1e-5 of a contact penetration.
 constexpr double kExact_m = tol::kLength_m;
 
-std::vector<Vec3> onSphere(const Vec3& c, double r, int n, testing::Random& rng, double max_polar_rad = units::kPi,
-                           const Vec3& pole = Vec3::UnitY(), double noise_m = 0.0) {
+std::vector<Vec3> onSphere(const Vec3& c, double r, int n, testing::Random& rng,
+                           double max_polar_rad = units::kPi, const Vec3& pole = Vec3::UnitY(),
+                           double noise_m = 0.0) {
   // Uniform on the cap around `pole` of half-angle max_polar_rad (cos(theta) uniform).
   const Mat3 R = Quat::FromTwoVectors(Vec3::UnitZ(), pole).toRotationMatrix();
   std::vector<Vec3> pts;
@@ -102,7 +103,8 @@ TEST(SphereFit, NoisyCapStaysWithinItsWeakerConditioning) {
   const Vec3 c(0.0, -0.1, 0.0);
   const double r = 0.1, sigma = 5e-6;
   const int n = 4000;
-  const SphereFit fit = fitSphere(onSphere(c, r, n, rng, 30 * units::kDegree, Vec3::UnitY(), sigma));
+  const SphereFit fit =
+      fitSphere(onSphere(c, r, n, rng, 30 * units::kDegree, Vec3::UnitY(), sigma));
   ASSERT_TRUE(fit.valid);
   EXPECT_LE((fit.centre - c).norm(), 20e-6);
   EXPECT_NEAR(fit.radius_m, r, 20e-6);
@@ -138,7 +140,9 @@ TEST(SphereFit, ScatteredPlanarPointsAreInvalid) {
   testing::Random rng(6);
   const Mat3 R = rng.rotation();
   std::vector<Vec3> pts;
-  for (int i = 0; i < 100; ++i) pts.push_back(Vec3(0.01, 0.02, 0.03) + R * Vec3(rng.uniform(-0.02, 0.02), rng.uniform(-0.02, 0.02), 0.0));
+  for (int i = 0; i < 100; ++i)
+    pts.push_back(Vec3(0.01, 0.02, 0.03) +
+                  R * Vec3(rng.uniform(-0.02, 0.02), rng.uniform(-0.02, 0.02), 0.0));
   const SphereFit fit = fitSphere(pts);
   EXPECT_FALSE(fit.valid) << "centre " << fit.centre.transpose() << ", radius " << fit.radius_m;
 }

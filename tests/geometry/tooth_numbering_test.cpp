@@ -22,14 +22,15 @@ using ::testing::ElementsAreArray;
 enum class Side { kLeft, kRight };
 
 struct Tooth {
-  Vec3 p;        // centroid
+  Vec3 p;  // centroid
   Side side;
   int position;  // 1 central incisor ... 8 third molar
 };
 
 // The expected FDI number: quadrant 1 upper right, 2 upper left, 3 lower left, 4 lower right.
 int expectedFdi(const Tooth& t, Jaw jaw) {
-  const int quadrant = jaw == Jaw::kUpper ? (t.side == Side::kLeft ? 2 : 1) : (t.side == Side::kLeft ? 3 : 4);
+  const int quadrant =
+      jaw == Jaw::kUpper ? (t.side == Side::kLeft ? 2 : 1) : (t.side == Side::kLeft ? 3 : 4);
   return 10 * quadrant + t.position;
 }
 
@@ -38,7 +39,7 @@ int expectedFdi(const Tooth& t, Jaw jaw) {
 // two sides slightly asymmetric and a curve of Spee in z. per_side teeth on each side.
 std::vector<Tooth> parabolicArch(int per_side, double x0 = 0.0) {
   std::vector<Tooth> teeth;
-  const double k = 70.0;      // 1/m: about 45 mm deep at 25 mm half-width, a human arch
+  const double k = 70.0;  // 1/m: about 45 mm deep at 25 mm half-width, a human arch
   const double y0 = -20e-3;
   for (Side side : {Side::kLeft, Side::kRight}) {
     const double sign = side == Side::kLeft ? 1.0 : -1.0;
@@ -59,7 +60,8 @@ void shuffle(std::vector<Tooth>& teeth, unsigned seed) {
   std::shuffle(teeth.begin(), teeth.end(), engine);
 }
 
-std::vector<Vec3> centroids(const std::vector<Tooth>& teeth, const Mat3& R = Mat3::Identity(), const Vec3& t = Vec3::Zero()) {
+std::vector<Vec3> centroids(const std::vector<Tooth>& teeth, const Mat3& R = Mat3::Identity(),
+                            const Vec3& t = Vec3::Zero()) {
   std::vector<Vec3> c;
   for (const Tooth& tooth : teeth) c.push_back(R * tooth.p + t);
   return c;
@@ -83,7 +85,8 @@ TEST(ToothNumbering, UpperArchOfSixteenShuffled) {
   // Every number of the two upper quadrants exactly once.
   std::vector<int> sorted = fdi;
   std::sort(sorted.begin(), sorted.end());
-  EXPECT_THAT(sorted, ElementsAreArray({11, 12, 13, 14, 15, 16, 17, 18, 21, 22, 23, 24, 25, 26, 27, 28}));
+  EXPECT_THAT(sorted,
+              ElementsAreArray({11, 12, 13, 14, 15, 16, 17, 18, 21, 22, 23, 24, 25, 26, 27, 28}));
 }
 
 TEST(ToothNumbering, LowerArchOfFourteenShuffled) {
@@ -102,7 +105,8 @@ TEST(ToothNumbering, ManyShufflesGiveTheSameNumbers) {
       std::vector<Tooth> teeth = parabolicArch(per_side);
       shuffle(teeth, seed);
       for (Jaw jaw : {Jaw::kUpper, Jaw::kLower})
-        EXPECT_THAT(numberTeethFdi(centroids(teeth), jaw, kLeftF1, kAnteriorF1), ElementsAreArray(expectedNumbers(teeth, jaw)))
+        EXPECT_THAT(numberTeethFdi(centroids(teeth), jaw, kLeftF1, kAnteriorF1),
+                    ElementsAreArray(expectedNumbers(teeth, jaw)))
             << "seed " << seed << ", " << per_side << " per side, " << jawName(jaw);
     }
   }
@@ -110,12 +114,17 @@ TEST(ToothNumbering, ManyShufflesGiveTheSameNumbers) {
 
 TEST(ToothNumbering, QuadrantsFollowTheSubjectsSidesOnEachJaw) {
   // The same four teeth: upper right 1, upper left 2, lower left 3, lower right 4.
-  const std::vector<Vec3> c{Vec3(3e-3, -20e-3, 0), Vec3(-3e-3, -20e-3, 0), Vec3(9e-3, -15e-3, 0), Vec3(-9e-3, -15e-3, 0)};
-  EXPECT_THAT(numberTeethFdi(c, Jaw::kUpper, kLeftF1, kAnteriorF1), ElementsAreArray({21, 11, 22, 12}));
-  EXPECT_THAT(numberTeethFdi(c, Jaw::kLower, kLeftF1, kAnteriorF1), ElementsAreArray({31, 41, 32, 42}));
+  const std::vector<Vec3> c{Vec3(3e-3, -20e-3, 0), Vec3(-3e-3, -20e-3, 0), Vec3(9e-3, -15e-3, 0),
+                            Vec3(-9e-3, -15e-3, 0)};
+  EXPECT_THAT(numberTeethFdi(c, Jaw::kUpper, kLeftF1, kAnteriorF1),
+              ElementsAreArray({21, 11, 22, 12}));
+  EXPECT_THAT(numberTeethFdi(c, Jaw::kLower, kLeftF1, kAnteriorF1),
+              ElementsAreArray({31, 41, 32, 42}));
   // Mirrored frame (left is -x): the sides swap.
-  EXPECT_THAT(numberTeethFdi(c, Jaw::kUpper, -kLeftF1, kAnteriorF1), ElementsAreArray({11, 21, 12, 22}));
-  EXPECT_THAT(numberTeethFdi(c, Jaw::kLower, -kLeftF1, kAnteriorF1), ElementsAreArray({41, 31, 42, 32}));
+  EXPECT_THAT(numberTeethFdi(c, Jaw::kUpper, -kLeftF1, kAnteriorF1),
+              ElementsAreArray({11, 21, 12, 22}));
+  EXPECT_THAT(numberTeethFdi(c, Jaw::kLower, -kLeftF1, kAnteriorF1),
+              ElementsAreArray({41, 31, 42, 32}));
 }
 
 TEST(ToothNumbering, MidlineIsBetweenTheCentralIncisorsNotAtTheOrigin) {
@@ -126,7 +135,8 @@ TEST(ToothNumbering, MidlineIsBetweenTheCentralIncisorsNotAtTheOrigin) {
   ASSERT_EQ(teeth[8].side, Side::kRight);
   shuffle(teeth, 3);
   for (Jaw jaw : {Jaw::kUpper, Jaw::kLower})
-    EXPECT_THAT(numberTeethFdi(centroids(teeth), jaw, kLeftF1, kAnteriorF1), ElementsAreArray(expectedNumbers(teeth, jaw)));
+    EXPECT_THAT(numberTeethFdi(centroids(teeth), jaw, kLeftF1, kAnteriorF1),
+                ElementsAreArray(expectedNumbers(teeth, jaw)));
 }
 
 TEST(ToothNumbering, GoatLikeFrameWithAnteriorAlongXAndRightAlongZ) {
@@ -167,8 +177,10 @@ TEST(ToothNumbering, MoreThanEightOnASideThrows) {
   const double lateral = 2.4e-3 + 0.3e-3 + 3.3e-3 * 8;
   teeth.push_back({Vec3(lateral, -20e-3 + 70.0 * lateral * lateral, 0), Side::kLeft, 9});
   shuffle(teeth, 6);
-  EXPECT_THROW(numberTeethFdi(centroids(teeth), Jaw::kUpper, kLeftF1, kAnteriorF1), std::invalid_argument);
-  EXPECT_THROW(numberTeethFdi(centroids(teeth), Jaw::kLower, kLeftF1, kAnteriorF1), std::invalid_argument);
+  EXPECT_THROW(numberTeethFdi(centroids(teeth), Jaw::kUpper, kLeftF1, kAnteriorF1),
+               std::invalid_argument);
+  EXPECT_THROW(numberTeethFdi(centroids(teeth), Jaw::kLower, kLeftF1, kAnteriorF1),
+               std::invalid_argument);
   // Eight on each side is the most that is allowed.
   EXPECT_NO_THROW(numberTeethFdi(centroids(parabolicArch(8)), Jaw::kLower, kLeftF1, kAnteriorF1));
 }

@@ -50,7 +50,8 @@ TEST(TriMesh, NormalFollowsWindingAndIsUnitForArbitraryTriangles) {
     EXPECT_NEAR(n.dot((b - a).normalized()), 0.0, 1e-12);
     EXPECT_NEAR(n.dot((c - a).normalized()), 0.0, 1e-12);
     // Heron's formula: an independent area.
-    const double la = (b - c).norm(), lb = (c - a).norm(), lc = (a - b).norm(), s = 0.5 * (la + lb + lc);
+    const double la = (b - c).norm(), lb = (c - a).norm(), lc = (a - b).norm(),
+                 s = 0.5 * (la + lb + lc);
     const double heron = std::sqrt(std::max(0.0, s * (s - la) * (s - lb) * (s - lc)));
     // Heron loses relative accuracy for slivers ~ eps / (relative height); random triangles are
     // well shaped enough that 1e-8 holds with a wide margin.
@@ -126,14 +127,16 @@ TEST(TriMesh, TransformedMapsVerticesAndKeepsAreasAndNormals) {
   const Iso3 X = rng.transform(0.1);
   const TriMesh t = transformed(m, X);
   ASSERT_EQ(t.triangles, m.triangles);
-  for (std::size_t i = 0; i < m.vertexCount(); ++i) EXPECT_THAT(t.vertices[i], IsNearVec(X * m.vertices[i], 0.0));
+  for (std::size_t i = 0; i < m.vertexCount(); ++i)
+    EXPECT_THAT(t.vertices[i], IsNearVec(X * m.vertices[i], 0.0));
   // A rigid motion keeps areas; normals rotate with the linear part.
   EXPECT_THAT(surfaceArea(t), IsRelNear(surfaceArea(m), kRelSum));
   for (std::size_t k = 0; k < m.triangleCount(); ++k)
     EXPECT_THAT(triangleNormal(t, k), IsNearVec(X.linear() * triangleNormal(m, k), 1e-12));
   // The round trip returns the vertices up to rounding at the 0.1 m translation scale.
   const TriMesh back = transformed(t, X.inverse());
-  for (std::size_t i = 0; i < m.vertexCount(); ++i) EXPECT_THAT(back.vertices[i], IsNearVec(m.vertices[i], 1e-15));
+  for (std::size_t i = 0; i < m.vertexCount(); ++i)
+    EXPECT_THAT(back.vertices[i], IsNearVec(m.vertices[i], 1e-15));
 }
 
 TEST(TriMesh, ScaleMultipliesAreasBySquare) {
@@ -150,7 +153,8 @@ TriMesh soup(const TriMesh& mesh, double jitter_m, testing::Random& rng) {
   TriMesh s;
   for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
     for (int k = 0; k < 3; ++k)
-      s.vertices.push_back(mesh.corner(t, k) + rng.inBox(Vec3::Constant(-jitter_m), Vec3::Constant(jitter_m)));
+      s.vertices.push_back(mesh.corner(t, k) +
+                           rng.inBox(Vec3::Constant(-jitter_m), Vec3::Constant(jitter_m)));
     const int b = static_cast<int>(3 * t);
     s.triangles.emplace_back(b, b + 1, b + 2);
   }
@@ -194,7 +198,8 @@ TEST(TriMesh, WeldVerticesDropsTrianglesThatCollapse) {
   TriMesh m;
   const double weld = 1e-6;
   // Triangle 1 has two corners 0.1 weld apart: after welding it has a repeated index.
-  m.vertices = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(1 + 0.1 * weld, 0, 0), Vec3(1, 1, 0)};
+  m.vertices = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(1 + 0.1 * weld, 0, 0),
+                Vec3(1, 1, 0)};
   m.triangles = {Tri(0, 1, 2), Tri(1, 3, 4), Tri(1, 4, 2)};
   weldVertices(m, weld);
   EXPECT_EQ(m.vertexCount(), 4u);

@@ -25,7 +25,10 @@ using quern::testing::TempDir;
 constexpr double kFloat_m = 1e-8;
 
 // A box with coordinates that are not binary fractions, in metres, off the origin.
-TriMesh testBox() { return makeBox(Vec3(-0.0123, 0.0041, 0.0007), Vec3(0.0129, 0.0173, 0.0251), Eigen::Vector3i(3, 2, 4)); }
+TriMesh testBox() {
+  return makeBox(Vec3(-0.0123, 0.0041, 0.0007), Vec3(0.0129, 0.0173, 0.0251),
+                 Eigen::Vector3i(3, 2, 4));
+}
 
 double nearestVertex(const TriMesh& mesh, const Vec3& p) {
   double best = std::numeric_limits<double>::infinity();
@@ -59,7 +62,7 @@ TEST(MeshIo, FileUnitScalesCoordinates) {
   TempDir dir;
   const TriMesh box = testBox();
   const std::string path = dir.file("box.stl");
-  saveMesh(path, box, 1e-3);  // written in mm
+  saveMesh(path, box, 1e-3);                 // written in mm
   const TriMesh as_m = loadMesh(path, 1.0);  // misread as metres: 1000 times larger
   EXPECT_THAT(boundingBox(as_m).max.x(), IsRelNear(1e3 * boundingBox(box).max.x(), 1e-6));
   const TriMesh as_um = loadMesh(dir.file("box.stl"), 1e-6);
@@ -104,7 +107,8 @@ TEST(MeshIo, ObjObjectsAndGroupsNameTheirTriangles) {
   ASSERT_EQ(g.triangle_group.size(), 8u);
   // Which triangle is which, from where it lies: the condyle at x < 2 mm.
   for (std::size_t t = 0; t < 8; ++t)
-    EXPECT_EQ(g.triangle_group[t], g.mesh.corner(t, 0).x() < 2e-3 ? "condyle_L" : "fossa_L") << "triangle " << t;
+    EXPECT_EQ(g.triangle_group[t], g.mesh.corner(t, 0).x() < 2e-3 ? "condyle_L" : "fossa_L")
+        << "triangle " << t;
   EXPECT_EQ(loadMesh(path, 1e-3).triangleCount(), 8u);
 }
 

@@ -29,14 +29,14 @@
 namespace quern::io {
 namespace {
 
-using ::testing::ElementsAre;
-using ::testing::HasSubstr;
-using ::testing::UnorderedElementsAre;
 using quern::testing::buildScene;
 using quern::testing::expectInputError;
 using quern::testing::IsNearVec;
 using quern::testing::makePart;
 using quern::testing::TempDir;
+using ::testing::ElementsAre;
+using ::testing::HasSubstr;
+using ::testing::UnorderedElementsAre;
 
 constexpr double kMm = 1e-3;
 constexpr double kPi = 3.14159265358979323846;
@@ -55,7 +55,8 @@ constexpr double kSeat_m = 1e-9;
 // The report's contact onset (initial_penetration.h): gaps below -1 nm count.
 constexpr double kOnset_m = 1e-9;
 
-TriMesh box(const Vec3& lo_mm, const Vec3& hi_mm, const Eigen::Vector3i& cells = Eigen::Vector3i(2, 2, 2)) {
+TriMesh box(const Vec3& lo_mm, const Vec3& hi_mm,
+            const Eigen::Vector3i& cells = Eigen::Vector3i(2, 2, 2)) {
   return makeBox(lo_mm * kMm, hi_mm * kMm, cells);
 }
 
@@ -65,7 +66,8 @@ Scenario scenario() {
   return s;
 }
 
-PairSettings pair(const std::string& name, std::vector<std::string> upper, std::vector<std::string> lower, const Scenario& s) {
+PairSettings pair(const std::string& name, std::vector<std::string> upper,
+                  std::vector<std::string> lower, const Scenario& s) {
   PairSettings p;
   p.name = name;
   p.upper = std::move(upper);
@@ -81,7 +83,8 @@ PartSet teethAndJoint() {
   PartSet set;
   set.parts.push_back(makePart("u16", Jaw::kUpper, "T16", box(Vec3(-12, 0, -5), Vec3(-2, 6, 5))));
   set.parts.push_back(makePart("u26", Jaw::kUpper, "T26", box(Vec3(2, 0, -5), Vec3(12, 6, 5))));
-  set.parts.push_back(makePart("l46", Jaw::kLower, "T46", box(Vec3(-12, -8, -5), Vec3(-2, -0.2, 5))));
+  set.parts.push_back(
+      makePart("l46", Jaw::kLower, "T46", box(Vec3(-12, -8, -5), Vec3(-2, -0.2, 5))));
   set.parts.push_back(makePart("l36", Jaw::kLower, "T36", box(Vec3(2, -8, -5), Vec3(12, -0.2, 5))));
   set.parts.push_back(makePart("uLJ", Jaw::kUpper, "LJ", box(Vec3(30, 0, -5), Vec3(40, 5, 5))));
   set.parts.push_back(makePart("lLJ", Jaw::kLower, "LJ", box(Vec3(31, -6, -4), Vec3(39, -0.5, 4))));
@@ -136,7 +139,8 @@ TEST(ModelBuilder, DefaultPairsAreOnePerLabelOnBothJaws) {
   set.parts.push_back(makePart("lA", Jaw::kLower, "A", box(Vec3(0, -5, 0), Vec3(4, -1, 4))));
   set.parts.push_back(makePart("uB", Jaw::kUpper, "B", box(Vec3(10, 0, 0), Vec3(14, 4, 4))));
   set.parts.push_back(makePart("lB", Jaw::kLower, "B", box(Vec3(10, -5, 0), Vec3(14, -1, 4))));
-  set.parts.push_back(makePart("lC", Jaw::kLower, "C", box(Vec3(20, -5, 0), Vec3(24, -1, 4))));  // lower only
+  set.parts.push_back(
+      makePart("lC", Jaw::kLower, "C", box(Vec3(20, -5, 0), Vec3(24, -1, 4))));  // lower only
   const BuiltModel built = buildScene(set, scenario());
   const Model& m = built.model;
   ASSERT_EQ(m.pairs.size(), 2u);
@@ -208,7 +212,8 @@ TEST(ModelBuilder, SurfaceNodesAndTrianglesCarryTheirPartsAtoms) {
       EXPECT_EQ(jawOfAtom(atom), sm.jaw);
       ++nodes_per_part[m.labels[labelOfAtom(atom)] + "/" + jawName(sm.jaw)];
     }
-    for (std::size_t t = 0; t < sm.surface.mesh().triangleCount(); ++t) EXPECT_EQ(jawOfAtom(sm.surface.triangleLabel(t)), sm.jaw);
+    for (std::size_t t = 0; t < sm.surface.mesh().triangleCount(); ++t)
+      EXPECT_EQ(jawOfAtom(sm.surface.triangleLabel(t)), sm.jaw);
   }
   for (const Part& p : built.parts.parts)
     EXPECT_EQ(nodes_per_part[p.region + "/" + jawName(p.jaw)], p.mesh_W.vertexCount()) << p.name;
@@ -240,9 +245,11 @@ TEST(ModelBuilder, ReportedRegionsAreLabelsInContactThenTheScenariosUnions) {
   const Model& m = built.model;
   // The automatic T36 is replaced by the scenario's, which comes last.
   EXPECT_THAT(regionNames(m), ElementsAre("T16", "T26", "T46", "LJ", "left", "joints", "T36"));
-  EXPECT_THAT(atoms(m, *region(m, "left")), UnorderedElementsAre("T26/upper", "T26/lower", "T36/upper", "T36/lower"));
+  EXPECT_THAT(atoms(m, *region(m, "left")),
+              UnorderedElementsAre("T26/upper", "T26/lower", "T36/upper", "T36/lower"));
   EXPECT_THAT(atoms(m, *region(m, "joints")), UnorderedElementsAre("LJ/upper", "LJ/lower"));
-  EXPECT_THAT(atoms(m, *region(m, "T36")), UnorderedElementsAre("T36/upper", "T36/lower", "T46/upper", "T46/lower"));
+  EXPECT_THAT(atoms(m, *region(m, "T36")),
+              UnorderedElementsAre("T36/upper", "T36/lower", "T46/upper", "T46/lower"));
   // A union that matches no label is an error naming it.
   s.report_regions = {{"incisors", {"T?1"}}};
   const InputError e = expectInputError([&] { buildScene(teethAndJoint(), s); });
@@ -258,8 +265,11 @@ TEST(ModelBuilder, RegionOffsetsGoToTheirSurfacesNodes) {
   for (const SurfaceModel& sm : m.surfaces)
     for (std::size_t i = 0; i < sm.surface.nodeCount(); ++i) {
       const std::string& label = m.labels[labelOfAtom(sm.surface.nodeLabel(i))];
-      const double expected = label == "LJ" ? (sm.jaw == Jaw::kUpper ? 0.7 : 0.6) * kMm : label == "T36" && sm.jaw == Jaw::kLower ? 0.2 * kMm : 0.0;
-      EXPECT_EQ(sm.surface.nodeOffset(i), expected) << label << " " << jawName(sm.jaw) << " node " << i;
+      const double expected = label == "LJ" ? (sm.jaw == Jaw::kUpper ? 0.7 : 0.6) * kMm
+                              : label == "T36" && sm.jaw == Jaw::kLower ? 0.2 * kMm
+                                                                        : 0.0;
+      EXPECT_EQ(sm.surface.nodeOffset(i), expected)
+          << label << " " << jawName(sm.jaw) << " node " << i;
     }
   // An offset for a label no part carries is an error.
   s.regions.push_back({"RJ", 0.7 * kMm, 0.7 * kMm, false, 0.5});
@@ -297,11 +307,16 @@ TEST(ModelBuilder, MoveTranslatesAndRotatesAboutAPoint) {
   const Vec3 c = move.rotation_centre_m, t = move.translation_m;
   for (std::size_t i = 0; i < before.mesh_W.vertexCount(); ++i) {
     const Vec3& v = before.mesh_W.vertices[i];
-    EXPECT_THAT(after.mesh_W.vertices[i], IsNearVec(Vec3(Vec3(c.x() - (v.y() - c.y()), c.y() + (v.x() - c.x()), v.z()) + t), kPosition_m)) << i;
+    EXPECT_THAT(after.mesh_W.vertices[i],
+                IsNearVec(Vec3(Vec3(c.x() - (v.y() - c.y()), c.y() + (v.x() - c.x()), v.z()) + t),
+                          kPosition_m))
+        << i;
   }
   // Only the lower T36 moved.
   for (const char* name : {"u16", "u26", "l46", "uLJ", "lLJ"})
-    EXPECT_EQ(findPart(built.parts, name)->mesh_W.vertices, findPart(original, name)->mesh_W.vertices) << name;
+    EXPECT_EQ(findPart(built.parts, name)->mesh_W.vertices,
+              findPart(original, name)->mesh_W.vertices)
+        << name;
 }
 
 TEST(ModelBuilder, MoveTakesEveryPartOfTheLabelOnItsJaw) {
@@ -316,9 +331,11 @@ TEST(ModelBuilder, MoveTakesEveryPartOfTheLabelOnItsJaw) {
     const Part& a = *findPart(built.parts, name);
     const Part& b = *findPart(set, name);
     for (std::size_t i = 0; i < a.mesh_W.vertexCount(); ++i)
-      EXPECT_THAT(a.mesh_W.vertices[i], IsNearVec(Vec3(b.mesh_W.vertices[i] + move.translation_m), kPosition_m));
+      EXPECT_THAT(a.mesh_W.vertices[i],
+                  IsNearVec(Vec3(b.mesh_W.vertices[i] + move.translation_m), kPosition_m));
   }
-  EXPECT_EQ(findPart(built.parts, "uLJ")->mesh_W.vertices, findPart(set, "uLJ")->mesh_W.vertices);  // the other jaw stays
+  EXPECT_EQ(findPart(built.parts, "uLJ")->mesh_W.vertices,
+            findPart(set, "uLJ")->mesh_W.vertices);  // the other jaw stays
 }
 
 TEST(ModelBuilder, MovingAMissingRegionIsAnError) {
@@ -368,7 +385,8 @@ TEST(ModelBuilder, AddPartReadsAClosedMesh) {
   EXPECT_THAT(b.min, IsNearVec(Vec3(14, -8, -4) * kMm, kPosition_m));
   EXPECT_THAT(b.max, IsNearVec(Vec3(20, -0.5, 4) * kMm, kPosition_m));
   // It joins the pair its label matches.
-  EXPECT_THAT(built.model.surfaces[built.model.pairs[0].lower_surface].parts, ElementsAre("l46", "l36", "implant37"));
+  EXPECT_THAT(built.model.surfaces[built.model.pairs[0].lower_surface].parts,
+              ElementsAre("l46", "l36", "implant37"));
   // An open mesh cannot be added.
   TriMesh open = implant;
   open.triangles.pop_back();
@@ -476,7 +494,8 @@ TEST(ModelBuilder, CrownHeightFromTheTouchWithTheAntagonist) {
   EXPECT_LE(e.hi, kPosition_m);
   // With an offset, that much below the touch.
   s.edits[0].crown_height_offset_m = -0.1 * kMm;
-  const Extent below = along(findPart(buildScene(teethAndJoint(), s).parts, "l36_crown")->mesh_W, Vec3::UnitY());
+  const Extent below =
+      along(findPart(buildScene(teethAndJoint(), s).parts, "l36_crown")->mesh_W, Vec3::UnitY());
   EXPECT_NEAR(below.hi, e.hi - 0.1 * kMm, kPosition_m);
 }
 
@@ -501,8 +520,11 @@ TEST(ModelBuilder, CrownErrors) {
 // A joint: the upper surface 0.8 mm above the lower one.
 PartSet joint(double gap_mm) {
   PartSet set;
-  set.parts.push_back(makePart("uLJ", Jaw::kUpper, "LJ", box(Vec3(-5, gap_mm, -5), Vec3(5, gap_mm + 4, 5), Eigen::Vector3i(5, 2, 5))));
-  set.parts.push_back(makePart("lLJ", Jaw::kLower, "LJ", box(Vec3(-4, -6, -4), Vec3(4, 0, 4), Eigen::Vector3i(4, 3, 4))));
+  set.parts.push_back(
+      makePart("uLJ", Jaw::kUpper, "LJ",
+               box(Vec3(-5, gap_mm, -5), Vec3(5, gap_mm + 4, 5), Eigen::Vector3i(5, 2, 5))));
+  set.parts.push_back(makePart("lLJ", Jaw::kLower, "LJ",
+                               box(Vec3(-4, -6, -4), Vec3(4, 0, 4), Eigen::Vector3i(4, 3, 4))));
   return set;
 }
 
@@ -511,7 +533,8 @@ void expectOffsets(const Model& m, const std::string& label, double upper_m, dou
   for (const SurfaceModel& sm : m.surfaces)
     for (std::size_t i = 0; i < sm.surface.nodeCount(); ++i)
       if (labelOfAtom(sm.surface.nodeLabel(i)) == id) {
-        EXPECT_NEAR(sm.surface.nodeOffset(i), sm.jaw == Jaw::kUpper ? upper_m : lower_m, kGap_m) << jawName(sm.jaw) << " node " << i;
+        EXPECT_NEAR(sm.surface.nodeOffset(i), sm.jaw == Jaw::kUpper ? upper_m : lower_m, kGap_m)
+            << jawName(sm.jaw) << " node " << i;
       }
 }
 
@@ -525,7 +548,8 @@ TEST(ModelBuilder, SeatFillsTheGapSplitByTheUpperFraction) {
     EXPECT_EQ(built.seated[0].first, "LJ");
     EXPECT_NEAR(built.seated[0].second, 0.8 * kMm, kGap_m);
     expectOffsets(m, "LJ", fraction * 0.8 * kMm, (1 - fraction) * 0.8 * kMm);
-    EXPECT_NEAR(minimumGap(m, m.lower_body.X_WB0, labelId(m, "LJ"), 10 * kMm), 0.0, kSeat_m) << "fraction " << fraction;
+    EXPECT_NEAR(minimumGap(m, m.lower_body.X_WB0, labelId(m, "LJ"), 10 * kMm), 0.0, kSeat_m)
+        << "fraction " << fraction;
     EXPECT_EQ(built.penetration_at_start.nodes, 0u);
   }
 }
@@ -534,8 +558,10 @@ TEST(ModelBuilder, SeatIsTakenAfterTheOpening) {
   // Teeth overlapping 0.3 mm beside a joint 0.8 mm apart: separating opens the jaw by ~0.3 mm,
   // and the seat then fills the joint's 1.1 mm.
   PartSet set = joint(0.8);
-  set.parts.push_back(makePart("u16", Jaw::kUpper, "T16", box(Vec3(20, 0, -5), Vec3(30, 6, 5), Eigen::Vector3i(4, 2, 4))));
-  set.parts.push_back(makePart("l46", Jaw::kLower, "T16", box(Vec3(21, -8, -4), Vec3(29, 0.3, 4), Eigen::Vector3i(4, 2, 4))));
+  set.parts.push_back(makePart("u16", Jaw::kUpper, "T16",
+                               box(Vec3(20, 0, -5), Vec3(30, 6, 5), Eigen::Vector3i(4, 2, 4))));
+  set.parts.push_back(makePart("l46", Jaw::kLower, "T16",
+                               box(Vec3(21, -8, -4), Vec3(29, 0.3, 4), Eigen::Vector3i(4, 2, 4))));
   Scenario s = scenario();
   s.regions.push_back({"LJ", 0, 0, true, 0.5});
   s.initial_penetration.action = InitialPenetrationSettings::Action::kSeparate;
@@ -565,8 +591,12 @@ TEST(ModelBuilder, SeatNeedsSurfacesFacingWithinTenMillimetres) {
 // nodes and 25 upper bottom nodes past onset.
 PartSet overlapping(double overlap_mm = 0.3) {
   PartSet set;
-  set.parts.push_back(makePart("upper_R", Jaw::kUpper, "R", makeBox(Vec3(-5, 0, -5) * kMm, Vec3(5, 5, 5) * kMm, Eigen::Vector3i(10, 5, 10))));
-  set.parts.push_back(makePart("lower_R", Jaw::kLower, "R", makeBox(Vec3(-2.5, -5, -2.5) * kMm, Vec3(2.5, overlap_mm, 2.5) * kMm, Eigen::Vector3i(5, 5, 5))));
+  set.parts.push_back(
+      makePart("upper_R", Jaw::kUpper, "R",
+               makeBox(Vec3(-5, 0, -5) * kMm, Vec3(5, 5, 5) * kMm, Eigen::Vector3i(10, 5, 10))));
+  set.parts.push_back(makePart("lower_R", Jaw::kLower, "R",
+                               makeBox(Vec3(-2.5, -5, -2.5) * kMm, Vec3(2.5, overlap_mm, 2.5) * kMm,
+                                       Eigen::Vector3i(5, 5, 5))));
   return set;
 }
 constexpr std::size_t kOverlappingNodes = 36 + 25;
@@ -579,7 +609,8 @@ TEST(ModelBuilder, InitialPenetrationReportLeavesThePose) {
   EXPECT_NEAR(built.penetration_at_rest.deepest_m, 0.3 * kMm, kGap_m);
   EXPECT_EQ(built.opened_m, 0.0);
   EXPECT_EQ(built.penetration_at_start.nodes, kOverlappingNodes);
-  EXPECT_THAT(Vec3(built.model.lower_body.X_WB0 * built.model.nodes[0].p_LN), IsNearVec(Vec3(0, -3, 0) * kMm, kPosition_m));
+  EXPECT_THAT(Vec3(built.model.lower_body.X_WB0 * built.model.nodes[0].p_LN),
+              IsNearVec(Vec3(0, -3, 0) * kMm, kPosition_m));
 }
 
 TEST(ModelBuilder, InitialPenetrationOpenMovesTheJawAndItsNodes) {
@@ -594,10 +625,13 @@ TEST(ModelBuilder, InitialPenetrationOpenMovesTheJawAndItsNodes) {
   EXPECT_EQ(built.penetration_at_start.nodes, 0u);
   // The body moved by -0.5 mm along the clench axis (+y); the node moved with it.
   EXPECT_THAT(Vec3(built.model.lower_body.X_WB0.translation()),
-              IsNearVec(Vec3(rest.model.lower_body.X_WB0.translation() - 0.5 * kMm * Vec3::UnitY()), kPosition_m));
-  EXPECT_THAT(Vec3(built.model.lower_body.X_WB0 * built.model.nodes[0].p_LN), IsNearVec(Vec3(0, -3.5, 0) * kMm, kPosition_m));
+              IsNearVec(Vec3(rest.model.lower_body.X_WB0.translation() - 0.5 * kMm * Vec3::UnitY()),
+                        kPosition_m));
+  EXPECT_THAT(Vec3(built.model.lower_body.X_WB0 * built.model.nodes[0].p_LN),
+              IsNearVec(Vec3(0, -3.5, 0) * kMm, kPosition_m));
   // X_LW0 follows: it still inverts the moved body frame.
-  EXPECT_THAT(Vec3(built.model.X_LW0 * built.model.lower_body.X_WB0.translation()), IsNearVec(Vec3::Zero(), kPosition_m));
+  EXPECT_THAT(Vec3(built.model.X_LW0 * built.model.lower_body.X_WB0.translation()),
+              IsNearVec(Vec3::Zero(), kPosition_m));
   // An opening smaller than the overlap leaves the rest of it.
   s.initial_penetration.open_m = 0.1 * kMm;
   const BuiltModel part = buildScene(overlapping(), s);
@@ -631,8 +665,8 @@ TEST(ModelBuilder, InitialPenetrationErrorNamesTheKey) {
   EXPECT_EQ(e.file(), "/study/scan.yaml");
   EXPECT_EQ(e.key(), "initial_penetration");
   EXPECT_THAT(e.what(), HasSubstr("61 nodes overlap"));
-  EXPECT_THAT(e.what(), HasSubstr("0.3"));   // the depth in mm
-  EXPECT_THAT(e.what(), HasSubstr("(R)"));   // the deepest node's label
+  EXPECT_THAT(e.what(), HasSubstr("0.3"));  // the depth in mm
+  EXPECT_THAT(e.what(), HasSubstr("(R)"));  // the deepest node's label
   // No overlap, no error.
   EXPECT_NO_THROW(buildScene(overlapping(-0.2), s));
 }
@@ -642,10 +676,14 @@ TEST(ModelBuilder, InitialPenetrationErrorNamesTheKey) {
 
 TEST(ModelBuilder, NodesAtComputedLandmarksAndPoints) {
   Scenario s = scenario();
-  s.nodes = {{"C", "lower_centre", std::nullopt}, {"P", "u26_centre", std::nullopt}, {"Q", "", Vec3(1, 2, 3) * kMm}};
+  s.nodes = {{"C", "lower_centre", std::nullopt},
+             {"P", "u26_centre", std::nullopt},
+             {"Q", "", Vec3(1, 2, 3) * kMm}};
   const BuiltModel built = buildScene(teethAndJoint(), s);
   const Model& m = built.model;
-  auto world = [&](const std::string& name) { return Vec3(m.lower_body.X_WB0 * m.findNode(name)->p_LN); };
+  auto world = [&](const std::string& name) {
+    return Vec3(m.lower_body.X_WB0 * m.findNode(name)->p_LN);
+  };
   // The lower parts' box: x from -12 to 39, y from -8 to -0.2, z from -5 to 5 mm.
   EXPECT_THAT(world("C"), IsNearVec(Vec3(13.5, -4.1, 0) * kMm, kPosition_m));
   EXPECT_THAT(world("P"), IsNearVec(Vec3(7, 3, 0) * kMm, kPosition_m));
@@ -684,9 +722,11 @@ TEST(ModelBuilder, PartsFromMeshFilesWithFdiSelection) {
   // become T31, T32 (subject's left, +x) and T41, T42, one part each.
   TempDir dir;
   TriMesh lower;
-  for (double x : {-7.5, -2.5, 2.5, 7.5}) append(lower, box(Vec3(x - 2, -6, -2 + 0.05 * x * x), Vec3(x + 2, -0.5, 2 + 0.05 * x * x)));
+  for (double x : {-7.5, -2.5, 2.5, 7.5})
+    append(lower, box(Vec3(x - 2, -6, -2 + 0.05 * x * x), Vec3(x + 2, -0.5, 2 + 0.05 * x * x)));
   TriMesh gum;
-  gum.vertices = {Vec3(-10, -7, 0) * kMm, Vec3(10, -7, 0) * kMm, Vec3(10, -7, 8) * kMm, Vec3(-10, -7, 8) * kMm};
+  gum.vertices = {Vec3(-10, -7, 0) * kMm, Vec3(10, -7, 0) * kMm, Vec3(10, -7, 8) * kMm,
+                  Vec3(-10, -7, 8) * kMm};
   gum.triangles = {Tri(0, 2, 1), Tri(0, 3, 2)};
   append(lower, gum);
   saveMesh(dir.file("lower.ply"), lower, 1e-3);
@@ -710,7 +750,8 @@ TEST(ModelBuilder, PartsFromMeshFilesWithFdiSelection) {
   s.parts = {up, lo};
   s.pairs = {pair("teeth", {"T*"}, {"T*"}, s)};
   const BuiltModel built = buildModel(s);
-  EXPECT_THAT(partNames(built.parts), ElementsAre("upper", "lower_T42", "lower_T41", "lower_T31", "lower_T32"));
+  EXPECT_THAT(partNames(built.parts),
+              ElementsAre("upper", "lower_T42", "lower_T41", "lower_T31", "lower_T32"));
   for (const Part& p : built.parts.parts) {
     EXPECT_TRUE(diagnose(p.mesh_W).closedSolid()) << p.name;
     if (p.jaw == Jaw::kLower) {

@@ -21,10 +21,10 @@
 namespace quern::io {
 namespace {
 
-using ::testing::ElementsAre;
-using ::testing::HasSubstr;
 using quern::testing::expectInputError;
 using quern::testing::IsRelNear;
+using ::testing::ElementsAre;
+using ::testing::HasSubstr;
 
 constexpr double kMm = 1e-3;
 // Signed volumes are sums of ~100 triple products of mm-sized coordinates: 1e-12 relative is
@@ -76,7 +76,9 @@ PartSettings settings(const std::string& name = "scan") {
   return ps;
 }
 
-double volume(const TriMesh& m) { return diagnose(m).signed_volume_m3; }
+double volume(const TriMesh& m) {
+  return diagnose(m).signed_volume_m3;
+}
 
 TEST(PartSelection, ClosedComponents) {
   const FileMesh f;
@@ -89,12 +91,14 @@ TEST(PartSelection, ClosedComponents) {
   EXPECT_EQ(p.region, "R");
   EXPECT_EQ(p.jaw, Jaw::kUpper);
   EXPECT_EQ(p.mesh_W.triangleCount(), f.A.triangleCount() + f.C.triangleCount());
-  EXPECT_EQ(p.mesh_W.vertexCount(), f.A.vertexCount() + f.C.vertexCount());  // only the used vertices
+  EXPECT_EQ(p.mesh_W.vertexCount(),
+            f.A.vertexCount() + f.C.vertexCount());  // only the used vertices
   const MeshDiagnosis d = diagnose(p.mesh_W);
   EXPECT_TRUE(d.closedSolid()) << d.problems();
   EXPECT_THAT(d.signed_volume_m3, IsRelNear((64.0 + 27.0) * 1e-9, kRelVolume));
   EXPECT_TRUE(p.closed);
-  EXPECT_EQ(p.max_depth_m, std::numeric_limits<double>::infinity());  // a closed part has no layer depth
+  EXPECT_EQ(p.max_depth_m,
+            std::numeric_limits<double>::infinity());  // a closed part has no layer depth
 }
 
 TEST(PartSelection, NamedGroupsOfTheFile) {
@@ -163,7 +167,8 @@ TEST(PartSelection, BoxTakesTrianglesWhoseCentroidIsInside) {
   ASSERT_EQ(parts.size(), 1u);
   EXPECT_EQ(parts[0].mesh_W.triangleCount(), 36u);
   EXPECT_EQ(parts[0].mesh_W.vertexCount(), 4u * 7u);  // the grid nodes of columns 0..3
-  for (const Vec3& v : parts[0].mesh_W.vertices) EXPECT_LE(v.x(), 13 * kMm + kCoordinate_m);  // the grid lines themselves
+  for (const Vec3& v : parts[0].mesh_W.vertices)
+    EXPECT_LE(v.x(), 13 * kMm + kCoordinate_m);  // the grid lines themselves
 }
 
 TEST(PartSelection, HalfSpacesCombinedWithComponents) {
@@ -171,7 +176,8 @@ TEST(PartSelection, HalfSpacesCombinedWithComponents) {
   const FileMesh f;
   PartSettings ps = settings();
   ps.select.components = SelectSettings::Components::kOpen;
-  ps.select.half_spaces = {{Vec3(12, 0, 0) * kMm, Vec3::UnitX()}, {Vec3(0, 2, 0) * kMm, -Vec3::UnitY()}};
+  ps.select.half_spaces = {{Vec3(12, 0, 0) * kMm, Vec3::UnitX()},
+                           {Vec3(0, 2, 0) * kMm, -Vec3::UnitY()}};
   const std::vector<Part> parts = selectParts(f.all, ps);
   ASSERT_EQ(parts.size(), 1u);
   EXPECT_EQ(parts[0].mesh_W.triangleCount(), 4u * 2u * 2u);
@@ -188,7 +194,8 @@ TEST(PartSelection, VerticesTakeTrianglesWhoseCornersAreAllListed) {
   const FileMesh f;
   PartSettings ps = settings();
   // Every vertex of C: all its triangles and nothing else.
-  for (int i = 0; i < static_cast<int>(f.C.vertexCount()); ++i) ps.select.vertices.push_back(f.firstVertexOfC() + i);
+  for (int i = 0; i < static_cast<int>(f.C.vertexCount()); ++i)
+    ps.select.vertices.push_back(f.firstVertexOfC() + i);
   std::vector<Part> parts = selectParts(f.all, ps);
   ASSERT_EQ(parts.size(), 1u);
   EXPECT_EQ(parts[0].mesh_W.triangleCount(), 12u);
@@ -244,10 +251,12 @@ TEST(PartSelection, SideBackFlipsTheOrientation) {
   ps.closed = false;
   // Axis-aligned triangles: their normals are exact (the in-plane edge components are exact zeros).
   const Part front = selectParts(f.all, ps)[0];
-  for (std::size_t t = 0; t < front.mesh_W.triangleCount(); ++t) EXPECT_EQ(triangleNormal(front.mesh_W, t), Vec3::UnitZ()) << t;
+  for (std::size_t t = 0; t < front.mesh_W.triangleCount(); ++t)
+    EXPECT_EQ(triangleNormal(front.mesh_W, t), Vec3::UnitZ()) << t;
   ps.flip = true;
   const Part back = selectParts(f.all, ps)[0];
-  for (std::size_t t = 0; t < back.mesh_W.triangleCount(); ++t) EXPECT_EQ(triangleNormal(back.mesh_W, t), -Vec3::UnitZ()) << t;
+  for (std::size_t t = 0; t < back.mesh_W.triangleCount(); ++t)
+    EXPECT_EQ(triangleNormal(back.mesh_W, t), -Vec3::UnitZ()) << t;
   // A flipped closed solid is inside out: its signed volume changes sign.
   ps.select.component_indices = {2};
   EXPECT_THAT(volume(selectParts(f.all, ps)[0].mesh_W), IsRelNear(-27e-9, kRelVolume));
@@ -267,7 +276,8 @@ ArchFile archFile(Jaw jaw, int per_side_left, int per_side_right) {
   auto tooth = [&](int j, bool left) {
     const double lateral = (1.5 + 3.0 * (j - 1)) * kMm;
     const Vec3 c((left ? 1 : -1) * lateral, 70.0 * lateral * lateral, 0);
-    append(f.mesh, makeBox(c - Vec3::Constant(kMm), c + Vec3::Constant(kMm), Eigen::Vector3i(1, 1, 1)));
+    append(f.mesh,
+           makeBox(c - Vec3::Constant(kMm), c + Vec3::Constant(kMm), Eigen::Vector3i(1, 1, 1)));
     const int quadrant = jaw == Jaw::kUpper ? (left ? 2 : 1) : (left ? 3 : 4);
     f.labels.push_back("T" + std::to_string(10 * quadrant + j));
     f.centres.push_back(c);
@@ -301,7 +311,8 @@ TEST(PartSelection, FdiGivesOnePartPerToothNamedByItsNumber) {
       EXPECT_EQ(parts[i].mesh_W.triangleCount(), 12u);
       EXPECT_TRUE(diagnose(parts[i].mesh_W).closedSolid());
       // The part is that tooth: a cube's vertex mean is its centre (8 corners, mm coordinates).
-      EXPECT_LE((meanVertex(parts[i].mesh_W) - f.centres[i]).norm(), kCoordinate_m) << parts[i].name;
+      EXPECT_LE((meanVertex(parts[i].mesh_W) - f.centres[i]).norm(), kCoordinate_m)
+          << parts[i].name;
     }
   }
 }
@@ -334,11 +345,13 @@ TEST(SubMesh, KeepsOnlyTheUsedVerticesInOrderOfFirstUse) {
   EXPECT_EQ(c.vertexCount(), 8u);
   ASSERT_EQ(c.triangleCount(), 12u);
   for (std::size_t t = 0; t < 12; ++t)
-    for (int k = 0; k < 3; ++k) EXPECT_EQ(c.corner(t, k), f.all.corner(static_cast<std::size_t>(tris[t]), k));
+    for (int k = 0; k < 3; ++k)
+      EXPECT_EQ(c.corner(t, k), f.all.corner(static_cast<std::size_t>(tris[t]), k));
   // Two triangles far apart in the file: 6 vertices (or fewer when shared), renumbered from 0.
   const TriMesh two = subMesh(f.all, {first_c + 3, 0});
   EXPECT_EQ(two.vertexCount(), 6u);
-  EXPECT_THAT(std::vector<int>(two.triangles[0].data(), two.triangles[0].data() + 3), ElementsAre(0, 1, 2));
+  EXPECT_THAT(std::vector<int>(two.triangles[0].data(), two.triangles[0].data() + 3),
+              ElementsAre(0, 1, 2));
   EXPECT_EQ(two.vertices[0], f.all.corner(static_cast<std::size_t>(first_c + 3), 0));
   // A shared edge: a cell's two triangles use 4 vertices.
   const int first_p = static_cast<int>(f.A.triangleCount());

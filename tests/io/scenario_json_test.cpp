@@ -15,10 +15,12 @@ namespace {
 using quern::testing::TempDir;
 
 // Keys of dimensionless numbers (ratios, counts, unit vectors, flags).
-const std::set<std::string> kDimensionless = {"mu", "stick_stiffness_ratio", "dt_safety", "vtk_frames", "axis", "t_dimless",
-                                              "closed", "seat_upper_fraction"};
-const std::vector<std::string> kUnitSuffixes = {"_m", "_mm", "_um", "_s", "_N", "_N_per_m", "_N_per_m3", "_kg", "_kg_m2",
-                                                "_kg_per_m3", "_Hz", "_rad", "_deg", "_per_s", "_m_per_s2", "_m2"};
+const std::set<std::string> kDimensionless = {
+    "mu",     "stick_stiffness_ratio", "dt_safety", "vtk_frames", "axis", "t_dimless",
+    "closed", "seat_upper_fraction"};
+const std::vector<std::string> kUnitSuffixes = {
+    "_m",     "_mm",        "_um", "_s",   "_N",   "_N_per_m", "_N_per_m3", "_kg",
+    "_kg_m2", "_kg_per_m3", "_Hz", "_rad", "_deg", "_per_s",   "_m_per_s2", "_m2"};
 
 bool hasUnit(const std::string& key) {
   if (kDimensionless.count(key) || key == "s") return true;  // {"s": 0.1} inside a time value
@@ -28,9 +30,11 @@ bool hasUnit(const std::string& key) {
 }
 
 // Every number (or list of numbers) in the tree sits under a key that carries its unit.
-void collectUnitless(const nlohmann::json& j, const std::string& key, const std::string& path, std::vector<std::string>& out) {
+void collectUnitless(const nlohmann::json& j, const std::string& key, const std::string& path,
+                     std::vector<std::string>& out) {
   if (j.is_object()) {
-    for (auto it = j.begin(); it != j.end(); ++it) collectUnitless(it.value(), it.key(), path + "." + it.key(), out);
+    for (auto it = j.begin(); it != j.end(); ++it)
+      collectUnitless(it.value(), it.key(), path + "." + it.key(), out);
   } else if (j.is_array()) {
     for (const auto& item : j) collectUnitless(item, item.is_object() ? "" : key, path + "[]", out);
   } else if (j.is_number() && !hasUnit(key)) {
@@ -39,32 +43,36 @@ void collectUnitless(const nlohmann::json& j, const std::string& key, const std:
 }
 
 Scenario fullScenario(const TempDir& dir, const std::string& time_yaml) {
-  return loadScenario(dir.write("s.yaml",
-                                "name: full\n"
-                                "parts:\n  - {name: a, jaw: upper, region: LDA, mesh: a.stl}\n"
-                                "lower_jaw: {mass_from: given, mass_g: 200, centre_of_mass_mm: [1, 2, 3],\n"
-                                "            inertia_kg_mm2: [200, 300, 400, 10, 0, -5]}\n"
-                                "regions: {LJ: {offset_mm: 0.7}}\n"
-                                "contact:\n  stiffness_N_per_m: 60000\n  friction: {mu: 0.2}\n  pairs: [LDA, {region: LJ, damping_ms: 1}]\n"
-                                "nodes: {NC: {point_mm: [0, 10, 0]}}\n"
-                                "clench: {springs: [{node: NC}]}\n"
-                                "loads:\n  - node: NC\n    Fx: {law: sinusoid, amplitude_N: 2, frequency_Hz: 3, start_t_dimless: 0.5}\n"
-                                "    Fz: {law: table, t_s: [0, 0.2], F_N: [0, 1]}\n"
-                                "edits:\n  - move: {region: LDA, translate_mm: [0, 0.1, 0], rotate_deg: 1}\n"
-                                "  - remove: {region: T47}\n"
-                                "  - add_part: {name: c, region: T46, mesh: c.stl}\n"
-                                "  - crown: {tooth: T47, height_offset_mm: -0.2, height_from: touch, shape: mirror}\n" +
-                                    time_yaml +
-                                "phases:\n  - {name: clench, end_t_dimless: 0.5}\n"));
+  return loadScenario(dir.write(
+      "s.yaml",
+      "name: full\n"
+      "parts:\n  - {name: a, jaw: upper, region: LDA, mesh: a.stl}\n"
+      "lower_jaw: {mass_from: given, mass_g: 200, centre_of_mass_mm: [1, 2, 3],\n"
+      "            inertia_kg_mm2: [200, 300, 400, 10, 0, -5]}\n"
+      "regions: {LJ: {offset_mm: 0.7}}\n"
+      "contact:\n  stiffness_N_per_m: 60000\n  friction: {mu: 0.2}\n  pairs: [LDA, {region: LJ, "
+      "damping_ms: 1}]\n"
+      "nodes: {NC: {point_mm: [0, 10, 0]}}\n"
+      "clench: {springs: [{node: NC}]}\n"
+      "loads:\n  - node: NC\n    Fx: {law: sinusoid, amplitude_N: 2, frequency_Hz: 3, "
+      "start_t_dimless: 0.5}\n"
+      "    Fz: {law: table, t_s: [0, 0.2], F_N: [0, 1]}\n"
+      "edits:\n  - move: {region: LDA, translate_mm: [0, 0.1, 0], rotate_deg: 1}\n"
+      "  - remove: {region: T47}\n"
+      "  - add_part: {name: c, region: T46, mesh: c.stl}\n"
+      "  - crown: {tooth: T47, height_offset_mm: -0.2, height_from: touch, shape: mirror}\n" +
+          time_yaml + "phases:\n  - {name: clench, end_t_dimless: 0.5}\n"));
 }
 
 TEST(ScenarioJson, EveryNumberCarriesItsUnitInTheKey) {
   TempDir dir;
-  for (const std::string& time : {std::string("time: {duration_s: 0.4, dt_s: 5e-5}\n"), std::string("time: {duration_s: 0.4, dt: auto}\n")}) {
+  for (const std::string& time : {std::string("time: {duration_s: 0.4, dt_s: 5e-5}\n"),
+                                  std::string("time: {duration_s: 0.4, dt: auto}\n")}) {
     const nlohmann::json j = toJson(fullScenario(dir, time));
     std::vector<std::string> unitless;
     collectUnitless(j, "", "", unitless);
-    EXPECT_TRUE(unitless.empty()) << time << "numbers without a unit in their key: " << ::testing::PrintToString(unitless);
+    EXPECT_TRUE(unitless.empty()) << time << "numbers without a unit in their key: "
+                                  << ::testing::PrintToString(unitless);
   }
 }
 
@@ -75,7 +83,8 @@ TEST(ScenarioJson, ValuesAreResolvedAndInSI) {
   EXPECT_EQ(j["contact"]["pairs"].size(), 2u);
   EXPECT_EQ(j["contact"]["pairs"][1]["name"], "LJ");
   EXPECT_DOUBLE_EQ(j["contact"]["pairs"][1]["damping_s"].get<double>(), 1e-3);
-  EXPECT_DOUBLE_EQ(j["contact"]["pairs"][1]["friction"]["mu"].get<double>(), 0.2);  // inherited default
+  EXPECT_DOUBLE_EQ(j["contact"]["pairs"][1]["friction"]["mu"].get<double>(),
+                   0.2);  // inherited default
   EXPECT_DOUBLE_EQ(j["contact"]["skin_mm"].get<double>(), 0.1);
   EXPECT_DOUBLE_EQ(j["regions"]["LJ"]["offset_upper_mm"].get<double>(), 0.7);
   EXPECT_DOUBLE_EQ(j["lower_jaw"]["mass_kg"].get<double>(), 0.2);
@@ -102,7 +111,8 @@ TEST(ScenarioJson, GivenInertiaIsPartOfTheEffectiveScenario) {
   ASSERT_EQ(j["lower_jaw"]["mass_from"], "given");
   EXPECT_TRUE(j["lower_jaw"].contains("centre_of_mass_mm"));
   bool has_inertia = false;
-  for (const auto& [key, value] : j["lower_jaw"].items()) has_inertia |= key.rfind("inertia", 0) == 0;
+  for (const auto& [key, value] : j["lower_jaw"].items())
+    has_inertia |= key.rfind("inertia", 0) == 0;
   EXPECT_TRUE(has_inertia) << j["lower_jaw"].dump();
 }
 

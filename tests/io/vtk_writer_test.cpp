@@ -21,7 +21,8 @@ using quern::testing::TempDir;
 
 // Runs QUERN_PYTHON on a script file, returns its standard output.
 std::string runPython(const std::string& script_path, const std::string& argument) {
-  const std::string command = std::string(QUERN_PYTHON) + " " + script_path + " '" + argument + "' 2>&1";
+  const std::string command =
+      std::string(QUERN_PYTHON) + " " + script_path + " '" + argument + "' 2>&1";
   std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
   if (!pipe) return "popen failed";
   std::string out;
@@ -79,7 +80,8 @@ nlohmann::json readBack(const TempDir& dir, const char* script, const std::strin
 TEST(VtkWriter, TwoPieceFileReadsBackWithVtk) {
   TempDir dir;
   testing::Random rng(1);
-  const TriMesh upper = makeBox(Vec3(-0.01, -0.005, -0.01), Vec3(0.01, 0.0, 0.01), Eigen::Vector3i(2, 1, 2));
+  const TriMesh upper =
+      makeBox(Vec3(-0.01, -0.005, -0.01), Vec3(0.01, 0.0, 0.01), Eigen::Vector3i(2, 1, 2));
   const TriMesh lower = makeIcosphere(Vec3::Zero(), 0.004, 1);
   VtkPiece a, b;
   a.mesh = &upper;
@@ -107,11 +109,14 @@ TEST(VtkWriter, TwoPieceFileReadsBackWithVtk) {
   ASSERT_EQ(j["points"].get<std::size_t>(), na + nb);
   ASSERT_EQ(j["polys"].get<std::size_t>(), upper.triangleCount() + lower.triangleCount());
   for (std::size_t i = 0; i < na + nb; ++i) {
-    const Vec3 expected = (i < na ? upper.vertices[i] : Vec3(b.X_W * lower.vertices[i - na])) / 1e-3;
+    const Vec3 expected =
+        (i < na ? upper.vertices[i] : Vec3(b.X_W * lower.vertices[i - na])) / 1e-3;
     const auto& xyz = j["xyz"][i];
     // Float64 written raw: exact up to the division by the unit (an ulp of ~10 mm).
-    for (int k = 0; k < 3; ++k) EXPECT_NEAR(xyz[k].get<double>(), expected[k], 1e-13) << "point " << i;
-    const double pressure = i < na ? a.pressure_MPa[i] : (i - na < 2 ? b.pressure_MPa[i - na] : 0.0);
+    for (int k = 0; k < 3; ++k)
+      EXPECT_NEAR(xyz[k].get<double>(), expected[k], 1e-13) << "point " << i;
+    const double pressure =
+        i < na ? a.pressure_MPa[i] : (i - na < 2 ? b.pressure_MPa[i - na] : 0.0);
     EXPECT_EQ(j["pressure_MPa"][i].get<double>(), pressure) << i;
     const Vec3 force = i < na ? a.force_N[i] : Vec3::Zero();
     for (int k = 0; k < 3; ++k) EXPECT_EQ(j["force_N"][i][k].get<double>(), force[k]) << i;
@@ -124,7 +129,8 @@ TEST(VtkWriter, TwoPieceFileReadsBackWithVtk) {
     const Tri tri = first ? upper.triangles[t] : lower.triangles[t - upper.triangleCount()];
     const int shift = first ? 0 : int(na);
     ASSERT_EQ(j["cells"][t].size(), 3u);
-    for (int k = 0; k < 3; ++k) EXPECT_EQ(j["cells"][t][k].get<int>(), tri[k] + shift) << "cell " << t;
+    for (int k = 0; k < 3; ++k)
+      EXPECT_EQ(j["cells"][t][k].get<int>(), tri[k] + shift) << "cell " << t;
     EXPECT_EQ(j["cell_region_id"][t].get<int>(), first ? 3 : 5);
   }
 }
@@ -132,7 +138,8 @@ TEST(VtkWriter, TwoPieceFileReadsBackWithVtk) {
 TEST(VtkWriter, PvdListsEveryFrame) {
   TempDir dir;
   const std::string path = dir.file("contacts.pvd");
-  writePvd(path, {{0.0, "frame_00000.vtp"}, {0.01, "frame_00001.vtp"}, {1.0 / 3.0, "frame_00002.vtp"}});
+  writePvd(path,
+           {{0.0, "frame_00000.vtp"}, {0.01, "frame_00001.vtp"}, {1.0 / 3.0, "frame_00002.vtp"}});
   const nlohmann::json j = readBack(dir, kReadPvd, path);
   ASSERT_FALSE(j.is_null());
   EXPECT_EQ(j["type"], "Collection");
@@ -153,7 +160,8 @@ TEST(VtkWriter, PvdAndFrameOpenTogetherInVtk) {
   writePvd(dir.file("contacts.pvd"), {{0.0, "frames/frame_00000.vtp"}});
   const nlohmann::json pvd = readBack(dir, kReadPvd, dir.file("contacts.pvd"));
   ASSERT_EQ(pvd["sets"].size(), 1u);
-  const nlohmann::json frame = readBack(dir, kReadVtp, (dir.path() / pvd["sets"][0]["file"].get<std::string>()).string());
+  const nlohmann::json frame =
+      readBack(dir, kReadVtp, (dir.path() / pvd["sets"][0]["file"].get<std::string>()).string());
   EXPECT_EQ(frame["points"].get<std::size_t>(), mesh.vertexCount());
   EXPECT_EQ(frame["region_id"][0].get<int>(), -1);  // the default region id
 }
@@ -162,9 +170,13 @@ TEST(VtkWriter, UnwritablePathIsAnInputError) {
   const TriMesh mesh = makeBox(Vec3::Zero(), Vec3::Ones(), Eigen::Vector3i(1, 1, 1));
   VtkPiece piece;
   piece.mesh = &mesh;
-  EXPECT_EQ(quern::testing::expectInputError([&] { writeVtp("/nonexistent/dir/x.vtp", {piece}, 1e-3); }).file(),
+  EXPECT_EQ(quern::testing::expectInputError([&] {
+              writeVtp("/nonexistent/dir/x.vtp", {piece}, 1e-3);
+            }).file(),
             "/nonexistent/dir/x.vtp");
-  EXPECT_EQ(quern::testing::expectInputError([&] { writePvd("/nonexistent/dir/x.pvd", {}); }).file(), "/nonexistent/dir/x.pvd");
+  EXPECT_EQ(
+      quern::testing::expectInputError([&] { writePvd("/nonexistent/dir/x.pvd", {}); }).file(),
+      "/nonexistent/dir/x.pvd");
 }
 
 }  // namespace

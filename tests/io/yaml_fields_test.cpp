@@ -12,20 +12,24 @@
 namespace quern::io {
 namespace {
 
-using ::testing::HasSubstr;
 using quern::testing::expectInputError;
 using quern::testing::IsNearVec;
 using quern::testing::IsRelNear;
+using ::testing::HasSubstr;
 
 // One multiplication by the unit factor: half an ulp.
 constexpr double kRelUnit = 1e-15;
 const std::string kFile = "study/scenario.yaml";
 
-YamlMap load(const std::string& text) { return YamlMap(YAML::Load(text), kFile); }
+YamlMap load(const std::string& text) {
+  return YamlMap(YAML::Load(text), kFile);
+}
 
 TEST(YamlFields, UnitSuffixesConvertToSI) {
-  YamlMap m = load("offset_mm: 0.7\nstiffness_N_per_mm: 60\ndt_us: 50\nangle_deg: 90\npressure_MPa_per_mm: 3\n"
-                   "density_g_per_cm3: 1.9\ninertia_kg_mm2: 250\nspeed_mm_per_s: 4\nmoment_N_mm: 12\narea_mm2: 2.5\n");
+  YamlMap m = load(
+      "offset_mm: 0.7\nstiffness_N_per_mm: 60\ndt_us: 50\nangle_deg: 90\npressure_MPa_per_mm: 3\n"
+      "density_g_per_cm3: 1.9\ninertia_kg_mm2: 250\nspeed_mm_per_s: 4\nmoment_N_mm: 12\narea_mm2: "
+      "2.5\n");
   EXPECT_THAT(*m.quantity("offset", Dimension::kLength), IsRelNear(0.7e-3, kRelUnit));
   EXPECT_THAT(*m.quantity("stiffness", Dimension::kStiffness), IsRelNear(60000.0, kRelUnit));
   EXPECT_THAT(*m.quantity("dt", Dimension::kTime), IsRelNear(5e-5, kRelUnit));
@@ -79,13 +83,16 @@ TEST(YamlFields, BareKeyWithoutUnitNamesTheAllowedKeys) {
   EXPECT_EQ(e.line(), 2);
   // The same for vectors and lists.
   YamlMap v = load("point: [1, 2, 3]\ntimes: [0, 1]\n");
-  EXPECT_THAT(expectInputError([&] { v.vector("point", Dimension::kLength); }).what(), HasSubstr("point_mm"));
-  EXPECT_THAT(expectInputError([&] { v.quantityList("times", Dimension::kTime); }).what(), HasSubstr("times_s"));
+  EXPECT_THAT(expectInputError([&] { v.vector("point", Dimension::kLength); }).what(),
+              HasSubstr("point_mm"));
+  EXPECT_THAT(expectInputError([&] { v.quantityList("times", Dimension::kTime); }).what(),
+              HasSubstr("times_s"));
 }
 
 TEST(YamlFields, OutOfRangeNamesTheBoundInTheGivenUnit) {
   YamlMap m = load("stiffness_N_per_mm: -5\nmu: 2.5\nskin_mm: 0\n");
-  const InputError e = expectInputError([&] { m.quantity("stiffness", Dimension::kStiffness, Range::positive()); });
+  const InputError e =
+      expectInputError([&] { m.quantity("stiffness", Dimension::kStiffness, Range::positive()); });
   EXPECT_THAT(e.what(), HasSubstr("out of range"));
   EXPECT_THAT(e.what(), HasSubstr("value -5"));  // in the unit the user wrote
   EXPECT_THAT(e.what(), HasSubstr("> 0"));
@@ -101,13 +108,17 @@ TEST(YamlFields, OutOfRangeNamesTheBoundInTheGivenUnit) {
 
 TEST(YamlFields, NotANumberIsAnError) {
   YamlMap m = load("dt_s: fast\nvalue_N: [1, 2]\nlimit_N: .inf\n");
-  EXPECT_THAT(expectInputError([&] { m.quantity("dt", Dimension::kTime); }).what(), HasSubstr("expected a number, got 'fast'"));
-  EXPECT_THAT(expectInputError([&] { m.quantity("value", Dimension::kForce); }).what(), HasSubstr("expected a number"));
-  EXPECT_THAT(expectInputError([&] { m.quantity("limit", Dimension::kForce); }).what(), HasSubstr("finite"));
+  EXPECT_THAT(expectInputError([&] { m.quantity("dt", Dimension::kTime); }).what(),
+              HasSubstr("expected a number, got 'fast'"));
+  EXPECT_THAT(expectInputError([&] { m.quantity("value", Dimension::kForce); }).what(),
+              HasSubstr("expected a number"));
+  EXPECT_THAT(expectInputError([&] { m.quantity("limit", Dimension::kForce); }).what(),
+              HasSubstr("finite"));
 }
 
 TEST(YamlFields, UnknownKeyNamesFileDottedKeyAndLine) {
-  YamlMap root = load("name: test\ncontact:\n  stiffness_N_per_m: 60000\n  friction:\n    mu: 0.2\n    muu: 0.3\n");
+  YamlMap root = load(
+      "name: test\ncontact:\n  stiffness_N_per_m: 60000\n  friction:\n    mu: 0.2\n    muu: 0.3\n");
   root.string("name");
   auto contact = root.map("contact");
   ASSERT_TRUE(contact);
@@ -138,7 +149,8 @@ TEST(YamlFields, UnreadTopLevelKeyIsUnknown) {
 TEST(YamlFields, MissingRequiredValueNamesItsMap) {
   YamlMap root = load("contact:\n  friction:\n    mu: 0.2\n");
   auto contact = root.map("contact");
-  const InputError e = expectInputError([&] { contact->requiredQuantity("stiffness", Dimension::kStiffness); });
+  const InputError e =
+      expectInputError([&] { contact->requiredQuantity("stiffness", Dimension::kStiffness); });
   EXPECT_THAT(e.what(), HasSubstr("missing 'stiffness'"));
   EXPECT_THAT(e.what(), HasSubstr("stiffness_N_per_m"));
   // The error is about the map 'contact' itself: its key is "contact", not a dangling "contact.".
@@ -151,27 +163,33 @@ TEST(YamlFields, ChoiceAcceptsOnlyItsOptions) {
   YamlMap m = load("law: pressure\nmode: sideways\n");
   EXPECT_EQ(m.choice("law", {"per_node", "pressure"}, "per_node"), "pressure");
   EXPECT_EQ(m.choice("missing", {"a", "b"}, "b"), "b");
-  const InputError e = expectInputError([&] { m.choice("mode", {"two_way", "lower_nodes", "upper_nodes"}, "two_way"); });
+  const InputError e = expectInputError([&] {
+    m.choice("mode", {"two_way", "lower_nodes", "upper_nodes"}, "two_way");
+  });
   EXPECT_THAT(e.what(), HasSubstr("'sideways' is not one of: two_way, lower_nodes, upper_nodes"));
   EXPECT_EQ(e.line(), 2);
 }
 
 TEST(YamlFields, ListsVectorsAndStrings) {
-  YamlMap m = load("times_ms: [0, 100, 250]\npoint_mm: [1, -2, 3.5]\nparts: [a, b]\nregion: LDA\nflag: true\n"
-                   "count: 4\nwrong_mm: [1, 2]\n");
+  YamlMap m = load(
+      "times_ms: [0, 100, 250]\npoint_mm: [1, -2, 3.5]\nparts: [a, b]\nregion: LDA\nflag: true\n"
+      "count: 4\nwrong_mm: [1, 2]\n");
   const auto times = m.quantityList("times", Dimension::kTime);
   ASSERT_TRUE(times);
   ASSERT_EQ(times->size(), 3u);
   EXPECT_THAT((*times)[2], IsRelNear(0.25, kRelUnit));
   EXPECT_THAT(*m.vector("point", Dimension::kLength), IsNearVec(Vec3(1e-3, -2e-3, 3.5e-3), 1e-18));
   EXPECT_EQ(m.stringList("parts"), (std::vector<std::string>{"a", "b"}));
-  EXPECT_EQ(m.stringList("region"), (std::vector<std::string>{"LDA"}));  // a scalar is a list of one
+  EXPECT_EQ(m.stringList("region"),
+            (std::vector<std::string>{"LDA"}));  // a scalar is a list of one
   EXPECT_TRUE(m.boolean("flag", false));
   EXPECT_EQ(m.integer("count", 0), 4);
-  EXPECT_THAT(expectInputError([&] { m.vector("wrong", Dimension::kLength); }).what(), HasSubstr("three numbers"));
+  EXPECT_THAT(expectInputError([&] { m.vector("wrong", Dimension::kLength); }).what(),
+              HasSubstr("three numbers"));
   YamlMap bad = load("count: 2.5\nflag: maybe\n");
   EXPECT_THAT(expectInputError([&] { bad.integer("count", 0); }).what(), HasSubstr("whole number"));
-  EXPECT_THAT(expectInputError([&] { bad.boolean("flag", false); }).what(), HasSubstr("true or false"));
+  EXPECT_THAT(expectInputError([&] { bad.boolean("flag", false); }).what(),
+              HasSubstr("true or false"));
 }
 
 TEST(YamlFields, MapListItemsCarryTheirIndexInTheKey) {

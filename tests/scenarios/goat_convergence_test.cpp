@@ -22,15 +22,19 @@ void expectSameShares(const testing::RunResult& a, const testing::RunResult& b, 
   // 1 percentage point: the bound, well below the differences between the regions.
   for (const char* phase : {"static_clench", "stroke"})
     for (const char* region : {"LDA", "RDA", "LJ", "RJ"})
-      EXPECT_NEAR(share(a, phase, region), share(b, phase, region), 1.0) << what << ": " << phase << " " << region;
+      EXPECT_NEAR(share(a, phase, region), share(b, phase, region), 1.0)
+          << what << ": " << phase << " " << region;
 }
 
 TEST(GoatConvergence, HalvingTheTimeStepAndTheMeshSpacing) {
   testing::TempDir dir;
-  const testing::RunResult base = runScenarioFile(sourcePath("scenarios/goat_grinding.yaml"), dir.file("base"));
-  const testing::RunResult dt = runScenarioFile(sourcePath("tests/scenarios/data/goat_dt_halved.yaml"), dir.file("dt"));
+  const testing::RunResult base =
+      runScenarioFile(sourcePath("scenarios/goat_grinding.yaml"), dir.file("base"));
+  const testing::RunResult dt =
+      runScenarioFile(sourcePath("tests/scenarios/data/goat_dt_halved.yaml"), dir.file("dt"));
   expectSameShares(base, dt, "dt halved");
-  const testing::RunResult mesh = runScenarioFile(sourcePath("tests/scenarios/data/goat_mesh_halved.yaml"), dir.file("mesh"));
+  const testing::RunResult mesh =
+      runScenarioFile(sourcePath("tests/scenarios/data/goat_mesh_halved.yaml"), dir.file("mesh"));
   expectSameShares(dt, mesh, "mesh spacing halved");
 }
 

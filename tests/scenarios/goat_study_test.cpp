@@ -24,8 +24,10 @@ class GoatStudy : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = std::make_unique<testing::TempDir>();
-    healthy_ = runScenarioFile(sourcePath("scenarios/goat_grinding.yaml"), dir_->file("healthy"), 2);
-    lowered_ = runScenarioFile(sourcePath("scenarios/goat_rda_lowered_4mm.yaml"), dir_->file("rda"), 2);
+    healthy_ =
+        runScenarioFile(sourcePath("scenarios/goat_grinding.yaml"), dir_->file("healthy"), 2);
+    lowered_ =
+        runScenarioFile(sourcePath("scenarios/goat_rda_lowered_4mm.yaml"), dir_->file("rda"), 2);
   }
   static void TearDownTestSuite() { dir_.reset(); }
 
@@ -82,7 +84,8 @@ TEST_F(GoatStudy, LoweredArchAtFirstLeavesThreeContactZones) {
     for (const auto& [name, row] : regions) sum += std::stod(row.at("F_over_clench"));
     if (sum < 0.5) continue;
     EXPECT_EQ(regions.at("RDA").at("contact_nodes"), "0") << "t = " << t;
-    for (const char* r : {"LDA", "LJ", "RJ"}) EXPECT_NE(regions.at(r).at("contact_nodes"), "0") << r << " at t = " << t;
+    for (const char* r : {"LDA", "LJ", "RJ"})
+      EXPECT_NE(regions.at(r).at("contact_nodes"), "0") << r << " at t = " << t;
     checked = true;
     break;
   }
@@ -119,19 +122,23 @@ TEST_F(GoatStudy, SharesDoNotDependOnTheForceScale) {
   // The default scenario reads the seed's 50000 N/m as the spring set's stiffness (650 N); with
   // every force tripled (1950 N, the other reading) the pose is the same up to penetrations three
   // times deeper, so the shares move by under 1 percentage point.
-  const RunResult tripled = runScenarioFile(sourcePath("tests/scenarios/data/goat_clench_1950N.yaml"), dir_->file("tripled"), 2);
+  const RunResult tripled = runScenarioFile(
+      sourcePath("tests/scenarios/data/goat_clench_1950N.yaml"), dir_->file("tripled"), 2);
   for (const char* phase : {"static_clench", "stroke"})
     for (const char* r : kRegions)
-      EXPECT_NEAR(share(tripled.phase(phase), r), share(healthy_.phase(phase), r), 1.0) << phase << " " << r;
+      EXPECT_NEAR(share(tripled.phase(phase), r), share(healthy_.phase(phase), r), 1.0)
+          << phase << " " << r;
 }
 
 TEST_F(GoatStudy, RunsAreBitwiseIdenticalWhateverTheThreadCount) {
-  const RunResult single = runScenarioFile(sourcePath("scenarios/goat_grinding.yaml"), dir_->file("single"), 1);
+  const RunResult single =
+      runScenarioFile(sourcePath("scenarios/goat_grinding.yaml"), dir_->file("single"), 1);
   const std::string a = testing::readFile(healthy_.dir + "/resultants.csv");
   const std::string b = testing::readFile(single.dir + "/resultants.csv");
   ASSERT_GT(a.size(), 1000u);
   EXPECT_TRUE(a == b) << "resultants.csv differs between 2 threads and 1 thread";
-  EXPECT_TRUE(testing::readFile(healthy_.dir + "/pose.csv") == testing::readFile(single.dir + "/pose.csv"));
+  EXPECT_TRUE(testing::readFile(healthy_.dir + "/pose.csv") ==
+              testing::readFile(single.dir + "/pose.csv"));
 }
 
 // Golden trace: the vertical shares at t/T = 0.1, 0.2, ... 1.0, to 0.01 percentage point. A change
@@ -151,7 +158,8 @@ TEST_F(GoatStudy, SharesFollowTheGoldenTrace) {
     now[key] = std::stod(row.at("vertical_share_pct"));
   }
   ASSERT_EQ(now.size(), 40u);
-  if (const char* update = std::getenv("QUERN_UPDATE_GOLDEN"); update && std::string(update) == "1") {
+  if (const char* update = std::getenv("QUERN_UPDATE_GOLDEN");
+      update && std::string(update) == "1") {
     std::ofstream out(golden);
     out << "t_dimless,region,vertical_share_pct\n";
     for (const auto& [key, value] : now) out << key << "," << io::formatNumber(value) << "\n";
@@ -188,10 +196,12 @@ std::string sha256(const std::string& file) {
 // numbers, however small, changes it; QUERN_UPDATE_GOLDEN=1 rewrites it (say why in the commit).
 TEST_F(GoatStudy, ResultsMatchTheDeterminismHash) {
   const std::string golden = sourcePath("tests/scenarios/golden/resultants.sha256");
-  const std::map<std::string, std::string> now = {{"goat_grinding", sha256(healthy_.dir + "/resultants.csv")},
-                                                  {"goat_rda_lowered_4mm", sha256(lowered_.dir + "/resultants.csv")}};
+  const std::map<std::string, std::string> now = {
+      {"goat_grinding", sha256(healthy_.dir + "/resultants.csv")},
+      {"goat_rda_lowered_4mm", sha256(lowered_.dir + "/resultants.csv")}};
   for (const auto& [name, hash] : now) ASSERT_EQ(hash.size(), 64u) << name;
-  if (const char* update = std::getenv("QUERN_UPDATE_GOLDEN"); update && std::string(update) == "1") {
+  if (const char* update = std::getenv("QUERN_UPDATE_GOLDEN");
+      update && std::string(update) == "1") {
     std::ofstream out(golden);
     for (const auto& [name, hash] : now) out << hash << "  " << name << "\n";
     GTEST_SKIP() << "hashes rewritten: " << golden;
@@ -202,7 +212,8 @@ TEST_F(GoatStudy, ResultsMatchTheDeterminismHash) {
   int compared = 0;
   while (in >> hash >> name) {
     ASSERT_TRUE(now.count(name)) << name;
-    EXPECT_EQ(now.at(name), hash) << name << ": the results changed; if that is intended, rerun with QUERN_UPDATE_GOLDEN=1";
+    EXPECT_EQ(now.at(name), hash)
+        << name << ": the results changed; if that is intended, rerun with QUERN_UPDATE_GOLDEN=1";
     ++compared;
   }
   EXPECT_EQ(compared, 2);

@@ -31,9 +31,11 @@ class HumanF1 : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     generators::registerProjectGenerators();
-    const std::string anatomy = std::filesystem::path(QUERN_SOURCE_DIR).parent_path() / "shared" / "anatomy" / "human-f1";
+    const std::string anatomy =
+        std::filesystem::path(QUERN_SOURCE_DIR).parent_path() / "shared" / "anatomy" / "human-f1";
     if (!std::getenv("QUERN_ANATOMY_DIR")) {
-      ASSERT_TRUE(std::filesystem::exists(anatomy)) << "the F1 meshes are not at " << anatomy << " (set QUERN_ANATOMY_DIR)";
+      ASSERT_TRUE(std::filesystem::exists(anatomy))
+          << "the F1 meshes are not at " << anatomy << " (set QUERN_ANATOMY_DIR)";
     }
     dir_ = std::make_unique<testing::TempDir>();
     clench_ = runScenarioFile(sourcePath(kClench), dir_->file("clench"));
@@ -68,7 +70,8 @@ TEST_F(HumanF1, TeethAreNumberedByQuadrantAndPlaceInTheArch) {
   }
   // Upper teeth above their lower antagonists.
   for (int q : {1, 2})
-    for (int pos = 1; pos <= 8; ++pos) EXPECT_GT(centroid.at(10 * q + pos).z(), centroid.at(10 * (q == 1 ? 4 : 3) + pos).z());
+    for (int pos = 1; pos <= 8; ++pos)
+      EXPECT_GT(centroid.at(10 * q + pos).z(), centroid.at(10 * (q == 1 ? 4 : 3) + pos).z());
 }
 
 TEST_F(HumanF1, TheInitialOverlapIsFoundAndCleared) {
@@ -84,8 +87,9 @@ TEST_F(HumanF1, TheInitialOverlapIsFoundAndCleared) {
   EXPECT_NEAR(static_cast<double>(lower_in_upper), 1298.0, 0.05 * 1298.0);
   EXPECT_GE(rest.deepest_m, 1.0e-3);
   EXPECT_LE(rest.deepest_m, 1.6e-3);
-  EXPECT_EQ(rest.deepest_label.substr(0, 2), "T2");  // an upper-left tooth (the F1 overlap is posterior)
-  EXPECT_GT(built.opened_m, rest.deepest_m);           // along the clench axis it takes more than the depth
+  EXPECT_EQ(rest.deepest_label.substr(0, 2),
+            "T2");                            // an upper-left tooth (the F1 overlap is posterior)
+  EXPECT_GT(built.opened_m, rest.deepest_m);  // along the clench axis it takes more than the depth
   EXPECT_EQ(built.penetration_at_start.nodes, 0u);
 }
 
@@ -95,8 +99,10 @@ TEST_F(HumanF1, OcclusalSurfacesAndCondylesLieOnMonsonsSphereAboveTheJaw) {
   // goat seed (its Fig. 7) finds its joint surfaces on a sphere too, so the two can be compared.
   const Model& model = clench_.model();
   constexpr double kFunctionalBand_m = 2e-3;  // nodes this close to the antagonist, as quern info
-  const SphereFit teeth = fitFunctionalSphere(model, Jaw::kLower, {"T3?", "T4?"}, kFunctionalBand_m);
-  const SphereFit monson = fitFunctionalSphere(model, Jaw::kLower, {"T3?", "T4?", "LJ", "RJ"}, kFunctionalBand_m);
+  const SphereFit teeth =
+      fitFunctionalSphere(model, Jaw::kLower, {"T3?", "T4?"}, kFunctionalBand_m);
+  const SphereFit monson =
+      fitFunctionalSphere(model, Jaw::kLower, {"T3?", "T4?", "LJ", "RJ"}, kFunctionalBand_m);
   ASSERT_TRUE(teeth.valid && monson.valid);
   EXPECT_GE(monson.radius_m, 90e-3);
   EXPECT_LE(monson.radius_m, 110e-3);
@@ -116,13 +122,15 @@ TEST_F(HumanF1, RightExcursionLoadsTheWorkingSideAndNamesTheGuidingTeeth) {
   const io::PhaseSnapshot& p = grinding_.phase("excursion");
   const double left = share(p, "LDA"), right = share(p, "RDA");
   ASSERT_GT(left + right, 5.0);
-  EXPECT_GE(right / (left + right), 0.70);  // the working (right) side carries most of the arch load
-  EXPECT_LE(left / (left + right), 0.05);   // the balancing side loses contact or nearly so
-  const Guidance g = classifyGuidance(reduceOcclusion(grinding_.model(), p.regions), leftDirection(grinding_.model()),
-                                      p.control_displacement_W);
+  EXPECT_GE(right / (left + right),
+            0.70);                         // the working (right) side carries most of the arch load
+  EXPECT_LE(left / (left + right), 0.05);  // the balancing side loses contact or nearly so
+  const Guidance g = classifyGuidance(reduceOcclusion(grinding_.model(), p.regions),
+                                      leftDirection(grinding_.model()), p.control_displacement_W);
   EXPECT_EQ(g.working_side, "right");
   ASSERT_FALSE(g.guiding_teeth.empty());
-  for (int fdi : g.guiding_teeth) EXPECT_EQ(fdi / 10, 4) << "T" << fdi << " is not a lower right tooth";
+  for (int fdi : g.guiding_teeth)
+    EXPECT_EQ(fdi / 10, 4) << "T" << fdi << " is not a lower right tooth";
   RecordProperty("guidance", g.kind);
 }
 

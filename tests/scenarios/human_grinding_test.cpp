@@ -7,8 +7,8 @@
 #include <cmath>
 #include <map>
 #include <memory>
-#include <vector>
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "engine/analysis/occlusion_report.h"
 #include "tests/support/bite_pattern.h"
@@ -51,8 +51,10 @@ TEST_F(HumanGrinding, ClenchIsInStaticEquilibriumWithTheSprings) {
   // The reported forces are those the lower jaw exerts on the upper (docs/outputs.md): along the
   // clench axis, the springs' pull passed on through the contacts.
   const Vec3 axis = run_.model().vertical_W;
-  const double contact_N = (region(p, "teeth").axis.F + region(p, "LJ").axis.F + region(p, "RJ").axis.F).dot(axis);
-  EXPECT_NEAR(contact_N, run_.model().initialClenchForce_N(), 0.01 * run_.model().initialClenchForce_N());
+  const double contact_N =
+      (region(p, "teeth").axis.F + region(p, "LJ").axis.F + region(p, "RJ").axis.F).dot(axis);
+  EXPECT_NEAR(contact_N, run_.model().initialClenchForce_N(),
+              0.01 * run_.model().initialClenchForce_N());
 }
 
 TEST_F(HumanGrinding, ExcursionToTheRightIsCanineGuidedAndDiscludesTheBalancingSide) {
@@ -76,7 +78,8 @@ TEST_F(HumanGrinding, ExcursionToTheRightIsCanineGuidedAndDiscludesTheBalancingS
 TEST_F(HumanGrinding, TeethCsvIsTheVirtualTScan) {
   const auto rows = testing::readCsv(dir_->file("run/teeth.csv"));
   ASSERT_FALSE(rows.empty());
-  for (const char* column : {"time_s", "tooth_fdi", "jaw", "Fx_N", "Fy_N", "Fz_N", "F_N", "share_pct", "contact_nodes"})
+  for (const char* column :
+       {"time_s", "tooth_fdi", "jaw", "Fx_N", "Fy_N", "Fz_N", "F_N", "share_pct", "contact_nodes"})
     ASSERT_TRUE(rows.front().count(column)) << column;
   // At every output time each jaw's shares add up to 100 % when it bites, else to 0; 32 teeth.
   std::map<std::pair<std::string, std::string>, double> sums;

@@ -13,9 +13,15 @@ class Random {
  public:
   explicit Random(std::uint32_t seed) : engine_(seed) {}
 
-  double uniform(double lo = 0.0, double hi = 1.0) { return std::uniform_real_distribution<double>(lo, hi)(engine_); }
-  double normal(double sigma = 1.0) { return std::normal_distribution<double>(0.0, sigma)(engine_); }
-  int integer(int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(engine_); }  // [lo, hi]
+  double uniform(double lo = 0.0, double hi = 1.0) {
+    return std::uniform_real_distribution<double>(lo, hi)(engine_);
+  }
+  double normal(double sigma = 1.0) {
+    return std::normal_distribution<double>(0.0, sigma)(engine_);
+  }
+  int integer(int lo, int hi) {
+    return std::uniform_int_distribution<int>(lo, hi)(engine_);
+  }  // [lo, hi]
 
   Vec3 inBox(const Vec3& lo, const Vec3& hi) {
     return Vec3(uniform(lo.x(), hi.x()), uniform(lo.y(), hi.y()), uniform(lo.z(), hi.z()));

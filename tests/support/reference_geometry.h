@@ -43,7 +43,9 @@ inline Vec3 boxGradient(const Vec3& p, const Vec3& lo, const Vec3& hi) {
 inline double inRadius(const TriMesh& mesh, const Vec3& centre) {
   double r = std::numeric_limits<double>::infinity();
   for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
-    const Vec3 n = (mesh.corner(t, 1) - mesh.corner(t, 0)).cross(mesh.corner(t, 2) - mesh.corner(t, 0)).normalized();
+    const Vec3 n = (mesh.corner(t, 1) - mesh.corner(t, 0))
+                       .cross(mesh.corner(t, 2) - mesh.corner(t, 0))
+                       .normalized();
     r = std::min(r, std::abs(n.dot(mesh.corner(t, 0) - centre)));
   }
   return r;
@@ -53,7 +55,8 @@ inline double inRadius(const TriMesh& mesh, const Vec3& centre) {
 inline double bruteForceDistanceSq(const TriMesh& mesh, const Vec3& p, int* triangle = nullptr) {
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t t = 0; t < mesh.triangleCount(); ++t) {
-    const double d2 = squaredDistanceToTriangle(p, mesh.corner(t, 0), mesh.corner(t, 1), mesh.corner(t, 2));
+    const double d2 =
+        squaredDistanceToTriangle(p, mesh.corner(t, 0), mesh.corner(t, 1), mesh.corner(t, 2));
     if (d2 < best) {
       best = d2;
       if (triangle) *triangle = static_cast<int>(t);

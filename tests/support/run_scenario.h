@@ -40,10 +40,13 @@ inline const RegionResult& region(const io::PhaseSnapshot& phase, const std::str
     if (r.region == name) return r;
   throw std::runtime_error("no region " + name);
 }
-inline double share(const io::PhaseSnapshot& phase, const std::string& name) { return region(phase, name).vertical_share_pct; }
+inline double share(const io::PhaseSnapshot& phase, const std::string& name) {
+  return region(phase, name).vertical_share_pct;
+}
 
 // threads = 0 leaves OpenMP's default.
-inline RunResult runScenario(const io::Scenario& scenario, const std::string& out_dir, int threads = 0) {
+inline RunResult runScenario(const io::Scenario& scenario, const std::string& out_dir,
+                             int threads = 0) {
   generators::registerProjectGenerators();
   const int saved = omp_get_max_threads();
   if (threads > 0) omp_set_num_threads(threads);
@@ -55,7 +58,8 @@ inline RunResult runScenario(const io::Scenario& scenario, const std::string& ou
   return {out_dir, recorder.phases(), built};
 }
 
-inline RunResult runScenarioFile(const std::string& file, const std::string& out_dir, int threads = 0) {
+inline RunResult runScenarioFile(const std::string& file, const std::string& out_dir,
+                                 int threads = 0) {
   generators::registerProjectGenerators();
   return runScenario(io::loadScenario(file), out_dir, threads);
 }

@@ -41,16 +41,22 @@ int lines(const std::string& text) {
 // A valid one-region scenario with two box meshes, into which each test writes one mistake.
 struct BoxScenario {
   explicit BoxScenario(const testing::TempDir& dir) : dir_(dir) {
-    io::saveMesh(dir.file("upper.stl"), makeBox(Vec3(-0.02, -0.01, -0.02), Vec3(0.02, 0, 0.02), {4, 1, 4}), 1e-3);
-    io::saveMesh(dir.file("lower.stl"), makeBox(Vec3(-0.005, 0, -0.005), Vec3(0.005, 0.004, 0.005), {4, 2, 4}), 1e-3);
+    io::saveMesh(dir.file("upper.stl"),
+                 makeBox(Vec3(-0.02, -0.01, -0.02), Vec3(0.02, 0, 0.02), {4, 1, 4}), 1e-3);
+    io::saveMesh(dir.file("lower.stl"),
+                 makeBox(Vec3(-0.005, 0, -0.005), Vec3(0.005, 0.004, 0.005), {4, 2, 4}), 1e-3);
   }
-  std::string text(const std::string& contact_extra = "", const std::string& lower_mesh = "lower.stl") const {
+  std::string text(const std::string& contact_extra = "",
+                   const std::string& lower_mesh = "lower.stl") const {
     return "name: boxes\n"
            "parts:\n"
            "  - {name: top, jaw: upper, region: R, mesh: upper.stl, unit: mm}\n"
-           "  - {name: block, jaw: lower, region: R, mesh: " + lower_mesh + ", unit: mm}\n"
+           "  - {name: block, jaw: lower, region: R, mesh: " +
+           lower_mesh +
+           ", unit: mm}\n"
            "contact:\n"
-           "  stiffness_N_per_m: 60000\n" + contact_extra +
+           "  stiffness_N_per_m: 60000\n" +
+           contact_extra +
            "nodes:\n"
            "  C: {point_mm: [0, 2, 0]}\n"
            "loads:\n"
@@ -62,7 +68,8 @@ struct BoxScenario {
   const testing::TempDir& dir_;
 };
 
-void expectOneClearError(const Result& r, const std::string& file, const std::string& key, int line) {
+void expectOneClearError(const Result& r, const std::string& file, const std::string& key,
+                         int line) {
   EXPECT_EQ(r.exit_code, 2) << r.out;
   EXPECT_EQ(lines(r.err), 1) << r.err;
   EXPECT_THAT(r.err, HasSubstr("quern: error: "));
@@ -78,7 +85,8 @@ void expectOneClearError(const Result& r, const std::string& file, const std::st
 TEST(QuernCli, RunWritesEveryOutputAndTheyReadBack) {
   testing::TempDir dir;
   const std::string out = dir.file("run");
-  const Result r = run("run " + sourcePath("tests/scenarios/data/goat_small.yaml") + " --out " + out, dir);
+  const Result r =
+      run("run " + sourcePath("tests/scenarios/data/goat_small.yaml") + " --out " + out, dir);
   ASSERT_EQ(r.exit_code, 0) << r.out;
   // The progress bar and the closing table of shares per phase.
   EXPECT_THAT(r.err, HasSubstr("100.0%"));
@@ -87,9 +95,26 @@ TEST(QuernCli, RunWritesEveryOutputAndTheyReadBack) {
 
   const auto rows = testing::readCsv(out + "/resultants.csv");
   ASSERT_FALSE(rows.empty());
-  for (const char* column : {"time_s", "t_dimless", "region", "Fx_N", "Fy_N", "Fz_N", "Mx_Nm", "My_Nm", "Mz_Nm", "ax_mm", "ay_mm",
-                             "az_mm", "cx_mm", "cy_mm", "cz_mm", "contact_nodes", "area_mm2", "max_pen_mm",
-                             "vertical_share_pct", "F_over_clench"})
+  for (const char* column : {"time_s",
+                             "t_dimless",
+                             "region",
+                             "Fx_N",
+                             "Fy_N",
+                             "Fz_N",
+                             "Mx_Nm",
+                             "My_Nm",
+                             "Mz_Nm",
+                             "ax_mm",
+                             "ay_mm",
+                             "az_mm",
+                             "cx_mm",
+                             "cy_mm",
+                             "cz_mm",
+                             "contact_nodes",
+                             "area_mm2",
+                             "max_pen_mm",
+                             "vertical_share_pct",
+                             "F_over_clench"})
     EXPECT_TRUE(rows.front().count(column)) << column;
   EXPECT_EQ(rows.size() % 4, 0u);  // one row per output time and region
 
@@ -98,21 +123,25 @@ TEST(QuernCli, RunWritesEveryOutputAndTheyReadBack) {
   EXPECT_NEAR(summary["clench"]["total_N"].get<double>(), 650.0, 0.1);
   EXPECT_GT(summary["run"]["sim_per_wall"].get<double>(), 0.0);
   ASSERT_EQ(summary["phases"].size(), 2u);
-  for (const char* r4 : {"LDA", "RDA", "LJ", "RJ"}) EXPECT_TRUE(summary["phases"][0]["regions"].contains(r4)) << r4;
+  for (const char* r4 : {"LDA", "RDA", "LJ", "RJ"})
+    EXPECT_TRUE(summary["phases"][0]["regions"].contains(r4)) << r4;
   EXPECT_TRUE(summary["time_step"].contains("initial_critical_dt_s"));
 
   const std::string pose = testing::readFile(out + "/pose.csv");
-  for (const char* column : {"NCx_mm", "qw", "rx_deg", "spring_NC_Fy_N", "load_NC_Fz_N", "contact_Fy_N"})
+  for (const char* column :
+       {"NCx_mm", "qw", "rx_deg", "spring_NC_Fy_N", "load_NC_Fz_N", "contact_Fy_N"})
     EXPECT_THAT(pose, HasSubstr(column));
 
   // VTK's own reader takes the frames.
-  const std::string readback = std::string(QUERN_PYTHON) + " " + sourcePath("tests/tools/vtk_readback.py") + " " + out;
+  const std::string readback =
+      std::string(QUERN_PYTHON) + " " + sourcePath("tests/tools/vtk_readback.py") + " " + out;
   EXPECT_EQ(std::system(readback.c_str()), 0) << readback;
 
   // The seed's Figs 4-6 as PNG.
   const Result plot = run("plot " + out, dir);
   EXPECT_EQ(plot.exit_code, 0) << plot.out;
-  for (const char* png : {"fig4_action_points.png", "fig5_vertical_shares.png", "fig6_forces_and_points.png"})
+  for (const char* png :
+       {"fig4_action_points.png", "fig5_vertical_shares.png", "fig6_forces_and_points.png"})
     EXPECT_GT(std::filesystem::file_size(out + "/" + png), 20000u) << png;
 }
 
@@ -120,8 +149,10 @@ TEST(QuernCli, InfoDescribesTheModel) {
   testing::TempDir dir;
   const Result r = run("info " + sourcePath("tests/scenarios/data/goat_small.yaml"), dir);
   ASSERT_EQ(r.exit_code, 0) << r.out;
-  for (const char* text : {"lower_LDA", "upper_RJ", "Contact pairs", "Reported regions", "Initial penetration", "mass", "NC", "total clench force 650.0 N", "critical",
-                           "Sphere fits", "occlusal (LDA+RDA lower)", "articular (LJ+RJ lower)"})
+  for (const char* text :
+       {"lower_LDA", "upper_RJ", "Contact pairs", "Reported regions", "Initial penetration", "mass",
+        "NC", "total clench force 650.0 N", "critical", "Sphere fits", "occlusal (LDA+RDA lower)",
+        "articular (LJ+RJ lower)"})
     EXPECT_THAT(r.out, HasSubstr(text));
 }
 
@@ -129,11 +160,12 @@ TEST(QuernCli, InfoPrintsTheEffectiveScenarioAfterAllChanges) {
   // A derived case: the base plus a moved arch, a removed part and a changed friction. info
   // lists the changes and prints the resolved scenario they give (the same JSON as summary.json).
   testing::TempDir dir;
-  const std::string derived = dir.write("derived.yaml", "base: " + sourcePath("tests/scenarios/data/goat_small.yaml") +
-                                                            "\nname: derived\n"
-                                                            "contact: {friction: {mu: 0.05}}\n"
-                                                            "edits:\n"
-                                                            "  - move: {region: RDA, translate_mm: [0, -4, 0]}\n");
+  const std::string derived =
+      dir.write("derived.yaml", "base: " + sourcePath("tests/scenarios/data/goat_small.yaml") +
+                                    "\nname: derived\n"
+                                    "contact: {friction: {mu: 0.05}}\n"
+                                    "edits:\n"
+                                    "  - move: {region: RDA, translate_mm: [0, -4, 0]}\n");
   const Result r = run("info " + derived, dir);
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_THAT(r.out, HasSubstr("derived from"));
@@ -146,9 +178,11 @@ TEST(QuernCli, InfoPrintsTheEffectiveScenarioAfterAllChanges) {
 
 TEST(QuernCli, GenerateWritesEveryRegisteredJawAsMeshes) {
   testing::TempDir dir;
-  const Result r = run("generate human_jaw --edge-mm 1.0 --format stl --out " + dir.file("human"), dir);
+  const Result r =
+      run("generate human_jaw --edge-mm 1.0 --format stl --out " + dir.file("human"), dir);
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
-  for (const char* part : {"T11", "T48", "lower_LJ", "upper_RJ"}) EXPECT_THAT(r.out, HasSubstr(part));
+  for (const char* part : {"T11", "T48", "lower_LJ", "upper_RJ"})
+    EXPECT_THAT(r.out, HasSubstr(part));
   EXPECT_THAT(r.out, HasSubstr("landmark mandible_centre"));
   const Result unknown = run("generate horse_jaw --out " + dir.file("x"), dir);
   EXPECT_EQ(unknown.exit_code, 2);
@@ -160,7 +194,8 @@ TEST(QuernCli, AnUnknownKeyNamesFileKeyAndLine) {
   testing::TempDir dir;
   BoxScenario s(dir);
   const std::string file = s.write(s.text("  friction: {mu: 0.1, muu: 0.2}\n"));
-  expectOneClearError(run("run " + file + " --out " + dir.file("o"), dir), file, "contact.friction.muu", 7);
+  expectOneClearError(run("run " + file + " --out " + dir.file("o"), dir), file,
+                      "contact.friction.muu", 7);
 }
 
 TEST(QuernCli, AQuantityWithoutItsUnitIsRejected) {
@@ -238,7 +273,8 @@ TEST(QuernCli, VariablesExpandWithDefaults) {
   testing::TempDir dir;
   BoxScenario s(dir);
   std::string text = s.text();
-  text.replace(text.find("mesh: upper.stl"), 15, "mesh: \"${QUERN_TEST_SURELY_UNSET:-.}/upper.stl\"");
+  text.replace(text.find("mesh: upper.stl"), 15,
+               "mesh: \"${QUERN_TEST_SURELY_UNSET:-.}/upper.stl\"");
   const Result r = run("run " + s.write(text) + " --out " + dir.file("o") + " -q", dir);
   EXPECT_EQ(r.exit_code, 0) << r.out;
 }

@@ -21,7 +21,8 @@ using testing::sourcePath;
 
 TEST(RehabCommand, PutsTheGoatArchBack) {
   testing::TempDir dir;
-  const testing::CliResult r = testing::runQuern("rehab " + sourcePath("studies/goat_rda_rehab.yaml") + " --out " + dir.file("rehab"), dir);
+  const testing::CliResult r = testing::runQuern(
+      "rehab " + sourcePath("studies/goat_rda_rehab.yaml") + " --out " + dir.file("rehab"), dir);
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   const nlohmann::json j = nlohmann::json::parse(testing::readFile(dir.file("rehab/rehab.json")));
   // The lift that restores the arch is 4 mm (the case lowered it by 4 mm).
@@ -38,13 +39,16 @@ TEST(RehabCommand, PutsTheGoatArchBack) {
 // The last row of each tooth in a teeth.csv: "jaw T##" -> share_pct at the end of the run.
 std::map<std::string, double> finalToothShares(const std::string& teeth_csv) {
   std::map<std::string, double> shares;
-  for (const auto& row : testing::readCsv(teeth_csv)) shares[row.at("jaw") + " T" + row.at("tooth_fdi")] = std::stod(row.at("share_pct"));
+  for (const auto& row : testing::readCsv(teeth_csv))
+    shares[row.at("jaw") + " T" + row.at("tooth_fdi")] = std::stod(row.at("share_pct"));
   return shares;
 }
 
 TEST(RehabCommand, CrownsOn46And47RestoreTheFullDentitionsToothShares) {
   testing::TempDir dir;
-  const testing::CliResult r = testing::runQuern("rehab " + sourcePath("studies/human_crowns_rehab.yaml") + " --out " + dir.file("rehab"), dir);
+  const testing::CliResult r = testing::runQuern(
+      "rehab " + sourcePath("studies/human_crowns_rehab.yaml") + " --out " + dir.file("rehab"),
+      dir);
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   const nlohmann::json j = nlohmann::json::parse(testing::readFile(dir.file("rehab/rehab.json")));
   EXPECT_LE(j["evaluations"].get<int>(), 100);
@@ -67,7 +71,8 @@ TEST(RehabCommand, CrownsOn46And47RestoreTheFullDentitionsToothShares) {
     EXPECT_NEAR(restored.at(tooth), want, 5.0) << tooth;
   }
   // The crowns carry load: 46 and 47 are back in the bite as in the full dentition.
-  EXPECT_GT(restored.at("lower T46") + restored.at("lower T47"), 0.5 * (target.at("lower T46") + target.at("lower T47")));
+  EXPECT_GT(restored.at("lower T46") + restored.at("lower T47"),
+            0.5 * (target.at("lower T46") + target.at("lower T47")));
   // What the command reports agrees with the files (its shares are those of the phase's end).
   EXPECT_NEAR(j["largest_difference"]["pp"].get<double>(), largest, 1e-6);
 }
@@ -78,25 +83,35 @@ TEST(RehabCommand, ATargetRunFolderIsReadFromItsSummary) {
   // is not.
   testing::TempDir dir;
   const std::string scenario = sourcePath("tests/scenarios/data/goat_small.yaml");
-  ASSERT_EQ(testing::runQuern("run " + scenario + " --out " + dir.file("healthy"), dir).exit_code, 0);
-  const std::string study = dir.write("study.yaml", "name: back\ncase: " + scenario +
-                                                        "\nchanges:\n  output: {vtk_frames: 0}\n"
-                                                        "  edits:\n    - move: {jaw: lower, region: RDA, translate_mm: [0, \"${lift_mm}\", 0]}\n"
-                                                        "parameters:\n  - {name: lift_mm, initial: 0, lower: -2, upper: 1, step: 1}\n"
-                                                        "target: {run: " + dir.file("healthy") + "}\n"
-                                                        "optimizer: {algorithm: cobyla, max_evaluations: 3}\n");
-  const testing::CliResult r = testing::runQuern("rehab " + study + " --out " + dir.file("rehab"), dir);
+  ASSERT_EQ(testing::runQuern("run " + scenario + " --out " + dir.file("healthy"), dir).exit_code,
+            0);
+  const std::string study = dir.write(
+      "study.yaml",
+      "name: back\ncase: " + scenario +
+          "\nchanges:\n  output: {vtk_frames: 0}\n"
+          "  edits:\n    - move: {jaw: lower, region: RDA, translate_mm: [0, \"${lift_mm}\", 0]}\n"
+          "parameters:\n  - {name: lift_mm, initial: 0, lower: -2, upper: 1, step: 1}\n"
+          "target: {run: " +
+          dir.file("healthy") +
+          "}\n"
+          "optimizer: {algorithm: cobyla, max_evaluations: 3}\n");
+  const testing::CliResult r =
+      testing::runQuern("rehab " + study + " --out " + dir.file("rehab"), dir);
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   const nlohmann::json j = nlohmann::json::parse(testing::readFile(dir.file("rehab/rehab.json")));
   ASSERT_EQ(j["path"].size(), 3u);
   EXPECT_EQ(j["path"][0]["residual_pp"].get<double>(), 0.0);
   EXPECT_GT(j["path"][1]["residual_pp"].get<double>(), 1.0);  // the arch 1 mm off
   EXPECT_EQ(j["optimum"]["lift_mm"].get<double>(), 0.0);
-  EXPECT_EQ(j["nlopt_algorithms"][0], "COBYLA (Constrained Optimization BY Linear Approximations) (local, no-derivative)");
+  EXPECT_EQ(j["nlopt_algorithms"][0],
+            "COBYLA (Constrained Optimization BY Linear Approximations) (local, no-derivative)");
   // A folder that is no run is one clear error naming the study's key.
-  const std::string bad = dir.write("bad.yaml", testing::readFile(study).replace(testing::readFile(study).find(dir.file("healthy")),
-                                                                                  dir.file("healthy").size(), dir.file("nothing")));
-  const testing::CliResult e = testing::runQuern("rehab " + bad + " --out " + dir.file("rehab2"), dir);
+  const std::string bad =
+      dir.write("bad.yaml",
+                testing::readFile(study).replace(testing::readFile(study).find(dir.file("healthy")),
+                                                 dir.file("healthy").size(), dir.file("nothing")));
+  const testing::CliResult e =
+      testing::runQuern("rehab " + bad + " --out " + dir.file("rehab2"), dir);
   EXPECT_EQ(e.exit_code, 2);
   EXPECT_THAT(e.err, HasSubstr("target.run"));
   EXPECT_THAT(e.err, HasSubstr("summary.json is missing"));
@@ -104,9 +119,10 @@ TEST(RehabCommand, ATargetRunFolderIsReadFromItsSummary) {
 
 TEST(RehabCommand, APolishWithoutAGlobalSearchIsRejected) {
   testing::TempDir dir;
-  const std::string study = dir.write("p.yaml", "name: p\ncase: " + sourcePath("tests/scenarios/data/goat_small.yaml") +
-                                                    "\nparameters:\n  - {name: x_mm, initial: 0, lower: -1, upper: 1}\n"
-                                                    "target: {shares: {LJ: 30}}\noptimizer: {algorithm: bobyqa, polish: cobyla}\n");
+  const std::string study = dir.write(
+      "p.yaml", "name: p\ncase: " + sourcePath("tests/scenarios/data/goat_small.yaml") +
+                    "\nparameters:\n  - {name: x_mm, initial: 0, lower: -1, upper: 1}\n"
+                    "target: {shares: {LJ: 30}}\noptimizer: {algorithm: bobyqa, polish: cobyla}\n");
   const testing::CliResult r = testing::runQuern("rehab " + study + " --out " + dir.file("o"), dir);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("optimizer.polish"));
@@ -114,11 +130,12 @@ TEST(RehabCommand, APolishWithoutAGlobalSearchIsRejected) {
 
 TEST(RehabCommand, APlaceholderWithoutParameterIsNamed) {
   testing::TempDir dir;
-  const std::string study = dir.write("bad.yaml",
-                                      "name: bad\ncase: " + sourcePath("scenarios/goat_rda_lowered_4mm.yaml") +
-                                          "\nchanges:\n  edits:\n    - move: {jaw: lower, region: RDA, translate_mm: [0, \"${lfit_mm}\", 0]}\n"
-                                          "parameters:\n  - {name: lift_mm, initial: 0, lower: -2, upper: 8}\n"
-                                          "target: {shares: {LJ: 30, RJ: 30}}\n");
+  const std::string study = dir.write(
+      "bad.yaml", "name: bad\ncase: " + sourcePath("scenarios/goat_rda_lowered_4mm.yaml") +
+                      "\nchanges:\n  edits:\n    - move: {jaw: lower, region: RDA, translate_mm: "
+                      "[0, \"${lfit_mm}\", 0]}\n"
+                      "parameters:\n  - {name: lift_mm, initial: 0, lower: -2, upper: 8}\n"
+                      "target: {shares: {LJ: 30, RJ: 30}}\n");
   const testing::CliResult r = testing::runQuern("rehab " + study + " --out " + dir.file("o"), dir);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("${lfit_mm}"));

@@ -17,13 +17,15 @@ using testing::sourcePath;
 
 TEST(SweepCommand, NineCasesIntoOneTable) {
   testing::TempDir dir;
-  const testing::CliResult r = testing::runQuern("sweep " + sourcePath("studies/goat_rda_offset_sweep.yaml") + " --out " + dir.file("s"), dir);
+  const testing::CliResult r = testing::runQuern(
+      "sweep " + sourcePath("studies/goat_rda_offset_sweep.yaml") + " --out " + dir.file("s"), dir);
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   const auto rows = testing::readCsv(dir.file("s/sweep.csv"));
   ASSERT_EQ(rows.size(), 9u * 2u * 4u);  // cases x phases x regions
   std::map<std::string, double> rda_static;
   for (const auto& row : rows)
-    if (row.at("phase") == "static_clench" && row.at("region") == "RDA") rda_static[row.at("lift_mm")] = std::stod(row.at("vertical_share_pct"));
+    if (row.at("phase") == "static_clench" && row.at("region") == "RDA")
+      rda_static[row.at("lift_mm")] = std::stod(row.at("vertical_share_pct"));
   ASSERT_EQ(rda_static.size(), 9u);
   // The lowered arch carries nothing at first; lifted back by 4 mm it carries its healthy share.
   EXPECT_LT(rda_static.at("0"), 1.0);
@@ -37,7 +39,8 @@ TEST(SweepCommand, HumanSubjectsOfTheSeedsTable5GiveOneTableOfJointAndBiteForces
   // studies/human_subjects.yaml: the parametric jaw at the human FE seed's original size and
   // scaled to its four Table 5 subjects, each through the human grinding scenario.
   testing::TempDir dir;
-  const testing::CliResult r = testing::runQuern("sweep " + sourcePath("studies/human_subjects.yaml") + " --out " + dir.file("s"), dir);
+  const testing::CliResult r = testing::runQuern(
+      "sweep " + sourcePath("studies/human_subjects.yaml") + " --out " + dir.file("s"), dir);
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   // (subject, phase) -> region -> the force's component along the clench axis (z here), exerted on
   // the upper jaw (docs/outputs.md).
@@ -53,7 +56,8 @@ TEST(SweepCommand, HumanSubjectsOfTheSeedsTable5GiveOneTableOfJointAndBiteForces
     EXPECT_GT(clench.at("teeth"), 1.0) << "subject " << subject;
     EXPECT_GT(clench.at("LJ"), 1.0) << "subject " << subject;
     EXPECT_GT(clench.at("RJ"), 1.0) << "subject " << subject;
-    EXPECT_NEAR(clench.at("teeth") + clench.at("LJ") + clench.at("RJ"), 300.0, 3.0) << "subject " << subject;
+    EXPECT_NEAR(clench.at("teeth") + clench.at("LJ") + clench.at("RJ"), 300.0, 3.0)
+        << "subject " << subject;
   }
   // The same forces, printed as one table per phase.
   EXPECT_THAT(r.out, HasSubstr("clench (end): |F| in N"));
@@ -62,8 +66,9 @@ TEST(SweepCommand, HumanSubjectsOfTheSeedsTable5GiveOneTableOfJointAndBiteForces
 
 TEST(SweepCommand, AnUnknownKeyInTheStudyIsNamed) {
   testing::TempDir dir;
-  const std::string study = dir.write("bad.yaml", "name: bad\ncase: " + sourcePath("scenarios/goat_grinding.yaml") +
-                                                      "\nparameters: {x: [1, 2]}\nmodes: grid\n");
+  const std::string study =
+      dir.write("bad.yaml", "name: bad\ncase: " + sourcePath("scenarios/goat_grinding.yaml") +
+                                "\nparameters: {x: [1, 2]}\nmodes: grid\n");
   const testing::CliResult r = testing::runQuern("sweep " + study + " --out " + dir.file("o"), dir);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("bad.yaml:4: 'modes': unknown key"));

@@ -212,7 +212,8 @@ GeneratedJaw generateGoatJaw(const GoatJawRecipe& r) {
   // surface (a degenerate case for the closest-point search, and unlike any real mesh).
   auto jointSpec = [&](double length, double width, double x_centre, double stagger) {
     HeightFieldSolidSpec s;
-    s.origin_xz = Eigen::Vector2d(x_centre - 0.5 * length + stagger, half_b - 0.5 * width + stagger);
+    s.origin_xz =
+        Eigen::Vector2d(x_centre - 0.5 * length + stagger, half_b - 0.5 * width + stagger);
     s.edge_u_xz = Eigen::Vector2d(length, 0.0);
     s.edge_v_xz = Eigen::Vector2d(0.0, width);
     s.cells_u = std::max(2, static_cast<int>(std::lround(length / h)));

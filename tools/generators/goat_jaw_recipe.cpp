@@ -17,7 +17,9 @@ using io::Dimension;
 using io::Range;
 
 void readTeeth(io::YamlMap& map, const std::string& name, GoatJawRecipe::Teeth& teeth) {
-  readToothLengths(map, name, teeth, "six crown lengths (P2, P3, P4, M1, M2, M3)", [](double v) { return v > 0.0; }, "crown lengths must be positive");
+  readToothLengths(
+      map, name, teeth, "six crown lengths (P2, P3, P4, M1, M2, M3)",
+      [](double v) { return v > 0.0; }, "crown lengths must be positive");
 }
 
 double sum(const GoatJawRecipe::Teeth& teeth) {

@@ -6,7 +6,8 @@
 // Geometry in brief (frame of goat_jaw.h: x anterior, y up, z to the animal's right):
 // - occlusal sphere: centre (occlusal_sphere_x, y_o, 0), radius R_o; y_o is set so the sphere
 //   passes occlusal_depth below the joint plane y = 0 on the lower row centre line at the middle
-//   x_m of the lower row: y_o = -occlusal_depth - sqrt(R_o^2 - (x_m - occlusal_sphere_x)^2 - z_L^2).
+//   x_m of the lower row: y_o = -occlusal_depth - sqrt(R_o^2 - (x_m - occlusal_sphere_x)^2 -
+//   z_L^2).
 // - joint sphere: centre (joint_sphere_x, y_J, 0), radius R_J; y_J > 0 is set so the sphere
 //   passes through both lower joint-surface centres (0, 0, +-bicondylar_width / 2).
 // - cheek-tooth rows: straight, starting at row_distal_x (distal end of M3) and running

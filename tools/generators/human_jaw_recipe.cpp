@@ -21,7 +21,10 @@ constexpr double mm = HumanJawRecipe::mm;
 constexpr double deg = HumanJawRecipe::deg;
 
 void readTeeth(io::YamlMap& map, const std::string& name, HumanJawRecipe::Teeth& teeth) {
-  readToothLengths(map, name, teeth, "eight crown sizes (central incisor ... third molar)", [](double v) { return v >= 1.0 * mm && v <= 20.0 * mm; }, "crown sizes must lie between 1 and 20 mm");
+  readToothLengths(
+      map, name, teeth, "eight crown sizes (central incisor ... third molar)",
+      [](double v) { return v >= 1.0 * mm && v <= 20.0 * mm; },
+      "crown sizes must lie between 1 and 20 mm");
 }
 
 }  // namespace

@@ -84,9 +84,10 @@ struct HumanJawRecipe {
 
   // Anterior crowns.
   double incisal_guidance_rad =
-      60.0 * deg;                           // upper incisors' lingual surface to the occlusal plane
-  double canine_guidance_rad = 55.0 * deg;  // upper canines' lingual slope (assets/human/human_jaw.yaml)
-  double upper_edge_inset_m = 0.7 * mm;     // upper incisal edge / canine tip from the labial face
+      60.0 * deg;  // upper incisors' lingual surface to the occlusal plane
+  double canine_guidance_rad =
+      55.0 * deg;  // upper canines' lingual slope (assets/human/human_jaw.yaml)
+  double upper_edge_inset_m = 0.7 * mm;  // upper incisal edge / canine tip from the labial face
   double lower_canine_tip_inset_m = 1.5 * mm;
   double lingual_fossa_depth_m = 2.0 * mm;  // lower incisors: lingual surface below the edge
   double lingual_fossa_width_m = 1.5 * mm;  // ... half of it this far behind the edge

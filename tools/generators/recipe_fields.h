@@ -20,12 +20,13 @@ inline void readAngle(io::YamlMap& map, const std::string& name, double& field, 
 // One length per tooth under name_<unit>: `expected` describes the list for a wrong count;
 // `valid` checks each value, `invalid` says what it must be.
 template <std::size_t N, class Valid>
-void readToothLengths(io::YamlMap& map, const std::string& name, std::array<double, N>& teeth, const std::string& expected,
-                      Valid valid, const std::string& invalid) {
+void readToothLengths(io::YamlMap& map, const std::string& name, std::array<double, N>& teeth,
+                      const std::string& expected, Valid valid, const std::string& invalid) {
   const auto list = map.quantityList(name, io::Dimension::kLength);
   if (!list) return;
   const std::string key = map.givenKey(name, io::Dimension::kLength);
-  if (list->size() != N) throw map.error(key, "expected " + expected + ", got " + std::to_string(list->size()));
+  if (list->size() != N)
+    throw map.error(key, "expected " + expected + ", got " + std::to_string(list->size()));
   for (std::size_t i = 0; i < N; ++i) {
     if (!valid((*list)[i])) throw map.error(key, invalid);
     teeth[i] = (*list)[i];
@@ -34,7 +35,8 @@ void readToothLengths(io::YamlMap& map, const std::string& name, std::array<doub
 
 // The recipe file read over the defaults by `apply`, every key checked.
 template <class Recipe>
-Recipe readRecipe(const std::string& path, const std::string& what, void (*apply)(io::YamlMap&, Recipe&)) {
+Recipe readRecipe(const std::string& path, const std::string& what,
+                  void (*apply)(io::YamlMap&, Recipe&)) {
   io::YamlMap map(io::loadYamlFile(path, what), path);
   Recipe recipe;
   apply(map, recipe);

@@ -12,7 +12,8 @@ namespace {
 
 // A generator read from its recipe file, with a scenario's inline overrides applied over it.
 template <class Recipe, class Generated>
-void registerRecipeGenerator(const std::string& name, Recipe (*read)(const std::string&), void (*apply)(io::YamlMap&, Recipe&),
+void registerRecipeGenerator(const std::string& name, Recipe (*read)(const std::string&),
+                             void (*apply)(io::YamlMap&, Recipe&),
                              Generated (*generate)(const Recipe&)) {
   io::registerGenerator(name, [read, apply, generate](const io::GeneratorSettings& g) {
     Recipe recipe = read(g.recipe_path);
@@ -28,8 +29,10 @@ void registerRecipeGenerator(const std::string& name, Recipe (*read)(const std::
 }  // namespace
 
 void registerProjectGenerators() {
-  registerRecipeGenerator<GoatJawRecipe, GeneratedJaw>("goat_jaw", readGoatJawRecipe, applyGoatJawRecipe, generateGoatJaw);
-  registerRecipeGenerator<HumanJawRecipe, PartSet>("human_jaw", readHumanJawRecipe, applyHumanJawRecipe, generateHumanJaw);
+  registerRecipeGenerator<GoatJawRecipe, GeneratedJaw>("goat_jaw", readGoatJawRecipe,
+                                                       applyGoatJawRecipe, generateGoatJaw);
+  registerRecipeGenerator<HumanJawRecipe, PartSet>("human_jaw", readHumanJawRecipe,
+                                                   applyHumanJawRecipe, generateHumanJaw);
 }
 
 }  // namespace quern::generators

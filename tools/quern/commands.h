@@ -9,7 +9,7 @@ namespace quern::cli {
 struct RunOptions {
   std::string scenario;
   std::string out_dir;
-  int threads = 0;        // 0: all cores
+  int threads = 0;  // 0: all cores
   bool quiet = false;
 };
 int runCommand(const RunOptions& options);
@@ -34,13 +34,13 @@ int compareCommand(const CompareOptions& options);
 struct SweepOptions {
   std::string study;
   std::string out_dir;
-  int jobs = 0;              // cases at a time (0: one per core)
-  int threads = 0;           // threads per case (0: the cores shared among the jobs)
-  bool slurm = false;        // submit a Slurm job array instead of running locally
-  bool wait = false;         // with --slurm: wait for the array, then collect
+  int jobs = 0;        // cases at a time (0: one per core)
+  int threads = 0;     // threads per case (0: the cores shared among the jobs)
+  bool slurm = false;  // submit a Slurm job array instead of running locally
+  bool wait = false;   // with --slurm: wait for the array, then collect
   int slurm_cpus = 1;
   std::string slurm_partition, slurm_time;
-  std::string collect_dir;   // only collect the results of a sweep folder
+  std::string collect_dir;  // only collect the results of a sweep folder
 };
 int sweepCommand(const SweepOptions& options);
 
@@ -53,7 +53,7 @@ int rehabCommand(const RehabOptions& options);
 struct GenerateOptions {
   std::string generator = "goat_jaw";
   std::string recipe;
-  double edge_mm = 0;     // 0: the recipe's
+  double edge_mm = 0;  // 0: the recipe's
   std::string out_dir;
   std::string format = "stl";
 };

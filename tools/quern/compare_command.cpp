@@ -29,8 +29,12 @@ struct FirstLoad {
 // Regions that are unions of others (LDA of teeth, "molars", ...) would count twice as zones; the
 // zones are the regions whose contact is their own. The load counts each contact once: over the
 // lower teeth (an upper tooth carries the same contacts as its antagonists) and the joints.
-bool isTooth(const std::string& r) { return toothNumber(r).has_value(); }
-bool isUpperTooth(const std::string& r) { return isTooth(r) && toothJaw(*toothNumber(r)) == Jaw::kUpper; }
+bool isTooth(const std::string& r) {
+  return toothNumber(r).has_value();
+}
+bool isUpperTooth(const std::string& r) {
+  return isTooth(r) && toothJaw(*toothNumber(r)) == Jaw::kUpper;
+}
 
 FirstLoad firstLoad(const io::RunFolder& run, const std::vector<std::string>& zones) {
   FirstLoad f;
@@ -70,13 +74,15 @@ int compareCommand(const CompareOptions& options) {
     }
     runs.push_back(io::readRunFolder(dir));
   }
-  if (runs.size() < 2) throw InputError("", "compare", -1, "give at least two run folders or scenarios");
+  if (runs.size() < 2)
+    throw InputError("", "compare", -1, "give at least two run folders or scenarios");
   const io::RunFolder& ref = runs.front();
 
   // Two cases of the same name (one scenario run twice, say) are told apart by a suffix.
   for (std::size_t k = 1; k < runs.size(); ++k) {
     int copies = 1;
-    for (std::size_t i = 0; i < k; ++i) copies += runs[i].name == runs[k].name || runs[i].name.rfind(runs[k].name + "#", 0) == 0;
+    for (std::size_t i = 0; i < k; ++i)
+      copies += runs[i].name == runs[k].name || runs[i].name.rfind(runs[k].name + "#", 0) == 0;
     if (copies > 1) runs[k].name += "#" + std::to_string(copies);
   }
 
@@ -94,7 +100,8 @@ int compareCommand(const CompareOptions& options) {
   std::ostringstream md;
   md << "# Comparison\n\n| case | folder | clench |\n|---|---|---|\n";
   for (const io::RunFolder& r : runs) {
-    j["cases"].push_back({{"name", r.name}, {"dir", r.dir}, {"clench_N", r.clench_N}, {"completed", r.completed}});
+    j["cases"].push_back(
+        {{"name", r.name}, {"dir", r.dir}, {"clench_N", r.clench_N}, {"completed", r.completed}});
     md << "| " << r.name << " | " << r.dir << " | " << r.clench_N << " N |\n";
   }
 
@@ -102,16 +109,20 @@ int compareCommand(const CompareOptions& options) {
   md << "\n## At first\n\n";
   for (const io::RunFolder& r : runs) {
     const FirstLoad f = firstLoad(r, zonesOf(r));
-    j["first_load"][r.name] = {{"time_s", f.time_s}, {"zones", f.zones}, {"zone_count", f.zones.size()}};
-    std::printf("  %-28s t = %.4f s: %zu contact zones (%s)\n", r.name.c_str(), f.time_s, f.zones.size(), joined(f.zones).c_str());
-    md << "- **" << r.name << "**: at t = " << f.time_s << " s, " << f.zones.size() << " contact zones: " << joined(f.zones) << "\n";
+    j["first_load"][r.name] = {
+        {"time_s", f.time_s}, {"zones", f.zones}, {"zone_count", f.zones.size()}};
+    std::printf("  %-28s t = %.4f s: %zu contact zones (%s)\n", r.name.c_str(), f.time_s,
+                f.zones.size(), joined(f.zones).c_str());
+    md << "- **" << r.name << "**: at t = " << f.time_s << " s, " << f.zones.size()
+       << " contact zones: " << joined(f.zones) << "\n";
   }
 
   md << "\n## Contact gained and lost\n\n";
   for (const io::RunFolder& r : runs)
     for (const std::string& region : r.regions) {
       const io::ContactHistory& h = r.contact.at(region);
-      j["contact"][r.name][region] = {{"at_start", h.in_contact_at_start}, {"gained_s", h.gained_s}, {"lost_s", h.lost_s}};
+      j["contact"][r.name][region] = {
+          {"at_start", h.in_contact_at_start}, {"gained_s", h.gained_s}, {"lost_s", h.lost_s}};
       if (h.gained_s.empty() && h.lost_s.empty()) continue;
       md << "- " << r.name << ", " << region << ":";
       for (double t : h.gained_s) md << " gains at " << t << " s;";
@@ -120,8 +131,10 @@ int compareCommand(const CompareOptions& options) {
     }
 
   for (const io::PhaseResult& phase : ref.phases) {
-    std::printf("\nPhase %s (shares of the vertical contact force; shifts of the action points against %s)\n", phase.name.c_str(),
-                ref.name.c_str());
+    std::printf(
+        "\nPhase %s (shares of the vertical contact force; shifts of the action points against "
+        "%s)\n",
+        phase.name.c_str(), ref.name.c_str());
     md << "\n## Phase " << phase.name << "\n\n| region |";
     for (const io::RunFolder& r : runs) md << " " << r.name << " share % | " << r.name << " F_N |";
     for (std::size_t k = 1; k < runs.size(); ++k) md << " shift vs " << ref.name << " mm |";
@@ -136,13 +149,19 @@ int compareCommand(const CompareOptions& options) {
       md << "| " << region << " |";
       std::printf("  %-10s", region.c_str());
       nlohmann::json jr;
-      const io::RegionAtPhase* a = phase.regions.count(region) ? &phase.regions.at(region) : nullptr;
+      const io::RegionAtPhase* a =
+          phase.regions.count(region) ? &phase.regions.at(region) : nullptr;
       for (const io::RunFolder& r : runs) {
         const io::PhaseResult* p = r.phase(phase.name);
-        const io::RegionAtPhase* x = p && p->regions.count(region) ? &p->regions.at(region) : nullptr;
+        const io::RegionAtPhase* x =
+            p && p->regions.count(region) ? &p->regions.at(region) : nullptr;
         const double share = x ? x->vertical_share_pct : 0.0, force = x ? x->F_N.norm() : 0.0;
-        jr[r.name] = {{"vertical_share_pct", share}, {"F_N", force}, {"contact_nodes", x ? x->contact_nodes : 0}};
-        if (x && x->action_point_mm) jr[r.name]["action_point_mm"] = {x->action_point_mm->x(), x->action_point_mm->y(), x->action_point_mm->z()};
+        jr[r.name] = {{"vertical_share_pct", share},
+                      {"F_N", force},
+                      {"contact_nodes", x ? x->contact_nodes : 0}};
+        if (x && x->action_point_mm)
+          jr[r.name]["action_point_mm"] = {x->action_point_mm->x(), x->action_point_mm->y(),
+                                           x->action_point_mm->z()};
         std::printf(" %14.1f", share);
         char cell[64];
         std::snprintf(cell, sizeof cell, " %.1f | %.1f |", share, force);
@@ -150,7 +169,8 @@ int compareCommand(const CompareOptions& options) {
       }
       for (std::size_t k = 1; k < runs.size(); ++k) {
         const io::PhaseResult* p = runs[k].phase(phase.name);
-        const io::RegionAtPhase* b = p && p->regions.count(region) ? &p->regions.at(region) : nullptr;
+        const io::RegionAtPhase* b =
+            p && p->regions.count(region) ? &p->regions.at(region) : nullptr;
         if (a && b && a->action_point_mm && b->action_point_mm) {
           const double shift = (*b->action_point_mm - *a->action_point_mm).norm();
           jr["shift_mm"][runs[k].name] = shift;
@@ -175,8 +195,10 @@ int compareCommand(const CompareOptions& options) {
         const double lj = p->regions.at("LJ").F_N.norm(), rj = p->regions.at("RJ").F_N.norm();
         const double ratio = std::max(lj, rj) > 0 ? std::min(lj, rj) / std::max(lj, rj) : 0.0;
         j["joint_balance"][phase.name][r.name] = {{"LJ_N", lj}, {"RJ_N", rj}, {"ratio", ratio}};
-        std::printf("  joints in %s: LJ %.1f N, RJ %.1f N (ratio %.2f)\n", r.name.c_str(), lj, rj, ratio);
-        md << "\nJoints in " << r.name << ": LJ " << lj << " N, RJ " << rj << " N (smaller/larger " << ratio << ").\n";
+        std::printf("  joints in %s: LJ %.1f N, RJ %.1f N (ratio %.2f)\n", r.name.c_str(), lj, rj,
+                    ratio);
+        md << "\nJoints in " << r.name << ": LJ " << lj << " N, RJ " << rj << " N (smaller/larger "
+           << ratio << ").\n";
       }
   }
 

@@ -21,8 +21,10 @@ void printSphere(const char* label, const SphereFit& f) {
     std::printf("  %-26s (too few nodes)\n", label);
     return;
   }
-  std::printf("  %-26s centre (%8.2f, %8.2f, %8.2f) mm  radius %8.2f mm  rms %.3f mm  (%zu nodes)\n", label,
-              f.centre.x() * kMm, f.centre.y() * kMm, f.centre.z() * kMm, f.radius_m * kMm, f.rms_residual_m * kMm, f.points);
+  std::printf(
+      "  %-26s centre (%8.2f, %8.2f, %8.2f) mm  radius %8.2f mm  rms %.3f mm  (%zu nodes)\n", label,
+      f.centre.x() * kMm, f.centre.y() * kMm, f.centre.z() * kMm, f.radius_m * kMm,
+      f.rms_residual_m * kMm, f.points);
 }
 
 }  // namespace
@@ -39,12 +41,14 @@ int infoCommand(const std::string& path) {
     for (const nlohmann::json& e : effective["edits"]) std::printf("    %s\n", e.dump().c_str());
   }
 
-  std::printf("\nParts\n  %-14s %-6s %-8s %9s %10s %8s %12s\n", "name", "jaw", "region", "nodes", "triangles", "closed", "volume_mm3");
+  std::printf("\nParts\n  %-14s %-6s %-8s %9s %10s %8s %12s\n", "name", "jaw", "region", "nodes",
+              "triangles", "closed", "volume_mm3");
   std::size_t nodes = 0, triangles = 0;
   for (const Part& p : built.parts.parts) {
     const MeshDiagnosis d = diagnose(p.mesh_W);
-    std::printf("  %-14s %-6s %-8s %9zu %10zu %8s %12.1f\n", p.name.c_str(), jawName(p.jaw), p.region.c_str(),
-                p.mesh_W.vertexCount(), p.mesh_W.triangleCount(), d.closedSolid() ? "yes" : "no", d.signed_volume_m3 * 1e9);
+    std::printf("  %-14s %-6s %-8s %9zu %10zu %8s %12.1f\n", p.name.c_str(), jawName(p.jaw),
+                p.region.c_str(), p.mesh_W.vertexCount(), p.mesh_W.triangleCount(),
+                d.closedSolid() ? "yes" : "no", d.signed_volume_m3 * 1e9);
     nodes += p.mesh_W.vertexCount();
     triangles += p.mesh_W.triangleCount();
   }
@@ -54,16 +58,23 @@ int infoCommand(const std::string& path) {
   for (const ContactPairModel& pair : model.pairs) {
     const ContactSurface& up = model.surfaces[pair.upper_surface].surface;
     const ContactSurface& lo = model.surfaces[pair.lower_surface].surface;
-    std::printf("  %-6s upper %7zu nodes (offset %.2f mm)  lower %7zu nodes (offset %.2f mm)  %s  k %.0f N/m  mu %.3f\n",
-                pair.name.c_str(), up.nodeCount(), up.maxOffset() * kMm, lo.nodeCount(), lo.maxOffset() * kMm,
-                pair.passes.size() == 2 ? "two-way" : "one-way", pair.law.penalty.stiffness_N_per_m, pair.law.friction.mu);
+    std::printf(
+        "  %-6s upper %7zu nodes (offset %.2f mm)  lower %7zu nodes (offset %.2f mm)  %s  k %.0f "
+        "N/m  mu %.3f\n",
+        pair.name.c_str(), up.nodeCount(), up.maxOffset() * kMm, lo.nodeCount(),
+        lo.maxOffset() * kMm, pair.passes.size() == 2 ? "two-way" : "one-way",
+        pair.law.penalty.stiffness_N_per_m, pair.law.friction.mu);
   }
 
-  std::printf("\nLower jaw\n  mass %.4f kg  centre of mass (%.2f, %.2f, %.2f) mm  principal inertia (%.2f, %.2f, %.2f) kg mm^2\n",
-              model.lower_body.mass_kg, model.lower_body.X_WB0.translation().x() * kMm,
-              model.lower_body.X_WB0.translation().y() * kMm, model.lower_body.X_WB0.translation().z() * kMm,
-              model.lower_body.principal_inertia_kg_m2.x() * 1e6, model.lower_body.principal_inertia_kg_m2.y() * 1e6,
-              model.lower_body.principal_inertia_kg_m2.z() * 1e6);
+  std::printf(
+      "\nLower jaw\n  mass %.4f kg  centre of mass (%.2f, %.2f, %.2f) mm  principal inertia (%.2f, "
+      "%.2f, %.2f) kg mm^2\n",
+      model.lower_body.mass_kg, model.lower_body.X_WB0.translation().x() * kMm,
+      model.lower_body.X_WB0.translation().y() * kMm,
+      model.lower_body.X_WB0.translation().z() * kMm,
+      model.lower_body.principal_inertia_kg_m2.x() * 1e6,
+      model.lower_body.principal_inertia_kg_m2.y() * 1e6,
+      model.lower_body.principal_inertia_kg_m2.z() * 1e6);
   std::printf("\nAuxiliary nodes (world, at the start)\n");
   for (const NamedNode& n : model.nodes) {
     const Vec3 p = model.lower_body.X_WB0 * n.p_LN * kMm;
@@ -71,13 +82,15 @@ int infoCommand(const std::string& path) {
   }
   std::printf("\nClench springs\n");
   for (const ClenchSpring& s : model.springs)
-    std::printf("  %-6s k %.0f N/m  pre-strain %.2f mm  force %.1f N\n", s.name.c_str(), s.stiffness_N_per_m,
-                s.prestrain_m * kMm, s.initialForce_N());
+    std::printf("  %-6s k %.0f N/m  pre-strain %.2f mm  force %.1f N\n", s.name.c_str(),
+                s.stiffness_N_per_m, s.prestrain_m * kMm, s.initialForce_N());
   std::printf("  total clench force %.1f N\n", model.initialClenchForce_N());
 
-  std::printf("\nTime step\n  critical (all nodes within the %.3f mm skin active) %.3g s; used %.3g s; %ld steps\n",
-              model.integrator.skin_m * kMm, built.initial_stable_step.critical_dt_s, model.integrator.dt_s,
-              model.integrator.stepCount());
+  std::printf(
+      "\nTime step\n  critical (all nodes within the %.3f mm skin active) %.3g s; used %.3g s; %ld "
+      "steps\n",
+      model.integrator.skin_m * kMm, built.initial_stable_step.critical_dt_s, model.integrator.dt_s,
+      model.integrator.stepCount());
 
   std::printf("\nReported regions\n ");
   for (const RegionModel& r : model.regions) std::printf(" %s", r.name.c_str());
@@ -88,23 +101,30 @@ int infoCommand(const std::string& path) {
       std::printf("  %s: no overlap\n", when);
       return;
     }
-    std::printf("  %s: %zu nodes overlap, the deepest by %.3f mm (%s, at (%.2f, %.2f, %.2f) mm)\n", when, p.nodes,
-                p.deepest_m * kMm, p.deepest_label.c_str(), p.deepest_p_W.x() * kMm, p.deepest_p_W.y() * kMm, p.deepest_p_W.z() * kMm);
+    std::printf("  %s: %zu nodes overlap, the deepest by %.3f mm (%s, at (%.2f, %.2f, %.2f) mm)\n",
+                when, p.nodes, p.deepest_m * kMm, p.deepest_label.c_str(), p.deepest_p_W.x() * kMm,
+                p.deepest_p_W.y() * kMm, p.deepest_p_W.z() * kMm);
     for (const auto& [pass, n] : p.per_pass)
       if (n) std::printf("    %-24s %zu\n", pass.c_str(), n);
   };
   std::printf("\nInitial penetration\n");
   printPenetration("as given", built.penetration_at_rest);
-  if (built.opened_m > 0) std::printf("  opened by %.4f mm along the clench axis\n", built.opened_m * kMm);
+  if (built.opened_m > 0)
+    std::printf("  opened by %.4f mm along the clench axis\n", built.opened_m * kMm);
   for (const auto& [region, layer] : built.seated)
-    std::printf("  %s seated: %.3f mm of cartilage and disc fill its joint space\n", region.c_str(), layer * kMm);
-  if (built.opened_m > 0 || !built.seated.empty()) printPenetration("at the start", built.penetration_at_start);
+    std::printf("  %s seated: %.3f mm of cartilage and disc fill its joint space\n", region.c_str(),
+                layer * kMm);
+  if (built.opened_m > 0 || !built.seated.empty())
+    printPenetration("at the start", built.penetration_at_start);
 
-  std::printf("\nSphere fits through the functional surfaces (nodes within %.1f mm of the antagonist)\n", kFunctionalBand_m * kMm);
+  std::printf(
+      "\nSphere fits through the functional surfaces (nodes within %.1f mm of the antagonist)\n",
+      kFunctionalBand_m * kMm);
   for (const ContactPairModel& pair : model.pairs)
     for (Jaw jaw : {Jaw::kLower, Jaw::kUpper}) {
       const std::string label = pair.name + " " + jawName(jaw);
-      printSphere(label.c_str(), fitFunctionalSphere(model, jaw, {"*"}, kFunctionalBand_m, pair.name));
+      printSphere(label.c_str(),
+                  fitFunctionalSphere(model, jaw, {"*"}, kFunctionalBand_m, pair.name));
     }
   auto present = [&](std::initializer_list<const char*> patterns) {
     for (const char* p : patterns)
@@ -112,16 +132,28 @@ int infoCommand(const std::string& path) {
         if (fnmatch(p, l.c_str(), 0) == 0) return true;
     return false;
   };
-  if (present({"LDA"}) && present({"RDA"})) printSphere("occlusal (LDA+RDA lower)", fitFunctionalSphere(model, Jaw::kLower, {"LDA", "RDA"}, kFunctionalBand_m));
-  if (present({"T3?"}) && present({"T4?"})) printSphere("occlusal (lower teeth)", fitFunctionalSphere(model, Jaw::kLower, {"T3?", "T4?"}, kFunctionalBand_m));
-  if (present({"T1?"}) && present({"T2?"})) printSphere("occlusal (upper teeth)", fitFunctionalSphere(model, Jaw::kUpper, {"T1?", "T2?"}, kFunctionalBand_m));
-  if (present({"LJ"}) && present({"RJ"})) printSphere("articular (LJ+RJ lower)", fitFunctionalSphere(model, Jaw::kLower, {"LJ", "RJ"}, kFunctionalBand_m));
+  if (present({"LDA"}) && present({"RDA"}))
+    printSphere("occlusal (LDA+RDA lower)",
+                fitFunctionalSphere(model, Jaw::kLower, {"LDA", "RDA"}, kFunctionalBand_m));
+  if (present({"T3?"}) && present({"T4?"}))
+    printSphere("occlusal (lower teeth)",
+                fitFunctionalSphere(model, Jaw::kLower, {"T3?", "T4?"}, kFunctionalBand_m));
+  if (present({"T1?"}) && present({"T2?"}))
+    printSphere("occlusal (upper teeth)",
+                fitFunctionalSphere(model, Jaw::kUpper, {"T1?", "T2?"}, kFunctionalBand_m));
+  if (present({"LJ"}) && present({"RJ"}))
+    printSphere("articular (LJ+RJ lower)",
+                fitFunctionalSphere(model, Jaw::kLower, {"LJ", "RJ"}, kFunctionalBand_m));
   // Monson's sphere (1920): the lower occlusal surfaces and the condyles on one sphere above them.
   if (present({"T3?"}) && present({"T4?"}) && present({"LJ"}) && present({"RJ"}))
-    printSphere("Monson (lower teeth+LJ+RJ)", fitFunctionalSphere(model, Jaw::kLower, {"T3?", "T4?", "LJ", "RJ"}, kFunctionalBand_m));
+    printSphere(
+        "Monson (lower teeth+LJ+RJ)",
+        fitFunctionalSphere(model, Jaw::kLower, {"T3?", "T4?", "LJ", "RJ"}, kFunctionalBand_m));
 
-  std::printf("\nEffective scenario (every base and change applied, every default resolved; as in summary.json)\n%s\n",
-              effective.dump(2).c_str());
+  std::printf(
+      "\nEffective scenario (every base and change applied, every default resolved; as in "
+      "summary.json)\n%s\n",
+      effective.dump(2).c_str());
   for (const std::string& w : built.warnings) std::printf("\nwarning: %s\n", w.c_str());
   return 0;
 }

@@ -12,52 +12,78 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
 
   quern::cli::RunOptions run;
-  CLI::App* run_cmd = app.add_subcommand("run", "Run a scenario and write resultants, pose, VTK and summary");
+  CLI::App* run_cmd =
+      app.add_subcommand("run", "Run a scenario and write resultants, pose, VTK and summary");
   run_cmd->add_option("scenario", run.scenario, "Scenario YAML file")->required();
   run_cmd->add_option("--out,-o", run.out_dir, "Output folder")->required();
-  run_cmd->add_option("--threads,-j", run.threads, "Threads for the contact kernel (0: all cores)")->check(CLI::NonNegativeNumber);
+  run_cmd->add_option("--threads,-j", run.threads, "Threads for the contact kernel (0: all cores)")
+      ->check(CLI::NonNegativeNumber);
   run_cmd->add_flag("--quiet,-q", run.quiet, "No progress bar");
 
   std::string info_scenario;
-  CLI::App* info_cmd = app.add_subcommand("info", "Describe a scenario's model: parts, regions, nodes, mass, dt, sphere fits");
+  CLI::App* info_cmd = app.add_subcommand(
+      "info", "Describe a scenario's model: parts, regions, nodes, mass, dt, sphere fits");
   info_cmd->add_option("scenario", info_scenario, "Scenario YAML file")->required();
 
   quern::cli::PlotOptions plot;
-  CLI::App* plot_cmd = app.add_subcommand("plot", "Draw the seed's Figs 4, 5 and 6 (and the occlusal map) from a run folder, the overlays of a compare folder, or shares against the parameter from a sweep folder, as PNG");
+  CLI::App* plot_cmd = app.add_subcommand(
+      "plot",
+      "Draw the seed's Figs 4, 5 and 6 (and the occlusal map) from a run folder, the overlays of a "
+      "compare folder, or shares against the parameter from a sweep folder, as PNG");
   plot_cmd->add_option("run_dir", plot.run_dir, "Run, compare or sweep folder")->required();
-  plot_cmd->add_option("--out,-o", plot.out_dir, "Folder for the PNG files (default: the run folder)");
-  plot_cmd->add_option("--times", plot.times, "Comma-separated dimensionless times at which to print shares");
+  plot_cmd->add_option("--out,-o", plot.out_dir,
+                       "Folder for the PNG files (default: the run folder)");
+  plot_cmd->add_option("--times", plot.times,
+                       "Comma-separated dimensionless times at which to print shares");
 
   quern::cli::CompareOptions compare;
-  CLI::App* compare_cmd = app.add_subcommand("compare", "Compare cases phase by phase (run folders, or scenarios run first)");
-  compare_cmd->add_option("inputs", compare.inputs, "Run folders or scenario files")->required()->expected(2, -1);
-  compare_cmd->add_option("--out,-o", compare.out_dir, "Folder for compare.json, compare.md and the plots");
+  CLI::App* compare_cmd = app.add_subcommand(
+      "compare", "Compare cases phase by phase (run folders, or scenarios run first)");
+  compare_cmd->add_option("inputs", compare.inputs, "Run folders or scenario files")
+      ->required()
+      ->expected(2, -1);
+  compare_cmd->add_option("--out,-o", compare.out_dir,
+                          "Folder for compare.json, compare.md and the plots");
 
   quern::cli::SweepOptions sweep;
-  CLI::App* sweep_cmd = app.add_subcommand("sweep", "Run a parameter study locally or as a Slurm job array, and collect sweep.csv");
+  CLI::App* sweep_cmd = app.add_subcommand(
+      "sweep", "Run a parameter study locally or as a Slurm job array, and collect sweep.csv");
   sweep_cmd->add_option("study", sweep.study, "Sweep study YAML");
   sweep_cmd->add_option("--out,-o", sweep.out_dir, "Sweep folder (default: runs/<study name>)");
-  sweep_cmd->add_option("--jobs,-j", sweep.jobs, "Cases at a time (default: one per core)")->check(CLI::NonNegativeNumber);
-  sweep_cmd->add_option("--threads", sweep.threads, "Threads per case (default: the cores shared among the jobs)")->check(CLI::NonNegativeNumber);
-  sweep_cmd->add_flag("--slurm", sweep.slurm, "Write and submit an sbatch job array (one case per task)");
-  sweep_cmd->add_flag("--wait", sweep.wait, "With --slurm: wait for the array to finish, then collect");
-  sweep_cmd->add_option("--cpus-per-task", sweep.slurm_cpus, "With --slurm: CPUs per task")->check(CLI::PositiveNumber);
+  sweep_cmd->add_option("--jobs,-j", sweep.jobs, "Cases at a time (default: one per core)")
+      ->check(CLI::NonNegativeNumber);
+  sweep_cmd
+      ->add_option("--threads", sweep.threads,
+                   "Threads per case (default: the cores shared among the jobs)")
+      ->check(CLI::NonNegativeNumber);
+  sweep_cmd->add_flag("--slurm", sweep.slurm,
+                      "Write and submit an sbatch job array (one case per task)");
+  sweep_cmd->add_flag("--wait", sweep.wait,
+                      "With --slurm: wait for the array to finish, then collect");
+  sweep_cmd->add_option("--cpus-per-task", sweep.slurm_cpus, "With --slurm: CPUs per task")
+      ->check(CLI::PositiveNumber);
   sweep_cmd->add_option("--partition", sweep.slurm_partition, "With --slurm: the partition");
   sweep_cmd->add_option("--time", sweep.slurm_time, "With --slurm: the time limit (HH:MM:SS)");
-  sweep_cmd->add_option("--collect", sweep.collect_dir, "Only collect a sweep folder's results into sweep.csv");
+  sweep_cmd->add_option("--collect", sweep.collect_dir,
+                        "Only collect a sweep folder's results into sweep.csv");
 
   quern::cli::RehabOptions rehab;
-  CLI::App* rehab_cmd = app.add_subcommand("rehab", "Find restoration parameters that restore a target load distribution (NLopt)");
+  CLI::App* rehab_cmd = app.add_subcommand(
+      "rehab", "Find restoration parameters that restore a target load distribution (NLopt)");
   rehab_cmd->add_option("study", rehab.study, "Rehabilitation study YAML")->required();
-  rehab_cmd->add_option("--out,-o", rehab.out_dir, "Folder for the evaluations, rehab.json and rehab_path.csv");
+  rehab_cmd->add_option("--out,-o", rehab.out_dir,
+                        "Folder for the evaluations, rehab.json and rehab_path.csv");
 
   quern::cli::GenerateOptions gen;
   CLI::App* gen_cmd = app.add_subcommand("generate", "Write a generated jaw's parts as mesh files");
-  gen_cmd->add_option("generator", gen.generator, "Generator name (goat_jaw, human_jaw)")->required();
+  gen_cmd->add_option("generator", gen.generator, "Generator name (goat_jaw, human_jaw)")
+      ->required();
   gen_cmd->add_option("--recipe", gen.recipe, "Recipe YAML (default: the generator's in assets/)");
-  gen_cmd->add_option("--edge-mm", gen.edge_mm, "Mesh spacing in mm (default: the recipe's)")->check(CLI::PositiveNumber);
+  gen_cmd->add_option("--edge-mm", gen.edge_mm, "Mesh spacing in mm (default: the recipe's)")
+      ->check(CLI::PositiveNumber);
   gen_cmd->add_option("--out,-o", gen.out_dir, "Output folder")->required();
-  gen_cmd->add_option("--format", gen.format, "stl, obj or ply")->check(CLI::IsMember({"stl", "obj", "ply"}));
+  gen_cmd->add_option("--format", gen.format, "stl, obj or ply")
+      ->check(CLI::IsMember({"stl", "obj", "ply"}));
 
   CLI11_PARSE(app, argc, argv);
   quern::generators::registerProjectGenerators();

@@ -1,12 +1,12 @@
 #include <sys/wait.h>
 
+#include <unistd.h>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 #include "engine/core/error.h"
@@ -18,13 +18,16 @@ int plotCommand(const PlotOptions& options) {
   namespace fs = std::filesystem;
   const char* python_env = std::getenv("QUERN_PYTHON");
   const std::string python = python_env && *python_env ? python_env : QUERN_PYTHON;
-  const std::string script = (fs::path(QUERN_SOURCE_DIR) / "tools" / "plot" / "quern_plot.py").string();
+  const std::string script =
+      (fs::path(QUERN_SOURCE_DIR) / "tools" / "plot" / "quern_plot.py").string();
   if (!fs::exists(script)) throw InputError(script, "", -1, "the plotting script is missing");
   std::vector<std::string> args{python, script};
   // A sweep folder (its sweep.csv) is drawn as shares against the swept parameter.
   const std::string sweep_dir =
       !options.sweep_dir.empty() ? options.sweep_dir
-      : !options.run_dir.empty() && fs::exists(fs::path(options.run_dir) / "sweep.csv") ? options.run_dir : "";
+      : !options.run_dir.empty() && fs::exists(fs::path(options.run_dir) / "sweep.csv")
+          ? options.run_dir
+          : "";
   if (!sweep_dir.empty()) {
     args.insert(args.end(), {"--sweep", sweep_dir});
   } else if (!options.compare.empty()) {
@@ -39,7 +42,8 @@ int plotCommand(const PlotOptions& options) {
       throw InputError(index.string(), "", -1, std::string("not a compare.json: ") + e.what());
     }
     args.push_back("--compare");
-    for (const nlohmann::json& c : j.value("cases", nlohmann::json::array())) args.push_back(c.value("dir", ""));
+    for (const nlohmann::json& c : j.value("cases", nlohmann::json::array()))
+      args.push_back(c.value("dir", ""));
     if (options.out_dir.empty()) args.insert(args.end(), {"--out", options.run_dir});
   } else {
     args.push_back(options.run_dir);

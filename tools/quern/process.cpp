@@ -29,7 +29,8 @@ pid_t start(const Job& job, int out_fd) {
   if (pid < 0) throw std::runtime_error("fork failed");
   if (pid == 0) {
     int fd = out_fd;
-    if (fd < 0 && !job.log_file.empty()) fd = open(job.log_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd < 0 && !job.log_file.empty())
+      fd = open(job.log_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     if (fd >= 0) {
       dup2(fd, STDOUT_FILENO);
       if (out_fd < 0) dup2(fd, STDERR_FILENO);
@@ -41,7 +42,10 @@ pid_t start(const Job& job, int out_fd) {
   return pid;
 }
 
-int exitCode(int status) { return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0); }
+int exitCode(int status) {
+  return WIFEXITED(status) ? WEXITSTATUS(status)
+                           : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+}
 
 }  // namespace
 
@@ -72,7 +76,8 @@ int capture(const std::vector<std::string>& args, std::string& out) {
   close(pipefd[1]);
   char buffer[4096];
   ssize_t n;
-  while ((n = read(pipefd[0], buffer, sizeof buffer)) > 0) out.append(buffer, static_cast<std::size_t>(n));
+  while ((n = read(pipefd[0], buffer, sizeof buffer)) > 0)
+    out.append(buffer, static_cast<std::size_t>(n));
   close(pipefd[0]);
   int status = 0;
   waitpid(pid, &status, 0);

@@ -11,8 +11,8 @@ namespace quern::cli {
 std::string selfPath();
 
 struct Job {
-  std::vector<std::string> args;   // argv, args[0] the program
-  std::string log_file;            // stdout and stderr
+  std::vector<std::string> args;  // argv, args[0] the program
+  std::string log_file;           // stdout and stderr
 };
 
 // Runs the jobs, at most `parallel` at a time; returns each job's exit code (in job order).

@@ -1,16 +1,17 @@
 // A one-line progress bar on stderr: simulated time, percentage, wall time left.
 #pragma once
 
+#include <unistd.h>
 #include <chrono>
 #include <cstdio>
 #include <string>
-#include <unistd.h>
 
 namespace quern::cli {
 
 class ProgressBar {
  public:
-  explicit ProgressBar(bool enabled) : enabled_(enabled), tty_(isatty(fileno(stderr))), start_(Clock::now()) {}
+  explicit ProgressBar(bool enabled)
+      : enabled_(enabled), tty_(isatty(fileno(stderr))), start_(Clock::now()) {}
 
   void update(double t_s, double duration_s) {
     if (!enabled_) return;
@@ -31,8 +32,9 @@ class ProgressBar {
     const int filled = static_cast<int>(fraction * kWidth);
     std::string bar(static_cast<std::size_t>(filled), '#');
     bar.resize(kWidth, '-');
-    std::fprintf(stderr, "%s[%s] %5.1f%%  t = %.4f / %.4f s  elapsed %.1f s  left %.1f s%s", tty_ ? "\r" : "", bar.c_str(),
-                 100.0 * fraction, t_s, duration_s, elapsed, left, tty_ ? "" : "\n");
+    std::fprintf(stderr, "%s[%s] %5.1f%%  t = %.4f / %.4f s  elapsed %.1f s  left %.1f s%s",
+                 tty_ ? "\r" : "", bar.c_str(), 100.0 * fraction, t_s, duration_s, elapsed, left,
+                 tty_ ? "" : "\n");
     if (tty_ && fraction >= 1.0) std::fprintf(stderr, "\n");
     std::fflush(stderr);
   }

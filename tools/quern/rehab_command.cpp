@@ -31,7 +31,8 @@ Shares sharesOf(const std::vector<io::PhaseSnapshot>& phases, const Model& model
   for (const io::PhaseSnapshot& p : phases) {
     if (!p.reached()) continue;
     if (teeth) {
-      for (const ToothForce& t : reduceOcclusion(model, p.regions).teeth) out[{p.name, "T" + std::to_string(t.fdi)}] = t.share_pct;
+      for (const ToothForce& t : reduceOcclusion(model, p.regions).teeth)
+        out[{p.name, "T" + std::to_string(t.fdi)}] = t.share_pct;
     } else {
       for (const RegionResult& r : p.regions) out[{p.name, r.region}] = r.vertical_share_pct;
     }
@@ -43,7 +44,9 @@ Shares sharesOf(const std::vector<io::PhaseSnapshot>& phases, const Model& model
 Shares sharesOfRun(const std::string& dir, bool teeth, const std::string& study_file) {
   const fs::path file = fs::path(dir) / "summary.json";
   std::ifstream in(file);
-  if (!in) throw InputError(study_file, "target.run", -1, file.string() + " is missing: is " + dir + " a run folder?");
+  if (!in)
+    throw InputError(study_file, "target.run", -1,
+                     file.string() + " is missing: is " + dir + " a run folder?");
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(in);
@@ -55,10 +58,13 @@ Shares sharesOfRun(const std::string& dir, bool teeth, const std::string& study_
   for (const nlohmann::json& p : phases) {
     const std::string phase = p.value("name", "");
     const nlohmann::json records = p.value(teeth ? "teeth" : "regions", nlohmann::json::object());
-    if (teeth && records.empty()) throw InputError(file.string(), "phases.teeth", -1, "the run has no teeth to target");
-    for (const auto& [name, r] : records.items()) out[{phase, name}] = r.value(teeth ? "share_pct" : "vertical_share_pct", 0.0);
+    if (teeth && records.empty())
+      throw InputError(file.string(), "phases.teeth", -1, "the run has no teeth to target");
+    for (const auto& [name, r] : records.items())
+      out[{phase, name}] = r.value(teeth ? "share_pct" : "vertical_share_pct", 0.0);
   }
-  if (out.empty()) throw InputError(file.string(), "phases", -1, "the run recorded no phase to target");
+  if (out.empty())
+    throw InputError(file.string(), "phases", -1, "the run recorded no phase to target");
   return out;
 }
 
@@ -105,15 +111,20 @@ Difference difference(const Shares& now, const Shares& target, const io::RehabTa
   double sum = 0;
   int n = 0;
   for (const auto& [key, want] : target) {
-    if (!t.phases.empty() && std::find(t.phases.begin(), t.phases.end(), key.first) == t.phases.end()) continue;
-    if (!t.regions.empty() && std::find(t.regions.begin(), t.regions.end(), key.second) == t.regions.end()) continue;
+    if (!t.phases.empty() &&
+        std::find(t.phases.begin(), t.phases.end(), key.first) == t.phases.end())
+      continue;
+    if (!t.regions.empty() &&
+        std::find(t.regions.begin(), t.regions.end(), key.second) == t.regions.end())
+      continue;
     auto it = now.find(key);
     const double have = it == now.end() ? 0.0 : it->second;
     // A region (or tooth) unloaded in both says nothing: counting it would dilute the rest.
     if (std::abs(have) < kUnloaded_pp && std::abs(want) < kUnloaded_pp) continue;
     sum += (have - want) * (have - want);
     ++n;
-    if (std::abs(have - want) > d.largest_pp) d.largest_pp = std::abs(have - want), d.largest_at = key;
+    if (std::abs(have - want) > d.largest_pp)
+      d.largest_pp = std::abs(have - want), d.largest_at = key;
   }
   d.rms_pp = n ? std::sqrt(sum / n) : 0.0;
   return d;
@@ -135,20 +146,24 @@ double objective(unsigned n, const double* x, double*, void* data) {
   Shares shares;
   std::string failure;
   try {
-    shares = runCase(io::makeCase(c.study->cases, values), (c.out / id).string(), c.study->target.teeth);
+    shares =
+        runCase(io::makeCase(c.study->cases, values), (c.out / id).string(), c.study->target.teeth);
     r = difference(shares, c.target, c.study->target).rms_pp;
   } catch (const InputError& e) {
     c.failure = id + ": " + e.what();
     throw nlopt::forced_stop();  // a mistake in the study: stop
   } catch (const std::exception& e) {
-    r = kFailedResidual_pp;      // an infeasible restoration: score it, go on
+    r = kFailedResidual_pp;  // an infeasible restoration: score it, go on
     failure = e.what();
   }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   c.path.push_back({std::vector<double>(x, x + n), r, shares, wall, failure});
   std::printf("  %s", id.c_str());
-  for (unsigned i = 0; i < n; ++i) std::printf("  %s = %.4f", c.study->parameters[i].name.c_str(), x[i]);
-  std::printf("  residual %.3f pp  (%.1f s)%s\n", r, wall, failure.empty() ? "" : "  failed: the case became unstable");
+  for (unsigned i = 0; i < n; ++i)
+    std::printf("  %s = %.4f", c.study->parameters[i].name.c_str(), x[i]);
+  std::printf("  residual %.3f pp  (%.1f s)%s\n", r, wall,
+              failure.empty() ? "" : "  failed: the case became unstable");
   std::fflush(stdout);
   return r;
 }
@@ -166,7 +181,8 @@ nlopt::algorithm algorithmOf(const std::string& name, std::size_t n) {
 
 int rehabCommand(const RehabOptions& options) {
   const io::RehabStudy study = io::loadRehabStudy(options.study);
-  const fs::path out = options.out_dir.empty() ? fs::path("runs") / study.name : fs::path(options.out_dir);
+  const fs::path out =
+      options.out_dir.empty() ? fs::path("runs") / study.name : fs::path(options.out_dir);
   fs::create_directories(out);
   Context c{&study, {}, out, {}, {}};
 
@@ -182,7 +198,8 @@ int rehabCommand(const RehabOptions& options) {
     c.target = sharesOfRun(study.target.run_dir, study.target.teeth, study.file);
   } else {
     io::Scenario target = io::loadScenario(study.target.scenario);
-    io::applyScenarioKeys(target, study.target.changes, study.file, fs::path(study.file).parent_path().string());
+    io::applyScenarioKeys(target, study.target.changes, study.file,
+                          fs::path(study.file).parent_path().string());
     std::printf("Target: %s\n", study.target.scenario.c_str());
     c.target = runCase(target, (out / "target").string(), study.target.teeth);
   }
@@ -198,7 +215,8 @@ int rehabCommand(const RehabOptions& options) {
   }
   // One optimiser run; a global search is followed by a local polish from its best point.
   std::vector<std::string> used;  // NLopt's names of the algorithms that ran
-  auto optimise = [&](const std::string& algorithm, int budget, std::vector<double>& at, double& value) {
+  auto optimise = [&](const std::string& algorithm, int budget, std::vector<double>& at,
+                      double& value) {
     nlopt::opt opt(algorithmOf(algorithm, n), static_cast<unsigned>(n));
     opt.set_lower_bounds(lower);
     opt.set_upper_bounds(upper);
@@ -207,8 +225,8 @@ int rehabCommand(const RehabOptions& options) {
     opt.set_xtol_abs(study.x_tolerance);
     opt.set_ftol_abs(study.f_tolerance);
     opt.set_min_objective(objective, &c);
-    std::printf("Optimising %zu parameter%s with NLopt %s (at most %d evaluations)\n", n, n == 1 ? "" : "s", opt.get_algorithm_name(),
-                budget);
+    std::printf("Optimising %zu parameter%s with NLopt %s (at most %d evaluations)\n", n,
+                n == 1 ? "" : "s", opt.get_algorithm_name(), budget);
     used.push_back(nlopt::algorithm_name(opt.get_algorithm()));
     try {
       return opt.optimize(at, value);
@@ -233,13 +251,15 @@ int rehabCommand(const RehabOptions& options) {
   } else {
     result = optimise(study.algorithm, study.max_evaluations, x, best);
   }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   // The best evaluation of the path (a local optimiser may end on a neighbour of it when the
   // contact makes the residual rough at the finest scale).
   if (c.path.empty()) throw std::runtime_error("the optimiser evaluated no case");
   std::size_t best_k = 0;
   for (std::size_t k = 0; k < c.path.size(); ++k)
-    if (c.path[k].failure.empty() && c.path[k].residual_pp <= best) best = c.path[k].residual_pp, x = c.path[k].x, best_k = k;
+    if (c.path[k].failure.empty() && c.path[k].residual_pp <= best)
+      best = c.path[k].residual_pp, x = c.path[k].x, best_k = k;
   const Difference at_best = difference(c.path[best_k].shares, c.target, study.target);
 
   nlohmann::json j;
@@ -252,7 +272,9 @@ int rehabCommand(const RehabOptions& options) {
   j["wall_s_per_evaluation"] = c.path.empty() ? 0.0 : wall / static_cast<double>(c.path.size());
   j["residual_pp"] = best;
   j["optimum_evaluation"] = best_k;
-  j["largest_difference"] = {{"pp", at_best.largest_pp}, {"phase", at_best.largest_at.first}, {"region", at_best.largest_at.second}};
+  j["largest_difference"] = {{"pp", at_best.largest_pp},
+                             {"phase", at_best.largest_at.first},
+                             {"region", at_best.largest_at.second}};
   std::vector<std::string> columns{"evaluation"};
   for (std::size_t i = 0; i < n; ++i) {
     j["optimum"][study.parameters[i].name] = x[i];
@@ -262,7 +284,8 @@ int rehabCommand(const RehabOptions& options) {
   io::CsvWriter path((out / "rehab_path.csv").string(), columns);
   for (std::size_t k = 0; k < c.path.size(); ++k) {
     path.add(static_cast<long>(k));
-    nlohmann::json step_json = {{"evaluation", k}, {"residual_pp", c.path[k].residual_pp}, {"wall_s", c.path[k].wall_s}};
+    nlohmann::json step_json = {
+        {"evaluation", k}, {"residual_pp", c.path[k].residual_pp}, {"wall_s", c.path[k].wall_s}};
     if (!c.path[k].failure.empty()) step_json["failure"] = c.path[k].failure;
     for (std::size_t i = 0; i < n; ++i) {
       path.add(c.path[k].x[i]);
@@ -274,13 +297,18 @@ int rehabCommand(const RehabOptions& options) {
   }
   path.flush();
   std::ofstream(out / "rehab.json") << j.dump(2) << "\n";
-  std::printf("\nOptimum after %zu evaluations (%.1f s, %.1f s each):", c.path.size(), wall, j["wall_s_per_evaluation"].get<double>());
-  for (std::size_t i = 0; i < n; ++i) std::printf("  %s = %.4f", study.parameters[i].name.c_str(), x[i]);
-  std::printf("\nResidual %.3f percentage points (RMS over the target's phases and %s); the largest difference %.3f pp (%s, %s)\n",
-              best, study.target.teeth ? "teeth" : "regions", at_best.largest_pp, at_best.largest_at.second.c_str(),
-              at_best.largest_at.first.c_str());
+  std::printf("\nOptimum after %zu evaluations (%.1f s, %.1f s each):", c.path.size(), wall,
+              j["wall_s_per_evaluation"].get<double>());
+  for (std::size_t i = 0; i < n; ++i)
+    std::printf("  %s = %.4f", study.parameters[i].name.c_str(), x[i]);
+  std::printf(
+      "\nResidual %.3f percentage points (RMS over the target's phases and %s); the largest "
+      "difference %.3f pp (%s, %s)\n",
+      best, study.target.teeth ? "teeth" : "regions", at_best.largest_pp,
+      at_best.largest_at.second.c_str(), at_best.largest_at.first.c_str());
   std::printf("The optimum's run: %s\n", (out / evaluationId(best_k)).string().c_str());
-  std::printf("Path in %s, summary in %s\n", (out / "rehab_path.csv").string().c_str(), (out / "rehab.json").string().c_str());
+  std::printf("Path in %s, summary in %s\n", (out / "rehab_path.csv").string().c_str(),
+              (out / "rehab.json").string().c_str());
   return 0;
 }
 

@@ -13,7 +13,8 @@ namespace {
 
 void printShares(const std::vector<io::PhaseSnapshot>& phases) {
   if (phases.empty()) return;
-  std::printf("\nVertical share of the contact load per region (%% of the total vertical contact force)\n");
+  std::printf(
+      "\nVertical share of the contact load per region (%% of the total vertical contact force)\n");
   std::printf("%-16s %8s", "phase", "t_s");
   for (const RegionResult& r : phases.front().regions) std::printf(" %8s", r.region.c_str());
   std::printf("\n");
@@ -31,23 +32,27 @@ int runCommand(const RunOptions& options) {
   const io::Scenario scenario = io::loadScenario(options.scenario);
   if (options.threads > 0) omp_set_num_threads(options.threads);
   const io::BuiltModel built = io::buildModel(scenario);
-  for (const std::string& w : built.warnings) std::fprintf(stderr, "quern: warning: %s\n", w.c_str());
+  for (const std::string& w : built.warnings)
+    std::fprintf(stderr, "quern: warning: %s\n", w.c_str());
   if (const PenetrationReport& p = built.penetration_at_start; p.nodes > 0)
     std::fprintf(stderr,
-                 "quern: warning: %zu nodes overlap at the start, the deepest by %.3f mm (%s): expect a force spike "
+                 "quern: warning: %zu nodes overlap at the start, the deepest by %.3f mm (%s): "
+                 "expect a force spike "
                  "(initial_penetration: {action: open | separate | error} in the scenario)\n",
                  p.nodes, p.deepest_m * 1e3, p.deepest_label.c_str());
 
   ProgressBar bar(!options.quiet);
-  io::RunRecorder recorder(built, scenario, options.out_dir, [&](double t, double T) { bar.update(t, T); });
+  io::RunRecorder recorder(built, scenario, options.out_dir,
+                           [&](double t, double T) { bar.update(t, T); });
   Simulation sim(built.model, &recorder);
   const io::RunStats stats = io::runToEnd(sim, recorder);
 
   for (std::size_t i = built.warnings.size(); i < recorder.warnings().size(); ++i)
     std::fprintf(stderr, "quern: warning: %s\n", recorder.warnings()[i].c_str());
-  std::printf("%s: %ld steps of %.3g s in %.1f s wall (%.3g simulated s per wall s); clench force %.1f N\n",
-              scenario.name.c_str(), stats.steps, built.model.integrator.dt_s, stats.wall_s, sim.time_s() / stats.wall_s,
-              built.model.initialClenchForce_N());
+  std::printf(
+      "%s: %ld steps of %.3g s in %.1f s wall (%.3g simulated s per wall s); clench force %.1f N\n",
+      scenario.name.c_str(), stats.steps, built.model.integrator.dt_s, stats.wall_s,
+      sim.time_s() / stats.wall_s, built.model.initialClenchForce_N());
   printShares(recorder.phases());
   std::printf("\nResults in %s\n", options.out_dir.c_str());
   return 0;

@@ -44,10 +44,12 @@ nlohmann::json prepare(const io::SweepStudy& study, const fs::path& out) {
   for (std::size_t k = 0; k < cases.size(); ++k) {
     const fs::path dir = out / "cases" / caseId(k);
     fs::create_directories(dir);
-    std::ofstream(dir / "scenario.yaml") << io::caseYaml(study.cases, cases[k], study.name + "_" + caseId(k));
+    std::ofstream(dir / "scenario.yaml")
+        << io::caseYaml(study.cases, cases[k], study.name + "_" + caseId(k));
     // Parse it now, so that a bad case stops the sweep before anything runs.
     io::loadScenario((dir / "scenario.yaml").string());
-    index["cases"].push_back({{"id", caseId(k)}, {"dir", fs::absolute(dir).string()}, {"parameters", cases[k]}});
+    index["cases"].push_back(
+        {{"id", caseId(k)}, {"dir", fs::absolute(dir).string()}, {"parameters", cases[k]}});
   }
   std::ofstream(out / "sweep.json") << index.dump(2) << "\n";
   return index;
@@ -55,12 +57,13 @@ nlohmann::json prepare(const io::SweepStudy& study, const fs::path& out) {
 
 int collect(const fs::path& out) {
   std::ifstream in(out / "sweep.json");
-  if (!in) throw InputError((out / "sweep.json").string(), "", -1, "not a sweep folder (no sweep.json)");
+  if (!in)
+    throw InputError((out / "sweep.json").string(), "", -1, "not a sweep folder (no sweep.json)");
   const nlohmann::json index = nlohmann::json::parse(in);
   std::vector<std::string> columns{"case"};
   for (const auto& p : index["parameters"]) columns.push_back(p.get<std::string>());
-  for (const char* c : {"phase", "region", "vertical_share_pct", "F_over_clench", "Fx_N", "Fy_N", "Fz_N", "ax_mm", "ay_mm", "az_mm",
-                        "contact_nodes"})
+  for (const char* c : {"phase", "region", "vertical_share_pct", "F_over_clench", "Fx_N", "Fy_N",
+                        "Fz_N", "ax_mm", "ay_mm", "az_mm", "contact_nodes"})
     columns.push_back(c);
   io::CsvWriter csv((out / "sweep.csv").string(), columns);
   int missing = 0;
@@ -80,7 +83,8 @@ int collect(const fs::path& out) {
     std::string line = id;
     for (const auto& p : index["parameters"]) {
       char value[64];
-      std::snprintf(value, sizeof value, "  %s %g", p.get<std::string>().c_str(), c["parameters"][p.get<std::string>()].get<double>());
+      std::snprintf(value, sizeof value, "  %s %g", p.get<std::string>().c_str(),
+                    c["parameters"][p.get<std::string>()].get<double>());
       line += value;
     }
     lines.push_back(line);
@@ -88,13 +92,18 @@ int collect(const fs::path& out) {
       for (const std::string& region : run.regions) {
         if (!phase.regions.count(region)) continue;
         const io::RegionAtPhase& r = phase.regions.at(region);
-        if (std::find(phases.begin(), phases.end(), phase.name) == phases.end()) phases.push_back(phase.name);
-        force[{phase.name, line}][region] = std::sqrt(r.F_N[0] * r.F_N[0] + r.F_N[1] * r.F_N[1] + r.F_N[2] * r.F_N[2]);
+        if (std::find(phases.begin(), phases.end(), phase.name) == phases.end())
+          phases.push_back(phase.name);
+        force[{phase.name, line}][region] =
+            std::sqrt(r.F_N[0] * r.F_N[0] + r.F_N[1] * r.F_N[1] + r.F_N[2] * r.F_N[2]);
         csv.add(id);
-        for (const auto& p : index["parameters"]) csv.add(c["parameters"][p.get<std::string>()].get<double>());
+        for (const auto& p : index["parameters"])
+          csv.add(c["parameters"][p.get<std::string>()].get<double>());
         csv.add(phase.name).add(region).add(r.vertical_share_pct).add(r.F_over_clench);
         for (int k = 0; k < 3; ++k) csv.add(r.F_N[k]);
-        for (int k = 0; k < 3; ++k) csv.add(r.action_point_mm ? std::optional<double>((*r.action_point_mm)[k]) : std::nullopt);
+        for (int k = 0; k < 3; ++k)
+          csv.add(r.action_point_mm ? std::optional<double>((*r.action_point_mm)[k])
+                                    : std::nullopt);
         csv.add(r.contact_nodes);
         csv.endRow();
       }
@@ -112,7 +121,8 @@ int collect(const fs::path& out) {
       std::printf("\n");
     }
   }
-  std::printf("\nCollected %zu cases into %s%s\n", index["cases"].size() - static_cast<std::size_t>(missing),
+  std::printf("\nCollected %zu cases into %s%s\n",
+              index["cases"].size() - static_cast<std::size_t>(missing),
               (out / "sweep.csv").string().c_str(), missing ? " (some cases have no results)" : "");
   return missing ? 1 : 0;
 }
@@ -124,18 +134,22 @@ int runLocal(const nlohmann::json& index, const SweepOptions& options) {
   std::vector<Job> work;
   for (const auto& c : index["cases"]) {
     const std::string dir = c["dir"].get<std::string>();
-    work.push_back({{selfPath(), "run", dir + "/scenario.yaml", "--out", dir, "--threads", std::to_string(threads), "--quiet"},
+    work.push_back({{selfPath(), "run", dir + "/scenario.yaml", "--out", dir, "--threads",
+                     std::to_string(threads), "--quiet"},
                     dir + "/run.log"});
   }
-  std::printf("Running %zu cases, %d at a time, %d thread%s each\n", work.size(), jobs, threads, threads == 1 ? "" : "s");
+  std::printf("Running %zu cases, %d at a time, %d thread%s each\n", work.size(), jobs, threads,
+              threads == 1 ? "" : "s");
   const auto start = std::chrono::steady_clock::now();
   const std::vector<int> codes = runJobs(work, jobs);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   int failed = 0;
   for (std::size_t k = 0; k < codes.size(); ++k)
     if (codes[k] != 0) {
       ++failed;
-      std::fprintf(stderr, "quern: error: %s failed (exit %d), see %s\n", index["cases"][k]["id"].get<std::string>().c_str(), codes[k],
+      std::fprintf(stderr, "quern: error: %s failed (exit %d), see %s\n",
+                   index["cases"][k]["id"].get<std::string>().c_str(), codes[k],
                    work[k].log_file.c_str());
     }
   std::printf("%zu cases in %.1f s wall\n", work.size(), wall);
@@ -153,12 +167,16 @@ int submitSlurm(const nlohmann::json& index, const fs::path& out, const SweepOpt
       << "#SBATCH --ntasks=1\n"
       << "#SBATCH --cpus-per-task=" << options.slurm_cpus << "\n"
       << "#SBATCH --output=" << fs::absolute(out / "cases").string() << "/slurm-%A_%a.out\n";
-    if (!options.slurm_partition.empty()) s << "#SBATCH --partition=" << options.slurm_partition << "\n";
+    if (!options.slurm_partition.empty())
+      s << "#SBATCH --partition=" << options.slurm_partition << "\n";
     if (!options.slurm_time.empty()) s << "#SBATCH --time=" << options.slurm_time << "\n";
-    s << "# One case per array task; every case writes into its own folder of the shared sweep folder.\n"
+    s << "# One case per array task; every case writes into its own folder of the shared sweep "
+         "folder.\n"
       << "set -eu\n"
-      << "case_dir=$(printf '" << fs::absolute(out / "cases").string() << "/case_%03d' \"$SLURM_ARRAY_TASK_ID\")\n"
-      << "exec " << selfPath() << " run \"$case_dir/scenario.yaml\" --out \"$case_dir\" --threads " << options.slurm_cpus << " --quiet\n";
+      << "case_dir=$(printf '" << fs::absolute(out / "cases").string()
+      << "/case_%03d' \"$SLURM_ARRAY_TASK_ID\")\n"
+      << "exec " << selfPath() << " run \"$case_dir/scenario.yaml\" --out \"$case_dir\" --threads "
+      << options.slurm_cpus << " --quiet\n";
   }
   fs::permissions(script, fs::perms::owner_exec, fs::perm_options::add);
   std::vector<std::string> args{"sbatch", "--parsable"};
@@ -166,7 +184,9 @@ int submitSlurm(const nlohmann::json& index, const fs::path& out, const SweepOpt
   args.push_back(script.string());
   std::string job;
   const int rc = capture(args, job);
-  if (rc != 0) throw std::runtime_error("sbatch failed (exit " + std::to_string(rc) + ") for " + script.string());
+  if (rc != 0)
+    throw std::runtime_error("sbatch failed (exit " + std::to_string(rc) + ") for " +
+                             script.string());
   while (!job.empty() && (job.back() == '\n' || job.back() == '\r')) job.pop_back();
   std::printf("Submitted job array %s (%zu tasks): %s\n", job.c_str(), n, script.string().c_str());
   if (!options.wait) {
@@ -188,9 +208,11 @@ int sweepCommand(const SweepOptions& options) {
     }
     return collected;
   }
-  if (options.study.empty()) throw InputError("", "sweep", -1, "give a study file, or --collect DIR");
+  if (options.study.empty())
+    throw InputError("", "sweep", -1, "give a study file, or --collect DIR");
   const io::SweepStudy study = io::loadSweepStudy(options.study);
-  const fs::path out = options.out_dir.empty() ? fs::path("runs") / study.name : fs::path(options.out_dir);
+  const fs::path out =
+      options.out_dir.empty() ? fs::path("runs") / study.name : fs::path(options.out_dir);
   const nlohmann::json index = prepare(study, out);
   int rc = 0;
   if (options.slurm) {
