@@ -8,7 +8,9 @@
 // amplitude, up to 20 mm/s), one step of 10 us per iteration over one full sway. The kernel's
 // candidate lists rebuild as the motion requires. The Bullet benchmark queries, every step, the
 // same candidate nodes (those the kernel keeps within the skin), with an AABB of each node's
-// contact reach, and computes the exact closest point on the triangles Bullet returns.
+// contact reach, and computes the exact closest point on the triangles Bullet returns. The
+// kernel's step is the one a run takes: the wrench every step, per-node records at output steps.
+// BM_ContactStep_SeedSize_OneCoreBusy repeats it with a competing thread on one of the cores.
 #include <benchmark/benchmark.h>
 #include <btBulletCollisionCommon.h>
 #include <omp.h>
