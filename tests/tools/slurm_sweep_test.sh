@@ -10,8 +10,17 @@ study="$repo/studies/goat_rda_offset_sweep.yaml"
 work=$(mktemp -d /tmp/quern_slurm_XXXXXX)
 started=()
 cleanup() {
+  local status=$?
   for pid in "${started[@]:-}"; do [ -n "$pid" ] && kill "$pid" 2>/dev/null || true; done
-  rm -rf "$work"
+  # slurmctld saves its state into $work as it stops: wait for the daemons (10 s at most, then
+  # SIGKILL) before removing the folder, and keep the test's own verdict whatever the removal does.
+  for pid in "${started[@]:-}"; do
+    [ -n "$pid" ] || continue
+    for _ in $(seq 50); do kill -0 "$pid" 2>/dev/null || break; sleep 0.2; done
+    kill -9 "$pid" 2>/dev/null || true
+  done
+  rm -rf "$work" 2>/dev/null || { sleep 1; rm -rf "$work"; } || echo "slurm_sweep_test: could not remove $work" >&2
+  exit "$status"
 }
 trap cleanup EXIT
 fail() { echo "slurm_sweep_test: $*" >&2; exit 1; }
