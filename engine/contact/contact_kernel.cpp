@@ -44,18 +44,17 @@ void ContactKernel::computeContactForces(ContactDetail detail) {
   // Every chunk of every pass in one parallel loop: one fork and one join per step, and a
   // thread that runs while the other waits for a core takes the remaining chunks.
   tasks_.clear();
+  std::size_t entries = 0;
   for (std::size_t i = 0; i < model_.pairs.size(); ++i)
     for (std::size_t k = 0; k < model_.pairs[i].passes.size(); ++k) {
       const int chunks = beginEvaluation(passes_[i][k]);
       for (int c = 0; c < chunks; ++c)
         tasks_.push_back({static_cast<int>(i), static_cast<int>(k), c, {}});
+      entries += passes_[i][k].candidates.entries.size();
     }
   const int n = static_cast<int>(tasks_.size());
-  std::size_t entries = 0;
-  for (const auto& pair : passes_)
-    for (const ContactPassState& pass : pair) entries += pass.candidates.entries.size();
-#pragma omp parallel for schedule(dynamic, \
-                                  1) if (entries > static_cast <std::size_t>(kParallelMinimum))
+  const bool parallel = entries > static_cast<std::size_t>(kParallelMinimum);
+#pragma omp parallel for schedule(dynamic, 1) if (parallel)
   for (int t = 0; t < n; ++t) {
     Task& task = tasks_[t];
     const ContactPairModel& pair = model_.pairs[task.pair];

@@ -44,11 +44,11 @@ std::vector<Part> selectParts(const TriMesh& mesh, const PartSettings& ps,
   if (!q.groups.empty()) {
     if (triangle_group.size() != mesh.triangleCount())
       throw fail("selecting by group needs the file's group names");
-    std::set<std::string> names(triangle_group.begin(), triangle_group.end());
     bool any = false;
     for (std::size_t t = 0; t < triangle_group.size() && !any; ++t)
       any = inGroups(static_cast<int>(t));
     if (!any) {
+      const std::set<std::string> names(triangle_group.begin(), triangle_group.end());
       std::string known;
       for (const std::string& n : names) known += (known.empty() ? "" : ", ") + ("'" + n + "'");
       throw InputError(ps.file, "parts." + ps.name + ".select.groups", ps.line,

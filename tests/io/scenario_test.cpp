@@ -528,28 +528,18 @@ TEST(Scenario, SelectionErrorsNameTheirKeys) {
     });
     EXPECT_EQ(e.key(), "parts[0].select.half_spaces[0].point");
   }
-  EXPECT_EQ(expectInputError([&] {
-              loadScenario(dir.write("v.yaml", head + "    select:\n      vertices: 3\n"));
-            }).key(),
-            "parts[0].select.vertices");
-  EXPECT_EQ(expectInputError([&] {
-              loadScenario(dir.write("k.yaml", head + "    select:\n      sphere_mm: 3\n"));
-            }).key(),
-            "parts[0].select.sphere_mm");
-  EXPECT_EQ(expectInputError([&] {
-              loadScenario(dir.write("s.yaml", head + "    side: inside\n"));
-            }).key(),
-            "parts[0].side");
-  EXPECT_EQ(expectInputError([&] {
-              loadScenario(dir.write("d.yaml", head + "    max_depth_mm: 0\n"));
-            }).key(),
-            "parts[0].max_depth_mm");
-  EXPECT_EQ(expectInputError([&] {
-              loadScenario(
-                  dir.write("f.yaml", head + "    fdi: {left: [1, 0, 0], posterior: [0, 1, 0]}\n"))
-                  .parts;
-            }).key(),
-            "parts[0].fdi.posterior");
+  // Errors where only the key is checked: the YAML after the head, and the key it must name.
+  const std::pair<const char*, const char*> key_cases[] = {
+      {"    select:\n      vertices: 3\n", "parts[0].select.vertices"},
+      {"    select:\n      sphere_mm: 3\n", "parts[0].select.sphere_mm"},
+      {"    side: inside\n", "parts[0].side"},
+      {"    max_depth_mm: 0\n", "parts[0].max_depth_mm"},
+      {"    fdi: {left: [1, 0, 0], posterior: [0, 1, 0]}\n", "parts[0].fdi.posterior"},
+  };
+  for (const auto& [text, key] : key_cases)
+    EXPECT_EQ(expectInputError([&] { loadScenario(dir.write("key.yaml", head + text)); }).key(),
+              key)
+        << text;
 }
 
 TEST(Scenario, FdiDirectionsMustBeNonZeroAndNotParallel) {

@@ -1,5 +1,6 @@
 #include <fnmatch.h>
 
+#include <algorithm>
 #include <cstdio>
 
 #include "engine/analysis/functional_surface.h"
@@ -126,29 +127,27 @@ int infoCommand(const std::string& path) {
       printSphere(label.c_str(),
                   fitFunctionalSphere(model, jaw, {"*"}, kFunctionalBand_m, pair.name));
     }
-  auto present = [&](std::initializer_list<const char*> patterns) {
-    for (const char* p : patterns)
-      for (const std::string& l : model.labels)
-        if (fnmatch(p, l.c_str(), 0) == 0) return true;
-    return false;
+  struct NamedFit {
+    const char* label;
+    Jaw jaw;
+    std::vector<std::string> regions;  // each pattern must match a region of the model
   };
-  if (present({"LDA"}) && present({"RDA"}))
-    printSphere("occlusal (LDA+RDA lower)",
-                fitFunctionalSphere(model, Jaw::kLower, {"LDA", "RDA"}, kFunctionalBand_m));
-  if (present({"T3?"}) && present({"T4?"}))
-    printSphere("occlusal (lower teeth)",
-                fitFunctionalSphere(model, Jaw::kLower, {"T3?", "T4?"}, kFunctionalBand_m));
-  if (present({"T1?"}) && present({"T2?"}))
-    printSphere("occlusal (upper teeth)",
-                fitFunctionalSphere(model, Jaw::kUpper, {"T1?", "T2?"}, kFunctionalBand_m));
-  if (present({"LJ"}) && present({"RJ"}))
-    printSphere("articular (LJ+RJ lower)",
-                fitFunctionalSphere(model, Jaw::kLower, {"LJ", "RJ"}, kFunctionalBand_m));
-  // Monson's sphere (1920): the lower occlusal surfaces and the condyles on one sphere above them.
-  if (present({"T3?"}) && present({"T4?"}) && present({"LJ"}) && present({"RJ"}))
-    printSphere(
-        "Monson (lower teeth+LJ+RJ)",
-        fitFunctionalSphere(model, Jaw::kLower, {"T3?", "T4?", "LJ", "RJ"}, kFunctionalBand_m));
+  const NamedFit named_fits[] = {
+      {"occlusal (LDA+RDA lower)", Jaw::kLower, {"LDA", "RDA"}},
+      {"occlusal (lower teeth)", Jaw::kLower, {"T3?", "T4?"}},
+      {"occlusal (upper teeth)", Jaw::kUpper, {"T1?", "T2?"}},
+      {"articular (LJ+RJ lower)", Jaw::kLower, {"LJ", "RJ"}},
+      // Monson's sphere (1920): the lower occlusal surfaces and the condyles on one sphere above.
+      {"Monson (lower teeth+LJ+RJ)", Jaw::kLower, {"T3?", "T4?", "LJ", "RJ"}},
+  };
+  auto present = [&](const std::string& pattern) {
+    return std::any_of(model.labels.begin(), model.labels.end(), [&](const std::string& l) {
+      return fnmatch(pattern.c_str(), l.c_str(), 0) == 0;
+    });
+  };
+  for (const NamedFit& f : named_fits)
+    if (std::all_of(f.regions.begin(), f.regions.end(), present))
+      printSphere(f.label, fitFunctionalSphere(model, f.jaw, f.regions, kFunctionalBand_m));
 
   std::printf(
       "\nEffective scenario (every base and change applied, every default resolved; as in "
