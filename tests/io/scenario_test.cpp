@@ -550,24 +550,16 @@ TEST(Scenario, FdiDirectionsMustBeNonZeroAndNotParallel) {
   const std::string path = dir.write(
       "z.yaml",
       "parts:\n  - name: a\n    region: fdi\n    mesh: a.stl\n    fdi: {left: [0, 0, 0]}\n");
-  try {
-    const Scenario s = loadScenario(path);
-    ADD_FAILURE() << "accepted a zero 'left' direction: " << s.parts[0].fdi.left_W.transpose();
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.key(), "parts[0].fdi.left");
-    EXPECT_EQ(e.line(), 5);
-  }
+  const InputError zero = expectInputError([&] { loadScenario(path); });
+  EXPECT_EQ(zero.key(), "parts[0].fdi.left");
+  EXPECT_EQ(zero.line(), 5);
   // Parallel directions leave the sides undefined.
   const std::string parallel = dir.write("p.yaml",
                                          "parts:\n  - name: a\n    region: fdi\n    mesh: a.stl\n  "
                                          "  fdi: {left: [0, 2, 0], anterior: [0, -1, 0]}\n");
-  try {
-    loadScenario(parallel);
-    ADD_FAILURE() << "accepted parallel 'left' and 'anterior' directions";
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.key(), HasSubstr("parts[0].fdi."));
-    EXPECT_EQ(e.line(), 5);
-  }
+  const InputError same = expectInputError([&] { loadScenario(parallel); });
+  EXPECT_THAT(same.key(), HasSubstr("parts[0].fdi."));
+  EXPECT_EQ(same.line(), 5);
 }
 
 TEST(Scenario, ContactPairsInMapFormWithPatterns) {

@@ -18,6 +18,7 @@
 #include "engine/core/units.h"
 #include "engine/geometry/mesh_topology.h"
 #include "engine/geometry/sphere_fit.h"
+#include "tests/support/expect_error.h"
 #include "tests/support/temp_dir.h"
 #include "tools/generators/goat_jaw_layout.h"
 #include "tools/generators/goat_jaw_recipe.h"
@@ -25,6 +26,7 @@
 namespace quern::generators {
 namespace {
 
+using quern::testing::expectInputError;
 using units::kMicrometre;
 using units::kMillimetre;
 
@@ -617,26 +619,20 @@ TEST(GoatJawRecipe, AssetLoadsAndMatchesTheDocumentedDefaults) {
 TEST(GoatJawRecipe, UnknownKeyNamesKeyAndLine) {
   const std::string path =
       writeTemp("typo", "edge_mm: 0.5\njoint_gap_mm: 1.4\nrow_lenght_mm: 75\n");
-  try {
-    readGoatJawRecipe(path);
-    FAIL() << "a typo must be an error";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.key(), "row_lenght_mm");
-    EXPECT_EQ(e.line(), 3);
-    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
-  }
+  const InputError e = expectInputError([&] { readGoatJawRecipe(path); });
+  EXPECT_EQ(e.key(), "row_lenght_mm");
+  EXPECT_EQ(e.line(), 3);
+  EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
 }
 
 TEST(GoatJawRecipe, QuantityWithoutUnitAndBadToothListAreErrors) {
   EXPECT_THROW(readGoatJawRecipe(writeTemp("nounit", "edge: 0.5\n")), InputError);
-  try {
+  const InputError five = expectInputError([] {
     readGoatJawRecipe(
         writeTemp("teeth", "edge_mm: 0.5\nlower_tooth_lengths_mm: [8, 9, 10, 13, 15]\n"));
-    FAIL() << "five teeth must be an error";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.key(), "lower_tooth_lengths_mm");
-    EXPECT_EQ(e.line(), 2);
-  }
+  });
+  EXPECT_EQ(five.key(), "lower_tooth_lengths_mm");
+  EXPECT_EQ(five.line(), 2);
   // Rows that do not overlap cannot occlude.
   EXPECT_THROW(readGoatJawRecipe(writeTemp("rows", "upper_row_z_mm: 40\n")), InputError);
   EXPECT_THROW(readGoatJawRecipe("/nonexistent/goat_jaw.yaml"), InputError);
@@ -652,13 +648,9 @@ TEST(GoatJawRecipe, InlineOverridesLeaveOtherKeysToTheCaller) {
   EXPECT_NEAR(r.edge_m, 1.0 * kMillimetre, tol::kLength_m);
   EXPECT_EQ(r.occlusal_sphere_radius_m, before.occlusal_sphere_radius_m);
   // `generator` belongs to the scenario: the caller's rejectUnknown names it.
-  try {
-    map.rejectUnknown();
-    FAIL() << "the scenario's own key is left unread";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.key(), "generator");
-    EXPECT_EQ(e.line(), 1);
-  }
+  const InputError e = expectInputError([&] { map.rejectUnknown(); });
+  EXPECT_EQ(e.key(), "generator");
+  EXPECT_EQ(e.line(), 1);
 }
 
 }  // namespace

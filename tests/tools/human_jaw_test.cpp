@@ -22,12 +22,14 @@
 #include "engine/geometry/mesh_topology.h"
 #include "engine/geometry/point_triangle.h"
 #include "engine/geometry/sphere_fit.h"
+#include "tests/support/expect_error.h"
 #include "tests/support/temp_dir.h"
 #include "tools/generators/human_jaw_recipe.h"
 
 namespace quern::generators {
 namespace {
 
+using quern::testing::expectInputError;
 using units::kDegree;
 using units::kMicrometre;
 using units::kMillimetre;
@@ -924,27 +926,19 @@ TEST(HumanJawRecipe, AssetLoadsAndMatchesTheDocumentedDefaults) {
 TEST(HumanJawRecipe, UnknownKeyNamesKeyAndLine) {
   const std::string path =
       writeTemp("typo", "edge_mm: 0.5\njoint_gap_mm: 1.0\nmonson_raduis_mm: 100\n");
-  try {
-    readHumanJawRecipe(path);
-    FAIL() << "a typo must be an error";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.key(), "monson_raduis_mm");
-    EXPECT_EQ(e.line(), 3);
-    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
-  }
+  const InputError e = expectInputError([&] { readHumanJawRecipe(path); });
+  EXPECT_EQ(e.key(), "monson_raduis_mm");
+  EXPECT_EQ(e.line(), 3);
+  EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
 }
 
 TEST(HumanJawRecipe, BadValuesAreErrorsNamingTheKey) {
   EXPECT_THROW(readHumanJawRecipe(writeTemp("nounit", "edge: 0.5\n")), InputError);
   auto expectKeyError = [](const std::string& name, const std::string& text, const std::string& key,
                            int line) {
-    try {
-      readHumanJawRecipe(writeTemp(name, text));
-      FAIL() << name << " must be an error";
-    } catch (const InputError& e) {
-      EXPECT_EQ(e.key(), key) << name;
-      EXPECT_EQ(e.line(), line) << name;
-    }
+    const InputError e = expectInputError([&] { readHumanJawRecipe(writeTemp(name, text)); });
+    EXPECT_EQ(e.key(), key) << name;
+    EXPECT_EQ(e.line(), line) << name;
   };
   expectKeyError("teeth", "edge_mm: 0.5\nlower_mesiodistal_mm: [5, 5.5, 7, 7, 7, 11, 10.5]\n",
                  "lower_mesiodistal_mm", 2);
@@ -954,13 +948,9 @@ TEST(HumanJawRecipe, BadValuesAreErrorsNamingTheKey) {
   // A combination no jaw can have: a roof tighter than the condyle it must cover. The message
   // names the file.
   const std::string roof = writeTemp("roof", "fossa_anteroposterior_radius_mm: 4\n");
-  try {
-    readHumanJawRecipe(roof);
-    FAIL() << "a roof tighter than the condyle must be an error";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.file(), roof);
-    EXPECT_NE(std::string(e.what()).find("fossa"), std::string::npos) << e.what();
-  }
+  const InputError e = expectInputError([&] { readHumanJawRecipe(roof); });
+  EXPECT_EQ(e.file(), roof);
+  EXPECT_NE(std::string(e.what()).find("fossa"), std::string::npos) << e.what();
   EXPECT_THROW(readHumanJawRecipe("/nonexistent/human_jaw.yaml"), InputError);
 }
 
@@ -976,13 +966,9 @@ TEST(HumanJawRecipe, InlineOverridesLeaveOtherKeysToTheCaller) {
   EXPECT_EQ(r.teeth_per_jaw, 14);
   EXPECT_EQ(r.monson_radius_m, before.monson_radius_m);
   // `generator` belongs to the scenario: the caller's rejectUnknown names it.
-  try {
-    map.rejectUnknown();
-    FAIL() << "the scenario's own key is left unread";
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.key(), "generator");
-    EXPECT_EQ(e.line(), 1);
-  }
+  const InputError e = expectInputError([&] { map.rejectUnknown(); });
+  EXPECT_EQ(e.key(), "generator");
+  EXPECT_EQ(e.line(), 1);
 }
 
 TEST(HumanJawRecipe, DocumentedSubjectOverridesAreTable5) {
