@@ -30,11 +30,20 @@ std::map<std::string, GeneratorFunction>& registry() {
 constexpr double kSmallestPlausiblePart_m = 1e-3;
 constexpr double kLargestPlausiblePart_m = 1.0;
 
+// A mesh that cannot be read is reported at the scenario's part that names it.
+GroupedMesh loadPartMesh(const PartSettings& ps, const std::string& key) {
+  try {
+    return loadGroupedMesh(ps.mesh_path, ps.unit_m);
+  } catch (const InputError& e) {
+    throw InputError(ps.file, key, ps.line, e.what());
+  }
+}
+
 PartSet gatherParts(const Scenario& s, std::vector<std::string>& warnings) {
   PartSet set;
   if (s.generator) set = runGenerator(*s.generator, s.file);
   for (const PartSettings& ps : s.parts) {
-    const GroupedMesh file = loadGroupedMesh(ps.mesh_path, ps.unit_m);
+    const GroupedMesh file = loadPartMesh(ps, "parts." + ps.name + ".mesh");
     const TriMesh& mesh = file.mesh;
     const double size = boundingBox(mesh).extent().norm();
     if (size < kSmallestPlausiblePart_m || size > kLargestPlausiblePart_m)
@@ -57,8 +66,9 @@ PartSet gatherParts(const Scenario& s, std::vector<std::string>& warnings) {
     for (Part& part : parts) {
       const MeshDiagnosis d = diagnose(part.mesh_W);
       if (part.closed && !d.closedSolid())
-        throw InputError(ps.mesh_path, "parts." + part.name + ".mesh", -1,
-                         "needs a closed, outward-facing solid: " + d.problems() +
+        throw InputError(ps.file, "parts." + ps.name + ".mesh", ps.line,
+                         ps.mesh_path + (part.name == ps.name ? "" : " (" + part.name + ")") +
+                             " needs a closed, outward-facing solid: " + d.problems() +
                              " (declare 'closed: false' for a one-sided patch)");
       set.parts.push_back(std::move(part));
     }
@@ -197,11 +207,12 @@ void applyEdits(const Scenario& s, PartSet& set, const Vec3& clench_axis_W) {
         part.name = e.part->name;
         part.jaw = e.part->jaw;
         part.region = e.part->region;
-        part.mesh_W = loadMesh(e.part->mesh_path, e.part->unit_m);
+        part.mesh_W = loadPartMesh(*e.part, "edits.add_part.mesh").mesh;
         const MeshDiagnosis d = diagnose(part.mesh_W);
         if (!d.closedSolid())
-          throw InputError(e.part->mesh_path, "edits.add_part.mesh", e.line,
-                           "needs a closed, outward-facing solid: " + d.problems());
+          throw InputError(
+              e.part->file, "edits.add_part.mesh", e.line,
+              e.part->mesh_path + " needs a closed, outward-facing solid: " + d.problems());
         set.parts.push_back(std::move(part));
         break;
       }

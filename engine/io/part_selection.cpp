@@ -63,6 +63,12 @@ std::vector<Part> selectParts(const TriMesh& mesh, const PartSettings& ps,
   std::vector<std::vector<int>> members(count);
   for (std::size_t t = 0; t < mesh.triangleCount(); ++t)
     members[component[t]].push_back(static_cast<int>(t));
+  for (int c : q.component_indices)
+    if (c < 0 || c >= count)
+      throw InputError(ps.file, "parts." + ps.name + ".select.components", ps.line,
+                       "component " + std::to_string(c) + " does not exist: " + ps.mesh_path +
+                           " has " + std::to_string(count) + " (0 to " + std::to_string(count - 1) +
+                           ")");
   std::vector<char> closed(count, 0);
   for (int c = 0; c < count; ++c) closed[c] = diagnose(subMesh(mesh, members[c])).closedSolid();
 

@@ -780,11 +780,22 @@ TEST(ModelBuilder, MeshFileErrorsAndUnitWarnings) {
   PartSettings lo = up;
   lo.name = "lo";
   lo.jaw = Jaw::kLower;
-  lo.mesh_path = dir.file("open.stl");
+  lo.mesh_path = dir.file("nowhere.stl");
+  lo.file = s.file;
+  lo.line = 7;
   s.parts = {up, lo};
+  // Both a missing and an open mesh are reported at the scenario's part that names them.
+  const InputError missing = expectInputError([&] { buildModel(s); });
+  EXPECT_EQ(missing.file(), s.file);
+  EXPECT_EQ(missing.key(), "parts.lo.mesh");
+  EXPECT_EQ(missing.line(), 7);
+  EXPECT_THAT(missing.what(), HasSubstr(dir.file("nowhere.stl") + ": mesh file not found"));
+  s.parts[1].mesh_path = dir.file("open.stl");
   const InputError e = expectInputError([&] { buildModel(s); });
-  EXPECT_EQ(e.file(), dir.file("open.stl"));
+  EXPECT_EQ(e.file(), s.file);
   EXPECT_EQ(e.key(), "parts.lo.mesh");
+  EXPECT_EQ(e.line(), 7);
+  EXPECT_THAT(e.what(), HasSubstr(dir.file("open.stl")));
   EXPECT_THAT(e.what(), HasSubstr("closed: false"));
   // A file read in metres that was written in millimetres: 6.9 m across, a warning.
   saveMesh(dir.file("lower.stl"), box(Vec3(0, -5, 0), Vec3(4, -1, 4)), 1e-3);

@@ -154,6 +154,12 @@ TEST(PartSelection, ComponentsByIndexInOrderOfAppearance) {
   parts = selectParts(f.all, ps);
   ASSERT_EQ(parts.size(), 1u);
   EXPECT_EQ(parts[0].mesh_W.triangleCount(), 48u + 72u);
+  // An index past the file's components is named, with how many there are.
+  ps.select.component_indices = {0, 3};
+  const InputError e = expectInputError([&] { selectParts(f.all, ps); });
+  EXPECT_EQ(e.key(), "parts.scan.select.components");
+  EXPECT_THAT(e.what(), HasSubstr("component 3 does not exist"));
+  EXPECT_THAT(e.what(), HasSubstr("has 3 (0 to 2)"));
 }
 
 TEST(PartSelection, BoxTakesTrianglesWhoseCentroidIsInside) {

@@ -216,13 +216,12 @@ TEST(QuernCli, AValueOutOfRangeIsRejected) {
   EXPECT_THAT(r.err, HasSubstr("out of range"));
 }
 
-TEST(QuernCli, AMissingMeshNamesTheMesh) {
+TEST(QuernCli, AMissingMeshNamesTheMeshAndThePartThatReadsIt) {
   testing::TempDir dir;
   BoxScenario s(dir);
   const std::string file = s.write(s.text("", "nowhere.stl"));
   const Result r = run("run " + file + " --out " + dir.file("o"), dir);
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(lines(r.err), 1) << r.err;
+  expectOneClearError(r, file, "parts.block.mesh", 4);
   EXPECT_THAT(r.err, HasSubstr(dir.file("nowhere.stl")));
   EXPECT_THAT(r.err, HasSubstr("not found"));
 }
@@ -236,9 +235,9 @@ TEST(QuernCli, AnOpenOrInsideOutMeshIsRejectedWhereASolidIsNeeded) {
   TriMesh flipped = makeBox(Vec3(-0.005, 0, -0.005), Vec3(0.005, 0.004, 0.005), {4, 2, 4});
   flipOrientation(flipped);
   io::saveMesh(dir.file("flipped.stl"), flipped, 1e-3);
-  Result r = run("run " + s.write(s.text("", "open.stl")) + " --out " + dir.file("o"), dir);
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(lines(r.err), 1) << r.err;
+  const std::string file = s.write(s.text("", "open.stl"));
+  Result r = run("run " + file + " --out " + dir.file("o"), dir);
+  expectOneClearError(r, file, "parts.block.mesh", 4);
   EXPECT_THAT(r.err, HasSubstr("open.stl"));
   EXPECT_THAT(r.err, HasSubstr("open surface"));
   r = run("run " + s.write(s.text("", "flipped.stl")) + " --out " + dir.file("o"), dir);
