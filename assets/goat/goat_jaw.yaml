@@ -17,7 +17,8 @@
 #   joint surfaces exactly joint_gap apart along the sphere normal
 
 # --- meshing ---------------------------------------------------------------------------------
-edge_mm: 0.5                # grid spacing of occlusal and articular surfaces (scenarios)
+edge_mm: 0.5                # grid spacing of occlusal and articular surfaces (scenarios); 0.02-1.5 mm:
+                            # coarser, the rows' 4 mm overlap spans under two cells
 back_edge_factor: 2.0       # back faces and side walls at 2x edge: brings edge 0.2 mm to the seed's ~280k nodes
 
 # --- skull-level layout ----------------------------------------------------------------------

@@ -39,7 +39,7 @@
 #   subject 4 (23 M): {length_mm: 77, width_mm: 109, height_mm: 93}
 
 # --- meshing ---------------------------------------------------------------------------------
-edge_mm: 0.5               # grid spacing of occlusal and articular surfaces (cusps ~3.5 mm wide: 7 cells)
+edge_mm: 0.5               # grid spacing of occlusal and articular surfaces (cusps ~3.5 mm wide: 7 cells); 0.05-3 mm
 back_edge_factor: 3.0      # crown backs and side walls 1.5 mm: they never touch; keeps ~50k triangles
 teeth_per_jaw: 16          # full adult dentition; 14 drops the third molars (often missing or removed)
 

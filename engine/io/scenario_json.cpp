@@ -1,8 +1,33 @@
 #include "engine/io/scenario_json.h"
 
+#include <map>
+
 namespace quern::io {
 
 namespace {
+
+std::map<std::string, RecipeJsonFunction>& recipeRegistry() {
+  static std::map<std::string, RecipeJsonFunction> registry;
+  return registry;
+}
+
+// The inline overrides as the scenario gives them: numbers as numbers, lists and maps kept.
+nlohmann::json yamlJson(const YAML::Node& n) {
+  if (n.IsSequence()) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const YAML::Node& item : n) list.push_back(yamlJson(item));
+    return list;
+  }
+  if (n.IsMap()) {
+    nlohmann::json map = nlohmann::json::object();
+    for (const auto& kv : n) map[kv.first.as<std::string>()] = yamlJson(kv.second);
+    return map;
+  }
+  if (!n.IsScalar()) return nullptr;
+  double number = 0;
+  if (YAML::convert<double>::decode(n, number)) return number;
+  return n.as<std::string>();
+}
 
 nlohmann::json mm(const Vec3& v) {
   return {v.x() * 1e3, v.y() * 1e3, v.z() * 1e3};
@@ -98,6 +123,10 @@ nlohmann::json editJson(const EditSettings& e) {
 
 }  // namespace
 
+void registerRecipeJson(const std::string& generator, RecipeJsonFunction resolve) {
+  recipeRegistry()[generator] = std::move(resolve);
+}
+
 nlohmann::json toJson(const Scenario& s) {
   nlohmann::json j;
   j["name"] = s.name;
@@ -106,11 +135,11 @@ nlohmann::json toJson(const Scenario& s) {
   j["bases"] = s.bases;
   if (s.generator) {
     j["geometry"] = {{"generator", s.generator->name}, {"recipe", s.generator->recipe_path}};
-    if (s.generator->overrides) {
-      YAML::Emitter e;
-      e << YAML::Flow << s.generator->overrides;
-      j["geometry"]["recipe_overrides"] = e.c_str();
-    }
+    if (s.generator->overrides)
+      j["geometry"]["recipe_overrides"] = yamlJson(s.generator->overrides);
+    auto resolve = recipeRegistry().find(s.generator->name);
+    if (resolve != recipeRegistry().end())
+      j["geometry"]["recipe_resolved"] = resolve->second(*s.generator);
   }
   for (const PartSettings& p : s.parts) j["parts"].push_back(partJson(p));
   j["lower_jaw"] = {{"mass_from", s.mass.from_meshes ? "meshes" : "given"},

@@ -1,12 +1,22 @@
 // The effective scenario (every default resolved) as JSON, with units in the keys.
 #pragma once
 
+#include <functional>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "engine/io/scenario.h"
 
 namespace quern::io {
 
+// A generator's recipe resolved for `settings` (its file with the inline overrides applied), every
+// parameter under its key with its unit. Generators live outside the engine
+// (tools/generators/registry.cpp) and register this beside their generate function.
+using RecipeJsonFunction = std::function<nlohmann::json(const GeneratorSettings&)>;
+void registerRecipeJson(const std::string& generator, RecipeJsonFunction resolve);
+
+// geometry.recipe_resolved holds the registered generator's resolved recipe (an error in the
+// recipe or its overrides is the InputError the generator would throw).
 nlohmann::json toJson(const Scenario& scenario);
 
 }  // namespace quern::io

@@ -7,7 +7,9 @@
 
 #include <set>
 
+#include "tests/support/expect_error.h"
 #include "tests/support/temp_dir.h"
+#include "tools/generators/registry.h"
 
 namespace quern::io {
 namespace {
@@ -16,8 +18,10 @@ using quern::testing::TempDir;
 
 // Keys of dimensionless numbers (ratios, counts, unit vectors, flags).
 const std::set<std::string> kDimensionless = {
-    "mu",     "stick_stiffness_ratio", "dt_safety", "vtk_frames", "axis", "t_dimless",
-    "closed", "seat_upper_fraction"};
+    "mu", "stick_stiffness_ratio", "dt_safety", "vtk_frames", "axis", "t_dimless", "closed",
+    "seat_upper_fraction",
+    // generator recipes (geometry.recipe_resolved)
+    "back_edge_factor", "m3_third_lobe_fraction", "teeth_per_jaw"};
 const std::vector<std::string> kUnitSuffixes = {
     "_m",     "_mm",        "_um", "_s",   "_N",   "_N_per_m", "_N_per_m3", "_kg",
     "_kg_m2", "_kg_per_m3", "_Hz", "_rad", "_deg", "_per_s",   "_m_per_s2", "_m2"};
@@ -114,6 +118,54 @@ TEST(ScenarioJson, GivenInertiaIsPartOfTheEffectiveScenario) {
   for (const auto& [key, value] : j["lower_jaw"].items())
     has_inertia |= key.rfind("inertia", 0) == 0;
   EXPECT_TRUE(has_inertia) << j["lower_jaw"].dump();
+}
+
+// A generated jaw's scenario: the shipped one, with inline recipe overrides.
+Scenario generatedScenario(const TempDir& dir, const std::string& base,
+                           const std::string& generator, const std::string& recipe,
+                           const std::string& overrides) {
+  const std::string src = QUERN_SOURCE_DIR;
+  return loadScenario(dir.write(
+      generator + ".yaml", "base: " + src + "/scenarios/" + base +
+                               "\ngeometry:\n  generator: " + generator + "\n  recipe: " + src +
+                               "/assets/" + recipe + "\n  recipe_overrides: " + overrides + "\n"));
+}
+
+TEST(ScenarioJson, GeneratedGeometryCarriesTheResolvedRecipe) {
+  generators::registerProjectGenerators();
+  TempDir dir;
+  const nlohmann::json goat = toJson(generatedScenario(dir, "goat_grinding.yaml", "goat_jaw",
+                                                       "goat/goat_jaw.yaml", "{edge_mm: 0.8}"));
+  const nlohmann::json& g = goat["geometry"];
+  EXPECT_EQ(g["generator"], "goat_jaw");
+  EXPECT_EQ(g["recipe_overrides"], nlohmann::json({{"edge_mm", 0.8}}));
+  ASSERT_TRUE(g.contains("recipe_resolved")) << g.dump();
+  EXPECT_NEAR(g["recipe_resolved"]["edge_mm"].get<double>(), 0.8, 1e-12);       // the override
+  EXPECT_NEAR(g["recipe_resolved"]["joint_gap_mm"].get<double>(), 1.4, 1e-12);  // the file's
+  EXPECT_NEAR(g["recipe_resolved"]["row_divergence_deg"].get<double>(), 4.0, 1e-12);
+
+  const nlohmann::json human = toJson(generatedScenario(
+      dir, "human_grinding.yaml", "human_jaw", "human/human_jaw.yaml", "{teeth_per_jaw: 14}"));
+  const nlohmann::json& h = human["geometry"]["recipe_resolved"];
+  EXPECT_EQ(h["teeth_per_jaw"], 14);
+  EXPECT_NEAR(h["edge_mm"].get<double>(), 0.5, 1e-12);
+  EXPECT_NEAR(h["eminence_slope_deg"].get<double>(), 30.0, 1e-12);
+
+  for (const nlohmann::json* j : {&goat, &human}) {
+    std::vector<std::string> unitless;
+    collectUnitless(*j, "", "", unitless);
+    EXPECT_TRUE(unitless.empty()) << "numbers without a unit in their key: "
+                                  << ::testing::PrintToString(unitless);
+  }
+}
+
+TEST(ScenarioJson, BadRecipeOverrideIsTheGeneratorsError) {
+  generators::registerProjectGenerators();
+  TempDir dir;
+  const Scenario s = generatedScenario(dir, "goat_grinding.yaml", "goat_jaw", "goat/goat_jaw.yaml",
+                                       "{edge_mm: 0.8, edge_mn: 1}");
+  const InputError e = quern::testing::expectInputError([&] { toJson(s); });
+  EXPECT_EQ(e.key(), "geometry.recipe_overrides.edge_mn");
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 
 #include "engine/core/error.h"
@@ -571,6 +572,29 @@ std::string writeTemp(const std::string& name, const std::string& text) {
   return dir.write(name + ".yaml", text);
 }
 
+// The resolved recipe's JSON against a recipe file that gives every parameter: the same keys,
+// and each value the file's (numbers and lists of numbers).
+void expectJsonMatchesRecipeFile(const nlohmann::json& j, const std::string& path) {
+  const YAML::Node file = YAML::LoadFile(path);
+  EXPECT_EQ(j.size(), file.size()) << j.dump();
+  for (const auto& kv : file) {
+    const std::string key = kv.first.as<std::string>();
+    ASSERT_TRUE(j.contains(key)) << key << " missing from " << j.dump();
+    std::vector<double> given, shown;
+    if (kv.second.IsSequence()) {
+      given = kv.second.as<std::vector<double>>();
+      shown = j[key].get<std::vector<double>>();
+    } else {
+      given = {kv.second.as<double>()};
+      shown = {j[key].get<double>()};
+    }
+    ASSERT_EQ(shown.size(), given.size()) << key;
+    // Only the round trip mm -> m -> mm (deg -> rad -> deg) separates them.
+    for (std::size_t i = 0; i < given.size(); ++i)
+      EXPECT_NEAR(shown[i], given[i], 1e-12 * std::max(1.0, std::abs(given[i]))) << key;
+  }
+}
+
 TEST(GoatJawRecipe, AssetLoadsAndMatchesTheDocumentedDefaults) {
   const GoatJawRecipe a = readGoatJawRecipe(kAsset);
   const GoatJawRecipe d;
@@ -651,6 +675,38 @@ TEST(GoatJawRecipe, InlineOverridesLeaveOtherKeysToTheCaller) {
   const InputError e = expectInputError([&] { map.rejectUnknown(); });
   EXPECT_EQ(e.key(), "generator");
   EXPECT_EQ(e.line(), 1);
+}
+
+TEST(GoatJawRecipe, EdgeStopsAtTheCoarsestGridThatBuildsTheJaw) {
+  // The coarsest accepted edge still makes closed parts.
+  expectClosedParts(jawAt(1.5 * kMillimetre));
+  // 2 mm would leave the rows' 4 mm overlap under two cells: refused by the range, so the error
+  // names the key and its line rather than a geometry check's.
+  const std::string path = writeTemp("coarse", "joint_gap_mm: 1.4\nedge_mm: 2\n");
+  const InputError e = expectInputError([&] { readGoatJawRecipe(path); });
+  EXPECT_EQ(e.key(), "edge_mm");
+  EXPECT_EQ(e.line(), 2);
+  EXPECT_EQ(e.file(), path);
+}
+
+TEST(GoatJawRecipe, JsonGivesEveryParameterWithTheFilesUnitsAndValues) {
+  // The asset gives every parameter: summary.json's resolved recipe shows each, no more.
+  expectJsonMatchesRecipeFile(goatJawRecipeJson(readGoatJawRecipe(kAsset)), kAsset);
+}
+
+TEST(GoatJawRecipe, JsonShowsOverridesOverTheFilesValues) {
+  io::YamlMap map(YAML::Load("edge_mm: 0.8\njoint_gap_um: 1500\n"), "scenario.yaml");
+  GoatJawRecipe r = readGoatJawRecipe(kAsset);
+  applyGoatJawRecipe(map, r);
+  const nlohmann::json j = goatJawRecipeJson(r);
+  EXPECT_NEAR(j["edge_mm"].get<double>(), 0.8, 1e-12);
+  // Given in um, shown in the file's unit: one key per parameter.
+  EXPECT_NEAR(j["joint_gap_mm"].get<double>(), 1.5, 1e-12);
+  EXPECT_FALSE(j.contains("joint_gap_um"));
+  // The rest as the file gives it.
+  EXPECT_NEAR(j["occlusal_sphere_radius_mm"].get<double>(), 80.0, 1e-12);
+  EXPECT_NEAR(j["row_divergence_deg"].get<double>(), 4.0, 1e-12);
+  EXPECT_EQ(j["lower_tooth_lengths_mm"].size(), 6u);
 }
 
 }  // namespace

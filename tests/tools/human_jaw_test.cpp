@@ -13,6 +13,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <regex>
 
@@ -969,6 +970,62 @@ TEST(HumanJawRecipe, InlineOverridesLeaveOtherKeysToTheCaller) {
   const InputError e = expectInputError([&] { map.rejectUnknown(); });
   EXPECT_EQ(e.key(), "generator");
   EXPECT_EQ(e.line(), 1);
+}
+
+// The resolved recipe's JSON against a recipe file that gives every parameter: the same keys,
+// and each value the file's (numbers and lists of numbers).
+void expectJsonMatchesRecipeFile(const nlohmann::json& j, const std::string& path) {
+  const YAML::Node file = YAML::LoadFile(path);
+  EXPECT_EQ(j.size(), file.size()) << j.dump();
+  for (const auto& kv : file) {
+    const std::string key = kv.first.as<std::string>();
+    ASSERT_TRUE(j.contains(key)) << key << " missing from " << j.dump();
+    std::vector<double> given, shown;
+    if (kv.second.IsSequence()) {
+      given = kv.second.as<std::vector<double>>();
+      shown = j[key].get<std::vector<double>>();
+    } else {
+      given = {kv.second.as<double>()};
+      shown = {j[key].get<double>()};
+    }
+    ASSERT_EQ(shown.size(), given.size()) << key;
+    // Only the round trip mm -> m -> mm (deg -> rad -> deg) separates them.
+    for (std::size_t i = 0; i < given.size(); ++i)
+      EXPECT_NEAR(shown[i], given[i], 1e-12 * std::max(1.0, std::abs(given[i]))) << key;
+  }
+}
+
+TEST(HumanJawRecipe, EdgeStopsAtTheCoarsestGridThatBuildsTheJaw) {
+  // The coarsest accepted edge still makes closed parts; a coarser one is refused naming the key.
+  HumanJawRecipe r = assetRecipe();
+  r.edge_m = 3.0 * mm;
+  expectClosedParts(jawFor("coarsest", r), r.teeth_per_jaw);
+  const std::string path = writeTemp("coarse", "joint_gap_mm: 1.0\nedge_mm: 3.5\n");
+  const InputError e = expectInputError([&] { readHumanJawRecipe(path); });
+  EXPECT_EQ(e.key(), "edge_mm");
+  EXPECT_EQ(e.line(), 2);
+}
+
+TEST(HumanJawRecipe, JsonGivesEveryParameterWithTheFilesUnitsAndValues) {
+  // The asset gives every parameter: summary.json's resolved recipe shows each, no more.
+  expectJsonMatchesRecipeFile(humanJawRecipeJson(readHumanJawRecipe(kAsset)), kAsset);
+}
+
+TEST(HumanJawRecipe, JsonShowsOverridesOverTheFilesValues) {
+  io::YamlMap map(YAML::Load("edge_mm: 0.8\njoint_gap_um: 800\nteeth_per_jaw: 14\n"),
+                  "scenario.yaml");
+  HumanJawRecipe r = readHumanJawRecipe(kAsset);
+  applyHumanJawRecipe(map, r);
+  const nlohmann::json j = humanJawRecipeJson(r);
+  EXPECT_NEAR(j["edge_mm"].get<double>(), 0.8, 1e-12);
+  // Given in um, shown in the file's unit: one key per parameter.
+  EXPECT_NEAR(j["joint_gap_mm"].get<double>(), 0.8, 1e-12);
+  EXPECT_FALSE(j.contains("joint_gap_um"));
+  EXPECT_EQ(j["teeth_per_jaw"], 14);
+  // The rest as the file gives it.
+  EXPECT_NEAR(j["monson_radius_mm"].get<double>(), 100.0, 1e-12);
+  EXPECT_NEAR(j["eminence_slope_deg"].get<double>(), 30.0, 1e-12);
+  EXPECT_EQ(j["lower_mesiodistal_mm"].size(), 8u);
 }
 
 TEST(HumanJawRecipe, DocumentedSubjectOverridesAreTable5) {

@@ -33,8 +33,10 @@ double sum(const GoatJawRecipe::Teeth& teeth) {
 void applyGoatJawRecipe(io::YamlMap& map, GoatJawRecipe& r) {
   const Range positive = Range::positive();
   const Range non_negative = Range::nonNegative();
+  // Coarser than 1.5 mm fails validateGoatJawRecipe (no key or line) for the asset's rows: their
+  // 4 mm overlap must span two cells. Up to 1.5 mm every part is closed (checked with quern info).
   readLength(map, "edge", r.edge_m,
-             Range::closed(0.02 * GoatJawRecipe::mm, 5.0 * GoatJawRecipe::mm));
+             Range::closed(0.02 * GoatJawRecipe::mm, 1.5 * GoatJawRecipe::mm));
   r.back_edge_factor = map.number("back_edge_factor", r.back_edge_factor, Range::closed(1.0, 10.0));
 
   readLength(map, "bicondylar_width", r.bicondylar_width_m, positive);
@@ -78,6 +80,51 @@ void applyGoatJawRecipe(io::YamlMap& map, GoatJawRecipe& r) {
   readLength(map, "mandible_ventral_y", r.mandible_ventral_y_m, {});
 
   validateGoatJawRecipe(r, map.file());
+}
+
+nlohmann::json goatJawRecipeJson(const GoatJawRecipe& r) {
+  nlohmann::json j;
+  writeLength(j, "edge", r.edge_m);
+  j["back_edge_factor"] = r.back_edge_factor;
+
+  writeLength(j, "bicondylar_width", r.bicondylar_width_m);
+  writeLength(j, "row_distal_x", r.row_distal_x_m);
+  writeAngle(j, "row_divergence", r.row_divergence_rad);
+
+  writeToothLengths(j, "lower_tooth_lengths", r.lower_tooth_lengths_m);
+  writeToothLengths(j, "upper_tooth_lengths", r.upper_tooth_lengths_m);
+  j["m3_third_lobe_fraction"] = r.m3_third_lobe_fraction;
+  writeLength(j, "lower_row_z", r.lower_row_z_m);
+  writeLength(j, "upper_row_z", r.upper_row_z_m);
+  writeLength(j, "lower_tooth_width", r.lower_tooth_width_m);
+  writeLength(j, "upper_tooth_width", r.upper_tooth_width_m);
+
+  writeLength(j, "occlusal_sphere_radius", r.occlusal_sphere_radius_m);
+  writeLength(j, "occlusal_sphere_x", r.occlusal_sphere_x_m);
+  writeLength(j, "occlusal_depth", r.occlusal_depth_m);
+  writeLength(j, "enamel_ridge_height", r.enamel_ridge_height_m);
+  writeLength(j, "enamel_ridge_width", r.enamel_ridge_width_m);
+  writeLength(j, "crescent_inset", r.crescent_inset_m);
+  writeLength(j, "interdental_groove_depth", r.interdental_groove_depth_m);
+  writeLength(j, "interdental_groove_width", r.interdental_groove_width_m);
+  writeLength(j, "crown_margin_width", r.crown_margin_width_m);
+  writeLength(j, "crown_margin_drop", r.crown_margin_drop_m);
+  writeLength(j, "arch_block_depth", r.arch_block_depth_m);
+
+  writeLength(j, "joint_sphere_radius", r.joint_sphere_radius_m);
+  writeLength(j, "joint_sphere_x", r.joint_sphere_x_m);
+  writeLength(j, "condyle_length", r.condyle_length_m);
+  writeLength(j, "condyle_width", r.condyle_width_m);
+  writeLength(j, "glenoid_length", r.glenoid_length_m);
+  writeLength(j, "glenoid_width", r.glenoid_width_m);
+  writeLength(j, "glenoid_offset_x", r.glenoid_offset_x_m);
+  writeLength(j, "joint_block_depth", r.joint_block_depth_m);
+  writeLength(j, "joint_gap", r.joint_gap_m);
+  writeLength(j, "mandible_posterior_x", r.mandible_posterior_x_m);
+  writeLength(j, "mandible_anterior_x", r.mandible_anterior_x_m);
+  writeLength(j, "mandible_top_y", r.mandible_top_y_m);
+  writeLength(j, "mandible_ventral_y", r.mandible_ventral_y_m);
+  return j;
 }
 
 GoatJawRecipe readGoatJawRecipe(const std::string& yaml_path) {

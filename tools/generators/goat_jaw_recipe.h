@@ -16,6 +16,7 @@
 #pragma once
 
 #include <array>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "engine/core/units.h"
@@ -83,6 +84,10 @@ GoatJawRecipe readGoatJawRecipe(const std::string& yaml_path);
 // Overrides the fields of `recipe` given in `map` (any unit variant of each key). Does not call
 // map.rejectUnknown(): the map may be part of a scenario with other keys of its own.
 void applyGoatJawRecipe(io::YamlMap& map, GoatJawRecipe& recipe);
+
+// Every parameter under its recipe key with the asset's unit (`edge_mm`, `row_divergence_deg`):
+// the resolved recipe of the effective scenario (summary.json, `quern info`).
+nlohmann::json goatJawRecipeJson(const GoatJawRecipe& recipe);
 
 // Throws InputError when the parameters cannot make a valid jaw (e.g. rows that do not overlap,
 // a sphere too small for the rows); `file` names the source in the message.

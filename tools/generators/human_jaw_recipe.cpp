@@ -32,6 +32,7 @@ void readTeeth(io::YamlMap& map, const std::string& name, HumanJawRecipe::Teeth&
 void applyHumanJawRecipe(io::YamlMap& map, HumanJawRecipe& r) {
   const Range positive = Range::positive();
   const Range non_negative = Range::nonNegative();
+  // Up to 3 mm every part is closed (checked with quern info); crowns then have 18-40 nodes.
   readLength(map, "edge", r.edge_m, Range::closed(0.05 * mm, 3.0 * mm));
   r.back_edge_factor = map.number("back_edge_factor", r.back_edge_factor, Range::closed(1.0, 10.0));
   const long teeth = map.integer("teeth_per_jaw", r.teeth_per_jaw, Range::closed(14, 16));
@@ -95,6 +96,67 @@ void applyHumanJawRecipe(io::YamlMap& map, HumanJawRecipe& r) {
   readLength(map, "joint_block_depth", r.joint_block_depth_m, positive);
 
   validateHumanJawRecipe(r, map.file());
+}
+
+nlohmann::json humanJawRecipeJson(const HumanJawRecipe& r) {
+  nlohmann::json j;
+  writeLength(j, "edge", r.edge_m);
+  j["back_edge_factor"] = r.back_edge_factor;
+  j["teeth_per_jaw"] = r.teeth_per_jaw;
+
+  writeLength(j, "length", r.length_m);
+  writeLength(j, "width", r.width_m);
+  writeLength(j, "height", r.height_m);
+  writeLength(j, "menton_y", r.menton_y_m);
+  writeLength(j, "menton_z", r.menton_z_m);
+
+  writeLength(j, "arch_front_y", r.arch_front_y_m);
+  writeAngle(j, "arch_divergence", r.arch_divergence_rad);
+  writeLength(j, "arch_corner_arc", r.arch_corner_arc_m);
+  writeLength(j, "arch_corner_length", r.arch_corner_length_m);
+  writeLength(j, "upper_arch_offset", r.upper_arch_offset_m);
+  writeToothLengths(j, "lower_mesiodistal", r.lower_mesiodistal_m);
+  writeToothLengths(j, "lower_buccolingual", r.lower_buccolingual_m);
+  writeToothLengths(j, "upper_mesiodistal", r.upper_mesiodistal_m);
+  writeToothLengths(j, "upper_buccolingual", r.upper_buccolingual_m);
+  writeLength(j, "crown_depth", r.crown_depth_m);
+
+  writeLength(j, "monson_radius", r.monson_radius_m);
+  writeLength(j, "monson_centre_y", r.monson_centre_y_m);
+  writeLength(j, "incisal_z", r.incisal_z_m);
+
+  writeLength(j, "cusp_height", r.cusp_height_m);
+  writeLength(j, "molar_cusp_width", r.molar_cusp_width_m);
+  writeLength(j, "premolar_cusp_width", r.premolar_cusp_width_m);
+  writeLength(j, "crown_margin_width", r.crown_margin_width_m);
+  writeLength(j, "crown_margin_drop", r.crown_margin_drop_m);
+
+  writeAngle(j, "incisal_guidance", r.incisal_guidance_rad);
+  writeAngle(j, "canine_guidance", r.canine_guidance_rad);
+  writeLength(j, "upper_edge_inset", r.upper_edge_inset_m);
+  writeLength(j, "lower_canine_tip_inset", r.lower_canine_tip_inset_m);
+  writeLength(j, "lingual_fossa_depth", r.lingual_fossa_depth_m);
+  writeLength(j, "lingual_fossa_width", r.lingual_fossa_width_m);
+  writeLength(j, "edge_rounding", r.edge_rounding_m);
+  writeLength(j, "anterior_clearance", r.anterior_clearance_m);
+
+  writeLength(j, "condyle_centre_x", r.condyle_centre_x_m);
+  writeLength(j, "condyle_centre_y", r.condyle_centre_y_m);
+  writeLength(j, "condyle_top_z", r.condyle_top_z_m);
+  writeLength(j, "condyle_mediolateral", r.condyle_mediolateral_m);
+  writeLength(j, "condyle_anteroposterior", r.condyle_anteroposterior_m);
+  writeLength(j, "condyle_vertical", r.condyle_vertical_m);
+  writeAngle(j, "condyle_axis_angle", r.condyle_axis_angle_rad);
+  writeLength(j, "joint_gap", r.joint_gap_m);
+  writeAngle(j, "eminence_slope", r.eminence_slope_rad);
+  writeLength(j, "eminence_height", r.eminence_height_m);
+  writeLength(j, "fossa_anteroposterior_radius", r.fossa_anteroposterior_radius_m);
+  writeLength(j, "fossa_mediolateral_radius", r.fossa_mediolateral_radius_m);
+  writeLength(j, "eminence_crest_radius", r.eminence_crest_radius_m);
+  writeAngle(j, "postglenoid_slope", r.postglenoid_slope_rad);
+  writeLength(j, "fossa_margin", r.fossa_margin_m);
+  writeLength(j, "joint_block_depth", r.joint_block_depth_m);
+  return j;
 }
 
 HumanJawRecipe readHumanJawRecipe(const std::string& yaml_path) {

@@ -25,6 +25,7 @@
 #pragma once
 
 #include <array>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "engine/core/units.h"
@@ -122,6 +123,10 @@ HumanJawRecipe readHumanJawRecipe(const std::string& yaml_path);
 // Overrides the fields of `recipe` given in `map` (any unit variant of each key). Does not call
 // map.rejectUnknown(): the map may be part of a scenario with other keys of its own.
 void applyHumanJawRecipe(io::YamlMap& map, HumanJawRecipe& recipe);
+
+// Every parameter under its recipe key with the asset's unit (`edge_mm`, `eminence_slope_deg`):
+// the resolved recipe of the effective scenario (summary.json, `quern info`).
+nlohmann::json humanJawRecipeJson(const HumanJawRecipe& recipe);
 
 // Throws InputError when the parameters cannot make a valid jaw (e.g. a Monson sphere too small
 // for the arch, an eminence lower than its own curves); `file` names the source in the message.

@@ -3,8 +3,10 @@
 #pragma once
 
 #include <array>
+#include <nlohmann/json.hpp>
 #include <string>
 
+#include "engine/core/units.h"
 #include "engine/io/yaml_fields.h"
 
 namespace quern::generators {
@@ -31,6 +33,24 @@ void readToothLengths(io::YamlMap& map, const std::string& name, std::array<doub
     if (!valid((*list)[i])) throw map.error(key, invalid);
     teeth[i] = (*list)[i];
   }
+}
+
+// Writing a resolved recipe as JSON (summary.json, `quern info`) with the recipe file's units in
+// the keys: lengths in mm, angles in degrees, so each key reads back as the recipe's own key.
+inline void writeLength(nlohmann::json& j, const std::string& name, double value_m) {
+  j[name + "_mm"] = value_m / units::kMillimetre;
+}
+
+inline void writeAngle(nlohmann::json& j, const std::string& name, double value_rad) {
+  j[name + "_deg"] = value_rad / units::kDegree;
+}
+
+template <std::size_t N>
+void writeToothLengths(nlohmann::json& j, const std::string& name,
+                       const std::array<double, N>& teeth_m) {
+  nlohmann::json list = nlohmann::json::array();
+  for (double t : teeth_m) list.push_back(t / units::kMillimetre);
+  j[name + "_mm"] = list;
 }
 
 // The recipe file read over the defaults by `apply`, every key checked.
