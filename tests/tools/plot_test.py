@@ -693,6 +693,100 @@ def check_frames(script, base):
           f"x as the clench axis: {f.label(0)}, {f.label(1)}, {f.label(2)}")
 
 
+def check_fig5_legend_and_traces(script, base):
+    """Fig 5's legend quotes the end-of-phase shares of summary.json (what the run's table says),
+    not a mean over the phase with its start-up transient; figs 4 and 6 leave a gap in a region's
+    action-point trace where its force has faded to nothing, and keep its force curve whole."""
+    module = load_plot_module(script)
+    run_dir = write_run(os.path.join(base, "transients"), steps=1000)
+    path = os.path.join(run_dir, "resultants.csv")
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    # A start-up transient (every region at 50 % for the first 10 % of the clench), as in a real
+    # run: the mean over the static clench is then some 3 points above the end share.
+    for row in rows:
+        if float(row["t_dimless"]) < 0.05:
+            row["vertical_share_pct"] = "50"
+    # LDA's last outputs before it loses contact, below 0.4 % of the clench: an action point that
+    # jumps 30 mm, as the goat run's LDA does (0.15 % of the clench at t/T 0.595).
+    spiked = []
+    for row in rows:
+        ratio = float(row["F_over_clench"])
+        if row["region"] == "LDA" and row["ax_mm"] and 0 < ratio < 0.004:
+            row["ax_mm"] = fmt(float(row["ax_mm"]) - 30.0)
+            spiked.append(float(row["t_dimless"]))
+    check(len(spiked) >= 3, f"transients run: expected LDA outputs below 0.4 % of the clench: {spiked}")
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, RESULTANT_COLUMNS)
+        w.writeheader()
+        w.writerows(rows)
+    with open(os.path.join(run_dir, "summary.json")) as f:
+        summary = json.load(f)
+    # A value the CSV does not have, so that the legend can only have it from summary.json.
+    summary["phases"][0]["regions"]["RDA"]["vertical_share_pct"] = 14.6
+    with open(os.path.join(run_dir, "summary.json"), "w") as f:
+        json.dump(summary, f, indent=2)
+
+    catcher = FigureCatcher()
+    run = module.Run(run_dir)
+    regions = run.plotted_regions()
+    colours = module.region_colours(run.order)
+    scratch = os.path.join(base, "transients_figs")
+    os.makedirs(scratch, exist_ok=True)
+    for name, draw in (("fig4.png", module.fig4_action_points), ("fig5.png", module.fig5_vertical_shares),
+                       ("fig6.png", module.fig6_forces_and_points)):
+        draw(run, catcher, colours, regions, os.path.join(scratch, name))
+    fig4, fig5, fig6 = catcher.figures
+
+    # Fig 5: static clench from summary.json (RDA its 14.6), the side shift's end (summary.json has
+    # no regions for it) from the last output of resultants.csv: RDA 55 %, LJ 45 %.
+    legend = fig5.axes[0].get_legend()
+    labels = {t.get_text().split()[0]: t.get_text() for t in legend.get_texts()}
+    want = {"LDA": "18.0 % / 0.0 %", "RDA": "14.6 % / 55.0 %", "LJ": "32.0 % / 45.0 %", "RJ": "36.0 % / 0.0 %"}
+    for r, shares in want.items():
+        check(labels.get(r, "").endswith(shares), f"fig 5 legend: {r} should quote {shares!r} (the "
+                                                  f"end-of-phase shares), got {labels.get(r)!r}")
+    title = legend.get_title().get_text()
+    check("end of static clench / side shift right" in title, f"fig 5 legend title: {title!r}")
+
+    # Fig 6 (c): LDA's ax has a gap at the spiked outputs, and nowhere the force is solid (over 5 %
+    # of the clench); (a): its |F| / clench keeps every output.
+    lda = module.FIXED_COLOURS["LDA"]
+    ax_c = next(ax for ax in fig6.axes if ax.get_ylabel().startswith("ax  [mm]") and
+                any(ln.get_color() == lda for ln in ax.get_lines()))
+    t, ax_mm = (np.asarray(v, dtype=float) for v in next(ln for ln in ax_c.get_lines()
+                                                          if ln.get_color() == lda).get_data())
+    s = run.regions["LDA"]
+    at_spike = np.isin(np.round(t, 9), np.round(spiked, 9))
+    check(at_spike.sum() == len(spiked) and np.all(np.isnan(ax_mm[at_spike])),
+          f"fig 6 (c): LDA's action point should be masked where its force fades: {ax_mm[at_spike]}")
+    solid = s["F_over_clench"] > 0.05
+    check(np.all(np.isfinite(ax_mm[solid])), "fig 6 (c): LDA's trace masked where its force is solid")
+    traced = ax_mm[np.isfinite(ax_mm)]
+    check(np.max(np.abs(np.diff(traced))) < 5.0,
+          f"fig 6 (c): LDA's trace jumps {np.max(np.abs(np.diff(traced))):.1f} mm")
+    ax_a = next(ax for ax in fig6.axes if "(a)" in ax.get_title("left"))
+    force = np.asarray(next(ln for ln in ax_a.get_lines() if ln.get_color() == lda).get_ydata(), dtype=float)
+    check(np.array_equal(force, s["F_over_clench"]), "fig 6 (a): LDA's force curve should stay unmasked")
+
+    # Fig 4: the occlusal view's LDA trace has the same gap, ends (the square) on its last solid
+    # point, and no arrow starts at a masked point.
+    occlusal = fig4.axes[0]
+    h, _, _ = run.frame.occlusal_view()
+    trace = next(ln for ln in occlusal.get_lines() if ln.get_color() == lda and ln.get_linewidth() == 1.8)
+    u = np.asarray(trace.get_xdata(), dtype=float)
+    check(np.all(np.isnan(u[at_spike])), f"fig 4: LDA's trace should be masked where its force fades: "
+                                         f"{u[at_spike]}")
+    check(np.max(np.abs(np.diff(u[np.isfinite(u)]))) < 5.0, "fig 4: LDA's trace jumps")
+    end = next(ln for ln in occlusal.get_lines() if ln.get_marker() == "s" and ln.get_markeredgecolor() == lda)
+    check(abs(float(np.ravel(end.get_xdata())[0]) - u[np.isfinite(u)][-1]) < 1e-9,
+          "fig 4: LDA's end marker should sit on its last traced point")
+    spiked_u = module.Run.point(run, "LDA")[h][at_spike]
+    arrows = np.vstack([q.get_offsets() for q in occlusal.collections if hasattr(q, "U")])
+    check(not np.any(np.isclose(arrows[:, 0][:, None], spiked_u[None, :], atol=1e-6)),
+          "fig 4: an arrow starts at a masked action point")
+
+
 def check_own_regions(script, base):
     """Per-tooth runs: unions of teeth (LDA, molars, ...) and the lower teeth (the same contacts
     as the upper) are left out of the --times sum and of fig 6(b)'s total."""
@@ -1053,9 +1147,11 @@ def main():
         check_orientation(script)
         check_human_run(script, base, tmp)
 
-        # 9-12. The frames (goat and F1), own regions, --compare and --sweep.
+        # 9-13. The frames (goat and F1), own regions, fig 5's legend and the masked traces,
+        #       --compare and --sweep.
         check_frames(script, base)
         check_own_regions(script, base)
+        check_fig5_legend_and_traces(script, base)
         check_compare(script, base, tmp)
         check_sweep(script, base, tmp)
     finally:

@@ -506,6 +506,22 @@ def draw_phase_lines(ax, run, label=True):
         start = end
 
 
+# The action point is F x M / |F|^2: as a region loses contact, |F| falls to nothing and the point
+# swings with the last few nodes (the healthy goat's LDA jumps 30 mm in its last output, at 0.15 %
+# of the clench). Below 1 % of the clench force a region's point is left out of the traces (a
+# gap); 1 % keeps the traces of regions that carry a few percent and drops only the last outputs
+# of a fading one. The force curves keep every output.
+MIN_TRACED_FORCE_OVER_CLENCH = 0.01
+
+
+def traced_point(run, region):
+    """(x, y, z) of the region's plotted point (Run.point), NaN where its |F| / clench force is
+    below MIN_TRACED_FORCE_OVER_CLENCH."""
+    ratio = run.regions[region]["F_over_clench"]
+    weak = np.isfinite(ratio) & (ratio < MIN_TRACED_FORCE_OVER_CLENCH)
+    return tuple(np.where(weak, np.nan, c) for c in run.point(region))
+
+
 def fig4_action_points(run, plt, colours, regions, out_path):
     from matplotlib.lines import Line2D
 
@@ -519,7 +535,7 @@ def fig4_action_points(run, plt, colours, regions, out_path):
     extent_pts, fmax = [], 0.0
     for r in regions:
         s = run.regions[r]
-        x, y, z = run.point(r)
+        x, y, z = traced_point(run, r)   # gaps where the force is too small to place a point
         F = np.vstack([s["Fx_N"], s["Fy_N"], s["Fz_N"]])
         ok = np.isfinite(x) & np.isfinite(y) & np.isfinite(z) & np.all(np.isfinite(F), axis=0)
         traces[r], forces[r] = (x, y, z, ok), F
@@ -633,24 +649,40 @@ def style_share_axes(ax):
     ax.set_ylabel("vertical share of the resultant contact force  [%]")
     ax.grid(True, alpha=0.3)
 
-def fig5_vertical_shares(run, plt, colours, regions, out_path):
-    from matplotlib.ticker import PercentFormatter
+def end_of_phase_share(run, phase, region):
+    """A region's vertical share [%] at the end of a phase (a Run.phase_records entry): summary.json's
+    phases[].regions, the numbers the run's table prints, else resultants.csv's last output at or
+    before the phase end; None if the run never reached it."""
+    _, end, record = phase
+    snapshot = as_float(record.get("snapshot_s"))
+    if snapshot is not None and snapshot < 0:
+        return None
+    share = as_float(dig(record, "regions", region, "vertical_share_pct"))
+    if share is not None:
+        return share
+    s = run.regions[region]
+    ok = np.flatnonzero(np.isfinite(s["vertical_share_pct"]) & (s["t_dimless"] <= end + 1e-9))
+    return float(s["vertical_share_pct"][ok[-1]]) if ok.size else None
 
+
+def fig5_vertical_shares(run, plt, colours, regions, out_path):
     fig, ax = plt.subplots(figsize=(11, 6.2), dpi=110)
-    static = run.phases[0][1] if run.phases else None
+    # The seed quotes the shares of the static clench. The legend gives each phase's end values,
+    # as the run's table and summary.json do (a mean over the phase would take in its transients).
+    shares = {r: [end_of_phase_share(run, phase, r) for phase in run.phase_records] for r in regions}
+    quoted = any(v is not None for values in shares.values() for v in values)
     for r in regions:
         s = run.regions[r]
         label = r
-        # The seed quotes the shares during the static clench; put them in the legend.
-        if static is not None:
-            in_static = (s["t_dimless"] <= static) & np.isfinite(s["vertical_share_pct"])
-            if in_static.any():
-                label = f"{r}  ({run.phases[0][0].replace('_', ' ')}: " \
-                        f"{np.mean(s['vertical_share_pct'][in_static]):.0f} %)"
+        if quoted:
+            label += "   " + " / ".join("–" if v is None else f"{v:.1f} %" for v in shares[r])
         ax.plot(s["t_dimless"], s["vertical_share_pct"], color=colours[r], lw=2, label=label)
     draw_phase_lines(ax, run)
     style_share_axes(ax)
-    ax.legend(loc="best", fontsize=10)
+    title = None
+    if quoted:
+        title = "at the end of " + " / ".join(name.replace("_", " ") for name, _, _ in run.phase_records)
+    ax.legend(loc="best", fontsize=10, title=title, title_fontsize=9.5)
     ax.set_title(f"{run.name}: percentage distribution of the vertical components (seed Fig. 5)",
                  fontsize=12, pad=22)
     fig.tight_layout()
@@ -714,8 +746,9 @@ def fig6_forces_and_points(run, plt, colours, regions, out_path):
             ax = fig.add_subplot(block[row], sharex=ax_a)
             axes_cd.append(ax)
             for r in group:
-                s = run.regions[r]
-                ax.plot(s["t_dimless"], s[f"{prefix}{coord}_mm"], color=colours[r], lw=2, label=r)
+                # Gaps where the force is too small to place a point; (a) keeps every output.
+                ax.plot(run.regions[r]["t_dimless"], traced_point(run, r)[row], color=colours[r], lw=2,
+                        label=r)
             ax.set_ylabel(f"{prefix}{coord}  [mm]\n{frame.short(row)}", fontsize=9.5)
             if row == 0:
                 ax.set_title(f"({letter}) {point_name} coordinates, {what}", fontsize=11, loc="left")
