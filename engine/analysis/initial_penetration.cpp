@@ -1,10 +1,26 @@
 #include "engine/analysis/initial_penetration.h"
 
 #include <cmath>
+#include <cstdio>
 
 #include "engine/core/tolerances.h"
 
 namespace quern {
+
+std::string describe(const PenetrationReport& p, double tolerance_m) {
+  if (p.nodes == 0) return "no overlap";
+  char text[200];
+  if (p.deepest_m <= tolerance_m) {
+    std::snprintf(text, sizeof text, "%zu nodes touch (no overlap beyond %.4g mm)", p.nodes,
+                  tolerance_m * 1e3);
+    return text;
+  }
+  const Vec3 p_mm = p.deepest_p_W * 1e3;
+  std::snprintf(text, sizeof text,
+                "%zu nodes overlap, the deepest by %.3f mm (%s, at (%.2f, %.2f, %.2f) mm)", p.nodes,
+                p.deepest_m * 1e3, p.deepest_label.c_str(), p_mm.x(), p_mm.y(), p_mm.z());
+  return text;
+}
 
 PenetrationReport initialPenetration(const Model& model, const Iso3& X_WL) {
   PenetrationReport report;

@@ -23,6 +23,10 @@ struct PenetrationReport {
 // At the lower jaw pose X_WL (its centre-of-mass frame in world).
 PenetrationReport initialPenetration(const Model& model, const Iso3& X_WL);
 
+// One line for people: "no overlap", the count and the deepest node (depth, label, place, mm), or,
+// when no node is deeper than tolerance_m, that they touch.
+std::string describe(const PenetrationReport& report, double tolerance_m = 0);
+
 // The smallest gap past the offsets between the two jaws' surfaces labelled `label` at X_WL
 // (infinite when they do not face each other within `search_m`).
 double minimumGap(const Model& model, const Iso3& X_WL, int label, double search_m);

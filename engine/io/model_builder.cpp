@@ -449,13 +449,12 @@ BuiltModel buildModel(const Scenario& s) {
   model.vertical_W = s.clench_axis_W;
   out.penetration_at_rest = initialPenetration(model, model.lower_body.X_WB0);
   const InitialPenetrationSettings& ip = s.initial_penetration;
-  if (ip.action == InitialPenetrationSettings::Action::kError && out.penetration_at_rest.nodes > 0)
-    throw InputError(s.file, "initial_penetration", -1,
-                     std::to_string(out.penetration_at_rest.nodes) +
-                         " nodes overlap at the start, the deepest by " +
-                         std::to_string(out.penetration_at_rest.deepest_m * 1e3) + " mm (" +
-                         out.penetration_at_rest.deepest_label +
-                         "); open the jaw (action: open or separate) or fix the geometry");
+  if (ip.action == InitialPenetrationSettings::Action::kError &&
+      out.penetration_at_rest.deepest_m > ip.tolerance_m)
+    throw InputError(ip.file.empty() ? s.file : ip.file, "initial_penetration.action", ip.line,
+                     describe(out.penetration_at_rest) +
+                         " at the start; open the jaw (action: open or separate) or fix the "
+                         "geometry");
   if (ip.action == InitialPenetrationSettings::Action::kOpen) out.opened_m = ip.open_m;
   if (ip.action == InitialPenetrationSettings::Action::kSeparate)
     out.opened_m = separationDistance(model, model.lower_body.X_WB0, ip.tolerance_m);
@@ -485,6 +484,10 @@ BuiltModel buildModel(const Scenario& s) {
     }
   }
   out.penetration_at_start = initialPenetration(model, model.lower_body.X_WB0);
+  if (out.penetration_at_start.deepest_m > ip.tolerance_m)
+    out.warnings.push_back(describe(out.penetration_at_start) +
+                           " at the start: expect a force spike (initial_penetration: {action: "
+                           "open | separate | error} in the scenario)");
 
   auto nodeWorld = [&](const std::string& name, const std::string& key) {
     const NamedNode* n = model.findNode(name);

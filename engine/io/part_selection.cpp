@@ -3,6 +3,7 @@
 #include <fnmatch.h>
 
 #include <algorithm>
+#include <numeric>
 #include <set>
 
 #include "engine/core/error.h"
@@ -137,7 +138,12 @@ std::vector<Part> selectParts(const TriMesh& mesh, const PartSettings& ps,
     throw fail(std::string(e.what()) +
                " (select only the teeth, e.g. select: {components: closed})");
   }
-  for (std::size_t i = 0; i < teeth.size(); ++i) {
+  // In FDI order (11 ... 48), whatever order the file keeps its components in.
+  std::vector<std::size_t> order(teeth.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return fdi[a] < fdi[b]; });
+  for (std::size_t i : order) {
     const std::string label = "T" + std::to_string(fdi[i]);
     parts.push_back(makePart(ps.name + "_" + label, label, teeth[i]));
   }

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <stdexcept>
 
 #include "engine/core/error.h"
 #include "engine/io/scenario_json.h"
@@ -293,11 +294,16 @@ void RunRecorder::writeSummary(const Simulation& sim, const RunStats& stats,
                             {"prestrain_mm", s.prestrain_m * kMm},
                             {"initial_force_N", s.initialForce_N()}});
   c["total_N"] = model.initialClenchForce_N();
-  j["initial_penetration"] = {{"at_rest_nodes", built_.penetration_at_rest.nodes},
-                              {"at_rest_deepest_mm", built_.penetration_at_rest.deepest_m * kMm},
-                              {"at_rest_deepest_label", built_.penetration_at_rest.deepest_label},
+  const PenetrationReport& rest = built_.penetration_at_rest;
+  const PenetrationReport& start = built_.penetration_at_start;
+  j["initial_penetration"] = {{"at_rest_nodes", rest.nodes},
+                              {"at_rest_deepest_mm", rest.deepest_m * kMm},
+                              {"at_rest_deepest_label", rest.deepest_label},
+                              {"at_rest_deepest_at_mm", mmJson(rest.deepest_p_W)},
                               {"opened_mm", built_.opened_m * kMm},
-                              {"at_start_nodes", built_.penetration_at_start.nodes}};
+                              {"at_start_nodes", start.nodes},
+                              {"at_start_deepest_mm", start.deepest_m * kMm},
+                              {"at_start_deepest_label", start.deepest_label}};
   for (const auto& [region, layer] : built_.seated)
     j["initial_penetration"]["seated_mm"][region] = layer * kMm;
   j["time_step"] = {{"dt_s", model.integrator.dt_s},
@@ -393,8 +399,18 @@ RunStats runToEnd(Simulation& sim, RunRecorder& recorder) {
     while (!sim.done()) sim.step();
     sim.finish();
   } catch (const std::exception& e) {
-    recorder.writeSummary(sim, stats(), e.what());
-    throw;
+    // Surfaces that overlapped at the start are the likelier cause than the time step.
+    const PenetrationReport& overlap = recorder.built().penetration_at_start;
+    if (overlap.deepest_m <= recorder.scenario().initial_penetration.tolerance_m ||
+        std::string(e.what()).find("unstable") == std::string::npos) {
+      recorder.writeSummary(sim, stats(), e.what());
+      throw;
+    }
+    const std::string why = std::string(e.what()) + "; or by the overlap at the start (" +
+                            describe(overlap) +
+                            "): initial_penetration: {action: open | separate} clears it";
+    recorder.writeSummary(sim, stats(), why);
+    throw std::runtime_error(why);
   }
   const RunStats done = stats();
   recorder.writeSummary(sim, done);

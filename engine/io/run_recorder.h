@@ -44,6 +44,8 @@ class RunRecorder : public StepObserver {
 
   const std::vector<PhaseSnapshot>& phases() const { return phases_; }
   const std::vector<std::string>& warnings() const { return warnings_; }
+  const BuiltModel& built() const { return built_; }
+  const Scenario& scenario() const { return scenario_; }
 
  private:
   void writeResultants(const Simulation& sim, const std::vector<RegionResult>& regions);

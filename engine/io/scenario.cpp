@@ -381,6 +381,8 @@ void applyFile(YamlMap& root, Scenario& s, const std::string& dir) {
 
   if (auto ip = root.map("initial_penetration")) {
     InitialPenetrationSettings& q = s.initial_penetration;
+    q.file = s.file;
+    q.line = ip->line();
     // A derived file that leaves the action out keeps its base's, as every other key does.
     const auto& names = InitialPenetrationSettings::kActionNames;
     const std::string action = ip->choice("action", {std::begin(names), std::end(names)},

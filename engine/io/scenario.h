@@ -126,8 +126,12 @@ struct InitialPenetrationSettings {
   static constexpr const char* kActionNames[] = {"report", "open", "separate",
                                                  "error"};  // as the scenario writes them
   Action action = Action::kReport;
-  double open_m = 0;          // kOpen: opening along the clench axis
-  double tolerance_m = 1e-6;  // kSeparate: how close to touching the search stops
+  double open_m = 0;  // kOpen: opening along the clench axis
+  // How close to touching kSeparate stops; an overlap no deeper than this counts as touching
+  // (surfaces seated or offset to meet exactly overlap by rounding, a fraction of a micrometre).
+  double tolerance_m = 1e-6;
+  std::string file;  // where it was written, for messages
+  int line = -1;
 };
 
 struct NodeSettings {

@@ -271,5 +271,18 @@ TEST(MinimumGap, EachLabelSeesOnlyItsOwnSurfaces) {
   EXPECT_NEAR(minimumGap(m, m.lower_body.X_WB0, labelId(m, "J"), 10 * kMm), 1.0 * kMm, kGap_m);
 }
 
+TEST(InitialPenetration, DescribeGivesTheCountTheDeepestAndWhereOrThatTheyTouch) {
+  PenetrationReport r;
+  EXPECT_EQ(describe(r), "no overlap");
+  r.nodes = 12;
+  r.deepest_m = 1.18 * kMm;
+  r.deepest_label = "T28";
+  r.deepest_p_W = Vec3(25.05, -4.9, 47.45) * kMm;
+  EXPECT_EQ(describe(r),
+            "12 nodes overlap, the deepest by 1.180 mm (T28, at (25.05, -4.90, 47.45) mm)");
+  r.deepest_m = 0.35e-6;
+  EXPECT_EQ(describe(r, 1e-6), "12 nodes touch (no overlap beyond 0.001 mm)");
+}
+
 }  // namespace
 }  // namespace quern

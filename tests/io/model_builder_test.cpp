@@ -657,18 +657,30 @@ TEST(ModelBuilder, InitialPenetrationSeparateOpensBySeparationDistance) {
   EXPECT_EQ(clear.opened_m, 0.0);
 }
 
+TEST(ModelBuilder, AnOverlapLeftAtTheStartIsAWarningUnlessWithinTheTolerance) {
+  Scenario s = scenario();
+  const BuiltModel overlapped = buildScene(overlapping(), s);
+  ASSERT_EQ(overlapped.warnings.size(), 1u);
+  EXPECT_THAT(overlapped.warnings[0], HasSubstr("61 nodes overlap, the deepest by 0.300 mm"));
+  EXPECT_THAT(overlapped.warnings[0], HasSubstr("force spike"));
+  s.initial_penetration.tolerance_m = 0.31 * kMm;
+  EXPECT_TRUE(buildScene(overlapping(), s).warnings.empty());
+}
+
 TEST(ModelBuilder, InitialPenetrationErrorNamesTheKey) {
   Scenario s = scenario();
   s.file = "/study/scan.yaml";
   s.initial_penetration.action = InitialPenetrationSettings::Action::kError;
   const InputError e = expectInputError([&] { buildScene(overlapping(), s); });
   EXPECT_EQ(e.file(), "/study/scan.yaml");
-  EXPECT_EQ(e.key(), "initial_penetration");
+  EXPECT_EQ(e.key(), "initial_penetration.action");
   EXPECT_THAT(e.what(), HasSubstr("61 nodes overlap"));
-  EXPECT_THAT(e.what(), HasSubstr("0.3"));  // the depth in mm
-  EXPECT_THAT(e.what(), HasSubstr("(R)"));  // the deepest node's label
-  // No overlap, no error.
+  EXPECT_THAT(e.what(), HasSubstr("0.300 mm"));  // the depth
+  EXPECT_THAT(e.what(), HasSubstr("(R, at"));    // the deepest node's label and place
+  // No overlap, no error; nor an overlap within the tolerance, which counts as touching.
   EXPECT_NO_THROW(buildScene(overlapping(-0.2), s));
+  s.initial_penetration.tolerance_m = 0.31 * kMm;
+  EXPECT_NO_THROW(buildScene(overlapping(), s));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -751,14 +763,15 @@ TEST(ModelBuilder, PartsFromMeshFilesWithFdiSelection) {
   s.pairs = {pair("teeth", {"T*"}, {"T*"}, s)};
   const BuiltModel built = buildModel(s);
   EXPECT_THAT(partNames(built.parts),
-              ElementsAre("upper", "lower_T42", "lower_T41", "lower_T31", "lower_T32"));
+              ElementsAre("upper", "lower_T31", "lower_T32", "lower_T41", "lower_T42"));
   for (const Part& p : built.parts.parts) {
     EXPECT_TRUE(diagnose(p.mesh_W).closedSolid()) << p.name;
     if (p.jaw == Jaw::kLower) {
       EXPECT_EQ(p.name, "lower_" + p.region);
     }
   }
-  EXPECT_THAT(regionNames(built.model), ElementsAre("T11", "T42", "T41", "T31", "T32"));
+  // Teeth come in FDI order, not in the order the file keeps its components.
+  EXPECT_THAT(regionNames(built.model), ElementsAre("T11", "T31", "T32", "T41", "T42"));
   const Aabb b = boundingBox(findPart(built.parts, "lower_T31")->mesh_W);
   EXPECT_THAT(b.min, IsNearVec(Vec3(0.5, -6, -2 + 0.05 * 6.25) * kMm, kPosition_m));
   EXPECT_TRUE(built.warnings.empty());

@@ -310,15 +310,20 @@ TEST(PartSelection, FdiGivesOnePartPerToothNamedByItsNumber) {
     ps.select.components = SelectSettings::Components::kClosed;  // the teeth, not the gum
     const std::vector<Part> parts = selectParts(f.mesh, ps);
     ASSERT_EQ(parts.size(), f.labels.size()) << jawName(jaw);
-    for (std::size_t i = 0; i < parts.size(); ++i) {
-      EXPECT_EQ(parts[i].region, f.labels[i]);
-      EXPECT_EQ(parts[i].name, ps.name + "_" + f.labels[i]);
-      EXPECT_EQ(parts[i].jaw, jaw);
-      EXPECT_EQ(parts[i].mesh_W.triangleCount(), 12u);
-      EXPECT_TRUE(diagnose(parts[i].mesh_W).closedSolid());
+    // In FDI order, whatever the order of the file's components.
+    EXPECT_TRUE(std::is_sorted(parts.begin(), parts.end(), [](const Part& a, const Part& b) {
+      return std::stoi(a.region.substr(1)) < std::stoi(b.region.substr(1));
+    }));
+    for (std::size_t i = 0; i < f.labels.size(); ++i) {
+      const auto part = std::find_if(parts.begin(), parts.end(),
+                                     [&](const Part& p) { return p.region == f.labels[i]; });
+      ASSERT_NE(part, parts.end()) << f.labels[i];
+      EXPECT_EQ(part->name, ps.name + "_" + f.labels[i]);
+      EXPECT_EQ(part->jaw, jaw);
+      EXPECT_EQ(part->mesh_W.triangleCount(), 12u);
+      EXPECT_TRUE(diagnose(part->mesh_W).closedSolid());
       // The part is that tooth: a cube's vertex mean is its centre (8 corners, mm coordinates).
-      EXPECT_LE((meanVertex(parts[i].mesh_W) - f.centres[i]).norm(), kCoordinate_m)
-          << parts[i].name;
+      EXPECT_LE((meanVertex(part->mesh_W) - f.centres[i]).norm(), kCoordinate_m) << part->name;
     }
   }
 }

@@ -97,14 +97,8 @@ int infoCommand(const std::string& path) {
   for (const RegionModel& r : model.regions) std::printf(" %s", r.name.c_str());
   std::printf("\n");
 
-  auto printPenetration = [](const char* when, const PenetrationReport& p) {
-    if (p.nodes == 0) {
-      std::printf("  %s: no overlap\n", when);
-      return;
-    }
-    std::printf("  %s: %zu nodes overlap, the deepest by %.3f mm (%s, at (%.2f, %.2f, %.2f) mm)\n",
-                when, p.nodes, p.deepest_m * kMm, p.deepest_label.c_str(), p.deepest_p_W.x() * kMm,
-                p.deepest_p_W.y() * kMm, p.deepest_p_W.z() * kMm);
+  auto printPenetration = [&](const char* when, const PenetrationReport& p) {
+    std::printf("  %s: %s\n", when, describe(p, scenario.initial_penetration.tolerance_m).c_str());
     for (const auto& [pass, n] : p.per_pass)
       if (n) std::printf("    %-24s %zu\n", pass.c_str(), n);
   };

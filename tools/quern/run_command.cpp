@@ -34,12 +34,17 @@ int runCommand(const RunOptions& options) {
   const io::BuiltModel built = io::buildModel(scenario);
   for (const std::string& w : built.warnings)
     std::fprintf(stderr, "quern: warning: %s\n", w.c_str());
-  if (const PenetrationReport& p = built.penetration_at_start; p.nodes > 0)
-    std::fprintf(stderr,
-                 "quern: warning: %zu nodes overlap at the start, the deepest by %.3f mm (%s): "
-                 "expect a force spike "
-                 "(initial_penetration: {action: open | separate | error} in the scenario)\n",
-                 p.nodes, p.deepest_m * 1e3, p.deepest_label.c_str());
+  const double tolerance_m = scenario.initial_penetration.tolerance_m;
+  std::printf("Initial penetration as given: %s\n",
+              describe(built.penetration_at_rest, tolerance_m).c_str());
+  if (built.opened_m > 0 || !built.seated.empty()) {
+    if (built.opened_m > 0)
+      std::printf("  opened by %.4f mm along the clench axis\n", built.opened_m * 1e3);
+    for (const auto& [region, layer] : built.seated)
+      std::printf("  %s seated: %.3f mm of cartilage and disc fill its joint space\n",
+                  region.c_str(), layer * 1e3);
+    std::printf("  at the start: %s\n", describe(built.penetration_at_start, tolerance_m).c_str());
+  }
 
   ProgressBar bar(!options.quiet);
   io::RunRecorder recorder(built, scenario, options.out_dir,
