@@ -16,15 +16,19 @@ std::string number(double v) {
   return buffer;
 }
 
-YAML::Node substituteNode(const YAML::Node& n, const ParameterValues& values,
-                          const std::string& file) {
+const std::regex& placeholderPattern() {
   static const std::regex placeholder(R"(\$\{([A-Za-z_][A-Za-z0-9_]*)\})");
+  return placeholder;
+}
+
+// Replaces the placeholders in place: assigning a string to a scalar keeps its mark (its line).
+void substituteInPlace(YAML::Node n, const ParameterValues& values) {
   if (n.IsScalar()) {
     const std::string text = n.Scalar();
     std::string out;
     std::size_t last = 0;
     bool changed = false;
-    for (auto it = std::sregex_iterator(text.begin(), text.end(), placeholder);
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), placeholderPattern());
          it != std::sregex_iterator(); ++it) {
       const std::string name = (*it)[1].str();
       auto v = values.find(name);
@@ -33,31 +37,21 @@ YAML::Node substituteNode(const YAML::Node& n, const ParameterValues& values,
       last = static_cast<std::size_t>(it->position() + it->length());
       changed = true;
     }
-    if (!changed) return YAML::Clone(n);
-    out += text.substr(last);
-    return YAML::Node(out);
+    if (changed) n = out + text.substr(last);
+  } else if (n.IsSequence()) {
+    for (YAML::Node item : n) substituteInPlace(item, values);
+  } else if (n.IsMap()) {
+    for (auto kv : n) substituteInPlace(kv.second, values);
   }
-  if (n.IsSequence()) {
-    YAML::Node out(YAML::NodeType::Sequence);
-    for (const auto& item : n) out.push_back(substituteNode(item, values, file));
-    return out;
-  }
-  if (n.IsMap()) {
-    YAML::Node out(YAML::NodeType::Map);
-    for (const auto& kv : n) out[kv.first.Scalar()] = substituteNode(kv.second, values, file);
-    return out;
-  }
-  return YAML::Clone(n);
 }
 
 // A ${name} that names no parameter (and no environment variable, for paths) is a mistake worth
 // naming, at its line in the study.
 void checkPlaceholders(const YAML::Node& n, const ParameterValues& values,
                        const std::string& file) {
-  static const std::regex placeholder(R"(\$\{([A-Za-z_][A-Za-z0-9_]*)\})");
   if (n.IsScalar()) {
     const std::string text = n.Scalar();
-    for (auto it = std::sregex_iterator(text.begin(), text.end(), placeholder);
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), placeholderPattern());
          it != std::sregex_iterator(); ++it) {
       const std::string name = (*it)[1].str();
       if (!values.count(name) && !std::getenv(name.c_str()))
@@ -71,16 +65,19 @@ void checkPlaceholders(const YAML::Node& n, const ParameterValues& values,
 
 }  // namespace
 
-YAML::Node substitute(const YAML::Node& changes, const ParameterValues& values,
-                      const std::string& file) {
-  if (!changes || changes.IsNull()) return YAML::Node(YAML::NodeType::Map);
-  checkPlaceholders(changes, values, file);
-  return substituteNode(changes, values, file);
+YAML::Node substitute(const CaseTemplate& t, const ParameterValues& values) {
+  if (!t.changes || t.changes.IsNull()) return YAML::Node(YAML::NodeType::Map);
+  checkPlaceholders(t.changes, values, t.file);
+  YAML::Node fresh;
+  if (!t.source_yaml.empty()) fresh = YAML::Load(t.source_yaml)["changes"];
+  if (!fresh || !fresh.IsMap()) fresh = YAML::Clone(t.changes);
+  substituteInPlace(fresh, values);
+  return fresh;
 }
 
 Scenario makeCase(const CaseTemplate& t, const ParameterValues& values) {
   Scenario s = loadScenario(t.case_file);
-  applyScenarioKeys(s, substitute(t.changes, values, t.file), t.file, t.dir);
+  applyScenarioKeys(s, substitute(t, values), t.file, t.dir);
   return s;
 }
 
@@ -102,7 +99,7 @@ void absolutePaths(YAML::Node n, const std::string& dir) {
 
 std::string caseYaml(const CaseTemplate& t, const ParameterValues& values,
                      const std::string& name) {
-  YAML::Node doc = substitute(t.changes, values, t.file);
+  YAML::Node doc = substitute(t, values);
   absolutePaths(doc, t.dir);
   // Paths in the changes were relative to the template's folder: make them absolute.
   YAML::Node out(YAML::NodeType::Map);

@@ -15,14 +15,17 @@ struct CaseTemplate {
   YAML::Node changes;     // scenario keys; scalars may hold ${name} placeholders
   std::string file;       // where the template was written (for messages)
   std::string dir;        // paths in the changes are relative to it
+  // The study file's text: every case parses its `changes` from it afresh, so that the nodes keep
+  // their lines in the study (yaml-cpp's copies drop them) and errors point there. Empty: copy
+  // `changes` (errors then have no line).
+  std::string source_yaml;
 };
 
 using ParameterValues = std::map<std::string, double>;
 
-// The changes with every ${name} replaced by its value. Throws InputError for a placeholder that
-// names no parameter.
-YAML::Node substitute(const YAML::Node& changes, const ParameterValues& values,
-                      const std::string& file);
+// The changes with every ${name} replaced by its value, each node at its line in t.file. Throws
+// InputError for a placeholder that names no parameter.
+YAML::Node substitute(const CaseTemplate& t, const ParameterValues& values);
 
 Scenario makeCase(const CaseTemplate& t, const ParameterValues& values);
 

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "engine/core/error.h"
 #include "engine/io/yaml_fields.h"
@@ -21,6 +23,8 @@ CaseTemplate readCases(YamlMap& root, const std::string& file) {
   if (auto changes = root.node("changes")) {
     if (!changes->IsMap()) throw root.error("changes", "expected a map of scenario keys");
     t.changes = *changes;
+    std::ifstream in(file);
+    t.source_yaml.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   }
   return t;
 }
@@ -100,7 +104,7 @@ SweepStudy loadSweepStudy(const std::string& path) {
   ParameterValues probe;
   for (std::size_t p = 0; p < s.parameter_names.size(); ++p)
     probe[s.parameter_names[p]] = s.parameter_values[p].front();
-  substitute(s.cases.changes, probe, s.file);
+  substitute(s.cases, probe);
   return s;
 }
 
@@ -130,16 +134,27 @@ RehabStudy loadRehabStudy(const std::string& path) {
   if (auto tc = target->node("changes")) s.target.changes = *tc;
   if (auto run = target->string("run")) s.target.run_dir = resolvePath(*run, s.cases.dir);
   if (auto shares = target->map("shares")) {
+    s.target.shares_line = shares->line();
     for (const auto& kv : shares->raw())
       s.target.shares[kv.first.as<std::string>()] = shares->number(kv.first.as<std::string>(), 0.0);
     shares->rejectUnknown();
   }
+  for (YamlMap b : target->mapList("balance")) {
+    BalanceTarget group;
+    group.line = b.line();
+    group.regions = b.stringList("regions");
+    if (group.regions.size() < 2) throw b.error("regions", "a balance needs at least two regions");
+    group.within_pct = b.number("within_pct", 0.0, Range::closed(0.0, 100.0));
+    b.rejectUnknown();
+    s.target.balance.push_back(group);
+  }
   s.target.phases = target->stringList("phases");
   s.target.regions = target->stringList("regions");
   s.target.teeth = target->boolean("teeth", false);
-  const int sources =
-      !s.target.scenario.empty() + !s.target.run_dir.empty() + !s.target.shares.empty();
-  if (sources != 1) throw target->error("", "give exactly one of scenario, run or shares");
+  const bool given = !s.target.shares.empty() || !s.target.balance.empty();
+  const int sources = !s.target.scenario.empty() + !s.target.run_dir.empty() + given;
+  if (sources != 1)
+    throw target->error("", "give exactly one of scenario, run or shares and/or balance");
   target->rejectUnknown();
   if (auto opt = root.map("optimizer")) {
     s.algorithm = opt->choice("algorithm", {"bobyqa", "cobyla", "neldermead", "sbplx", "direct"},
@@ -163,7 +178,7 @@ RehabStudy loadRehabStudy(const std::string& path) {
   root.rejectUnknown();
   ParameterValues probe;
   for (const RehabParameter& p : s.parameters) probe[p.name] = p.initial;
-  substitute(s.cases.changes, probe, s.file);
+  substitute(s.cases, probe);
   return s;
 }
 

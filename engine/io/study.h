@@ -40,13 +40,24 @@ struct RehabParameter {
   double step = 0;  // the optimiser's first step (0: a quarter of the range, or 1)
 };
 
+// Regions (or teeth) whose shares must agree within a tolerance, e.g. left and right joints
+// balanced within 5 %: the residual is the spread of their shares (largest minus smallest, in
+// percentage points) beyond `within_pct`, at every compared phase.
+struct BalanceTarget {
+  std::vector<std::string> regions;  // at least two
+  double within_pct = 0;
+  int line = -1;  // in the study file, for messages
+};
+
 // The target a rehabilitation must restore: a healthy scenario's shares (or a run folder's), or
-// explicit shares; compared per phase and region (teeth included when `teeth` is set).
+// explicit shares and balances; compared per phase and region (teeth when `teeth` is set).
 struct RehabTarget {
   std::string scenario;  // run first ...
   YAML::Node changes;    // ... with these (non-parametric) changes, e.g. the study's resolution
   std::string run_dir;   // or read
   std::map<std::string, double> shares;  // or given: region -> vertical share %, at every phase
+  std::vector<BalanceTarget> balance;    // and (or only) balanced groups
+  int shares_line = -1;                  // of `shares` in the study file, for messages
   std::vector<std::string> phases;       // empty: all phases of the case
   std::vector<std::string> regions;      // empty: every region
   bool teeth = false;                    // compare per-tooth shares (the virtual T-Scan) instead

@@ -1,11 +1,12 @@
 // quern rehab: started with the goat's lower right arch 4 mm too low, the optimiser must put it
 // back within 0.3 mm of its proper place in at most 100 case evaluations; for the human jaw
-// without 46 and 47 it must find crown heights that restore the full dentition's tooth shares
-// within 5 percentage points.
+// without 46 and 47 it must find the heights of generic crowns that restore the full dentition's
+// tooth shares within 5 percentage points.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -17,6 +18,7 @@ namespace quern {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 using testing::sourcePath;
 
 TEST(RehabCommand, PutsTheGoatArchBack) {
@@ -52,18 +54,27 @@ TEST(RehabCommand, CrownsOn46And47RestoreTheFullDentitionsToothShares) {
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   const nlohmann::json j = nlohmann::json::parse(testing::readFile(dir.file("rehab/rehab.json")));
   EXPECT_LE(j["evaluations"].get<int>(), 100);
-  // The study starts with both crowns 0.3 mm high; the optimum must have moved off that.
-  EXPECT_DOUBLE_EQ(j["path"][0]["parameters"]["h46_mm"].get<double>(), 0.3);
-  EXPECT_LT(j["optimum"]["h46_mm"].get<double>(), 0.3);
-  EXPECT_LT(j["optimum"]["h47_mm"].get<double>(), 0.3);
+  // Generic crowns (not the mirrored contralateral molars, which on the mirror-symmetric jaw are
+  // the removed teeth and restore them by construction), started 0.05 mm short of first touch.
+  EXPECT_DOUBLE_EQ(j["path"][0]["parameters"]["h46_mm"].get<double>(), -0.05);
+  EXPECT_DOUBLE_EQ(j["path"][0]["parameters"]["h47_mm"].get<double>(), -0.05);
+  const auto target = finalToothShares(dir.file("rehab/target/teeth.csv"));
+  ASSERT_FALSE(target.empty());
+  // The start is far from the target (some tooth more than 5 pp off, 46 and 47 barely loaded):
+  // the optimiser has to find the heights.
+  const auto start = finalToothShares(dir.file("rehab/eval_000/teeth.csv"));
+  double start_largest = 0;
+  for (const auto& [tooth, want] : target)
+    start_largest = std::max(start_largest, std::abs(start.at(tooth) - want));
+  EXPECT_GT(start_largest, 5.0);
+  EXPECT_GT(j["optimum"]["h46_mm"].get<double>(), -0.05);
+  EXPECT_GT(j["optimum"]["h47_mm"].get<double>(), -0.05);
   // Checked from the files the runs wrote, not from the optimiser's own bookkeeping: at the end of
   // the clench every tooth's share of its jaw's bite (the virtual T-Scan) in the optimum's run is
   // within 5 percentage points of the full dentition's, the criterion.
   char id[32];
   std::snprintf(id, sizeof id, "eval_%03d", j["optimum_evaluation"].get<int>());
-  const auto target = finalToothShares(dir.file("rehab/target/teeth.csv"));
   const auto restored = finalToothShares(dir.file(std::string("rehab/") + id + "/teeth.csv"));
-  ASSERT_FALSE(target.empty());
   double largest = 0;
   for (const auto& [tooth, want] : target) {
     ASSERT_TRUE(restored.count(tooth)) << tooth << " is missing from the restored case";
@@ -115,6 +126,101 @@ TEST(RehabCommand, ATargetRunFolderIsReadFromItsSummary) {
   EXPECT_EQ(e.exit_code, 2);
   EXPECT_THAT(e.err, HasSubstr("target.run"));
   EXPECT_THAT(e.err, HasSubstr("summary.json is missing"));
+}
+
+TEST(RehabCommand, AMistakeInTheChangesIsNamedAtItsLineBeforeAnythingRuns) {
+  // An unknown key inside `changes` and an edit of a region no part has: each is named at its
+  // line in the study (not line 0 of a copy), exits 2, and stops the study before the target or a
+  // first evaluation has run (the case is built once with the initial values, not simulated).
+  testing::TempDir dir;
+  const std::string scenario = sourcePath("tests/scenarios/data/goat_small.yaml");
+  auto study = [&](const std::string& file, const std::string& changes) {
+    return dir.write(file, "name: bad\ncase: " + scenario + "\nchanges:\n" + changes +
+                               "parameters:\n  - {name: lift_mm, initial: 0, lower: -2, upper: 1}\n"
+                               "target: {scenario: " +
+                               scenario + "}\n");
+  };
+  const std::string key = study("badkey.yaml",
+                                "  output: {vtk_frames: 0}\n"
+                                "  contact: {stifness_N_per_m: 60000}\n"
+                                "  edits:\n    - move: {jaw: lower, region: RDA, translate_mm: "
+                                "[0, \"${lift_mm}\", 0]}\n");
+  const testing::CliResult k = testing::runQuern("rehab " + key + " --out " + dir.file("k"), dir);
+  EXPECT_EQ(k.exit_code, 2);
+  EXPECT_THAT(k.err, HasSubstr("badkey.yaml:5: 'contact.stifness_N_per_m': unknown key"));
+  EXPECT_FALSE(std::filesystem::exists(dir.file("k/target")));
+  EXPECT_FALSE(std::filesystem::exists(dir.file("k/eval_000")));
+
+  const std::string region = study("badregion.yaml",
+                                   "  output: {vtk_frames: 0}\n"
+                                   "  edits:\n    - move: {jaw: lower, region: RDX, translate_mm: "
+                                   "[0, \"${lift_mm}\", 0]}\n");
+  const testing::CliResult g =
+      testing::runQuern("rehab " + region + " --out " + dir.file("g"), dir);
+  EXPECT_EQ(g.exit_code, 2);
+  EXPECT_THAT(g.err, HasSubstr("badregion.yaml:6: 'edits.move.region': no part labelled 'RDX'"));
+  EXPECT_THAT(g.out, Not(HasSubstr("eval_000")));
+  EXPECT_FALSE(std::filesystem::exists(dir.file("g/target")));
+  EXPECT_FALSE(std::filesystem::exists(dir.file("g/eval_000")));
+}
+
+TEST(RehabCommand, ATargetRegionTheCaseHasNotIsNamed) {
+  testing::TempDir dir;
+  const std::string study =
+      dir.write("t.yaml", "name: t\ncase: " + sourcePath("tests/scenarios/data/goat_small.yaml") +
+                              "\nparameters:\n  - {name: x_mm, initial: 0, lower: -1, upper: 1}\n"
+                              "target:\n  balance:\n    - {regions: [LJ, RJX], within_pct: 5}\n");
+  const testing::CliResult r = testing::runQuern("rehab " + study + " --out " + dir.file("o"), dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("t.yaml:7: 'target.balance[0].regions': the case has no region "
+                               "'RJX'"));
+}
+
+// The vertical share of each region at a phase's end, from a run's summary.json.
+std::map<std::string, double> phaseShares(const std::string& summary_json,
+                                          const std::string& phase) {
+  std::map<std::string, double> shares;
+  const nlohmann::json j = nlohmann::json::parse(testing::readFile(summary_json));
+  for (const nlohmann::json& p : j["phases"])
+    if (p["name"] == phase)
+      for (const auto& [region, r] : p["regions"].items())
+        shares[region] = r["vertical_share_pct"].get<double>();
+  return shares;
+}
+
+TEST(RehabCommand, BalancesTheArchesWithinTheirTolerance) {
+  // The target is no run but a balance: the left and right dental arches' shares of the static
+  // clench within 5 percentage points of each other. Started with the right arch 1 mm low (it
+  // carries too little: the spread is beyond the tolerance), the optimiser must lift it until the
+  // two agree within 5 pp, checked from the optimum's own run folder.
+  testing::TempDir dir;
+  const std::string study = dir.write(
+      "balance.yaml",
+      "name: balance\ncase: " + sourcePath("tests/scenarios/data/goat_small.yaml") +
+          "\nchanges:\n  output: {vtk_frames: 0}\n"
+          "  edits:\n    - move: {jaw: lower, region: RDA, translate_mm: [0, \"${lift_mm}\", 0]}\n"
+          "parameters:\n  - {name: lift_mm, initial: -1, lower: -2, upper: 1, step: 0.5}\n"
+          "target:\n  balance:\n    - {regions: [LDA, RDA], within_pct: 5}\n"
+          "  phases: [static_clench]\n"
+          "optimizer: {algorithm: cobyla, max_evaluations: 20}\n");
+  const testing::CliResult r =
+      testing::runQuern("rehab " + study + " --out " + dir.file("rehab"), dir);
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  const nlohmann::json j = nlohmann::json::parse(testing::readFile(dir.file("rehab/rehab.json")));
+  EXPECT_LE(j["evaluations"].get<int>(), 20);
+  // The start is out of balance, by more than a rounding (the arch is 1 mm low).
+  const auto start = phaseShares(dir.file("rehab/eval_000/summary.json"), "static_clench");
+  EXPECT_GT(start.at("LDA") - start.at("RDA"), 5.0 + 1.0);
+  EXPECT_GT(j["path"][0]["residual_pp"].get<double>(), 1.0);
+  // The optimum is balanced, in its run's files; the residual is the spread beyond 5 pp: none.
+  char id[32];
+  std::snprintf(id, sizeof id, "eval_%03d", j["optimum_evaluation"].get<int>());
+  const auto best =
+      phaseShares(dir.file(std::string("rehab/") + id + "/summary.json"), "static_clench");
+  EXPECT_LE(std::abs(best.at("LDA") - best.at("RDA")), 5.0);
+  EXPECT_GT(best.at("RDA"), 1.0);  // balanced by loading the arch, not by unloading both
+  EXPECT_EQ(j["residual_pp"].get<double>(), 0.0);
+  EXPECT_GT(j["optimum"]["lift_mm"].get<double>(), -1.0);
 }
 
 TEST(RehabCommand, APolishWithoutAGlobalSearchIsRejected) {

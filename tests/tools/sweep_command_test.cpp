@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
 
@@ -13,6 +14,7 @@ namespace quern {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 using testing::sourcePath;
 
 TEST(SweepCommand, NineCasesIntoOneTable) {
@@ -72,6 +74,39 @@ TEST(SweepCommand, AnUnknownKeyInTheStudyIsNamed) {
   const testing::CliResult r = testing::runQuern("sweep " + study + " --out " + dir.file("o"), dir);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("bad.yaml:4: 'modes': unknown key"));
+}
+
+TEST(SweepCommand, AnUnknownKeyInTheChangesIsNamedAtItsLineInTheStudy) {
+  // Not at a line of the generated case file: the user wrote the study.
+  testing::TempDir dir;
+  const std::string study = dir.write(
+      "bad.yaml", "name: bad\ncase: " + sourcePath("tests/scenarios/data/goat_small.yaml") +
+                      "\nparameters: {lift_mm: [0, 1]}\nchanges:\n  output: {vtk_frames: 0}\n"
+                      "  contact: {stifness_N_per_m: 60000}\n");
+  const testing::CliResult r = testing::runQuern("sweep " + study + " --out " + dir.file("o"), dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("bad.yaml:6: 'contact.stifness_N_per_m': unknown key"));
+  EXPECT_THAT(r.err, Not(HasSubstr("scenario.yaml")));
+  EXPECT_FALSE(std::filesystem::exists(dir.file("o/cases")));
+}
+
+TEST(SweepCommand, AMissingToothStopsTheSweepBeforeAnyCaseRuns) {
+  // Teeth 46 and 47 are gone from the base case: moving 46 is a mistake of the study, found when
+  // the cases are prepared (each is built, not run) and reported once, at its line in the study,
+  // with the case it first broke; no case runs, so no run.log holds it and no plot is attempted.
+  testing::TempDir dir;
+  const std::string study = dir.write(
+      "tooth.yaml",
+      "name: tooth\ncase: " + sourcePath("scenarios/human_missing_46_47.yaml") +
+          "\nparameters: {dz_mm: [0, 0.1]}\nchanges:\n  output: {vtk_frames: 0}\n"
+          "  edits:\n    - move: {jaw: lower, region: T46, translate_mm: [0, 0, \"${dz_mm}\"]}\n");
+  const testing::CliResult r = testing::runQuern("sweep " + study + " --out " + dir.file("o"), dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("tooth.yaml:7: 'edits.move.region': no part labelled 'T46' on the "
+                               "lower jaw (in case_000: dz_mm = 0"));
+  EXPECT_THAT(r.err, Not(HasSubstr("quern_plot")));
+  EXPECT_THAT(r.out, Not(HasSubstr("Running")));
+  EXPECT_FALSE(std::filesystem::exists(dir.file("o/cases")));
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // quern rehab: find the values of a restoration's free parameters (the vertical offset and tilt of
 // a restored arch, the occlusal heights of crowns) that best restore a target load distribution,
 // with a derivative-free optimiser from NLopt. Every evaluation is a full case run.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -90,6 +91,7 @@ constexpr double kFailedResidual_pp = 100.0;
 struct Context {
   const io::RehabStudy* study;
   Shares target;
+  std::vector<std::string> phases;  // the case's, in order (for balance targets)
   fs::path out;
   std::vector<Evaluation> path;
   std::string failure;
@@ -99,26 +101,48 @@ struct Context {
 constexpr double kUnloaded_pp = 0.01;
 
 // Differences in percentage points over the target's phases and regions (or teeth) that are
-// loaded in the target or in the case: their RMS (the objective) and the largest.
+// loaded in the target or in the case, and each balance's spread beyond its tolerance at each
+// compared phase: their RMS (the objective) and the largest.
 struct Difference {
   double rms_pp = 0;
   double largest_pp = 0;
   std::pair<std::string, std::string> largest_at;  // (phase, region)
 };
 
-Difference difference(const Shares& now, const Shares& target, const io::RehabTarget& t) {
+Difference difference(const Shares& now, const Shares& target, const io::RehabTarget& t,
+                      const std::vector<std::string>& case_phases) {
   Difference d;
   double sum = 0;
   int n = 0;
+  auto compared = [&](const std::string& phase) {
+    return t.phases.empty() || std::find(t.phases.begin(), t.phases.end(), phase) != t.phases.end();
+  };
+  auto share = [&](const std::string& phase, const std::string& region) {
+    auto it = now.find({phase, region});
+    return it == now.end() ? 0.0 : it->second;
+  };
+  for (const std::string& phase : case_phases) {
+    if (!compared(phase)) continue;
+    for (const io::BalanceTarget& b : t.balance) {
+      double lowest = std::numeric_limits<double>::infinity(), highest = -lowest;
+      std::string label;
+      for (const std::string& region : b.regions) {
+        lowest = std::min(lowest, share(phase, region));
+        highest = std::max(highest, share(phase, region));
+        label += (label.empty() ? "" : " vs ") + region;
+      }
+      const double excess_pp = std::max(0.0, highest - lowest - b.within_pct);
+      sum += excess_pp * excess_pp;
+      ++n;
+      if (excess_pp > d.largest_pp) d.largest_pp = excess_pp, d.largest_at = {phase, label};
+    }
+  }
   for (const auto& [key, want] : target) {
-    if (!t.phases.empty() &&
-        std::find(t.phases.begin(), t.phases.end(), key.first) == t.phases.end())
-      continue;
+    if (!compared(key.first)) continue;
     if (!t.regions.empty() &&
         std::find(t.regions.begin(), t.regions.end(), key.second) == t.regions.end())
       continue;
-    auto it = now.find(key);
-    const double have = it == now.end() ? 0.0 : it->second;
+    const double have = share(key.first, key.second);
     // A region (or tooth) unloaded in both says nothing: counting it would dilute the rest.
     if (std::abs(have) < kUnloaded_pp && std::abs(want) < kUnloaded_pp) continue;
     sum += (have - want) * (have - want);
@@ -148,7 +172,7 @@ double objective(unsigned n, const double* x, double*, void* data) {
   try {
     shares =
         runCase(io::makeCase(c.study->cases, values), (c.out / id).string(), c.study->target.teeth);
-    r = difference(shares, c.target, c.study->target).rms_pp;
+    r = difference(shares, c.target, c.study->target, c.phases).rms_pp;
   } catch (const InputError& e) {
     c.failure = id + ": " + e.what();
     throw nlopt::forced_stop();  // a mistake in the study: stop
@@ -168,6 +192,25 @@ double objective(unsigned n, const double* x, double*, void* data) {
   return r;
 }
 
+// The regions (or teeth) an explicit target names must be the case's: a misspelt one would
+// count as unloaded and quietly change what is optimised.
+void checkTargetRegions(const io::RehabStudy& study, const Model& model) {
+  auto known = [&](const std::string& region) {
+    return std::any_of(model.regions.begin(), model.regions.end(),
+                       [&](const RegionModel& r) { return r.name == region; });
+  };
+  const io::RehabTarget& t = study.target;
+  for (const auto& kv : t.shares)
+    if (!known(kv.first))
+      throw InputError(study.file, "target.shares." + kv.first, t.shares_line,
+                       "the case has no region '" + kv.first + "'");
+  for (std::size_t k = 0; k < t.balance.size(); ++k)
+    for (const std::string& region : t.balance[k].regions)
+      if (!known(region))
+        throw InputError(study.file, "target.balance[" + std::to_string(k) + "].regions",
+                         t.balance[k].line, "the case has no region '" + region + "'");
+}
+
 nlopt::algorithm algorithmOf(const std::string& name, std::size_t n) {
   // BOBYQA needs at least two variables; with one, COBYLA takes its place.
   if (name == "direct") return nlopt::GN_DIRECT_L;
@@ -184,13 +227,18 @@ int rehabCommand(const RehabOptions& options) {
   const fs::path out =
       options.out_dir.empty() ? fs::path("runs") / study.name : fs::path(options.out_dir);
   fs::create_directories(out);
-  Context c{&study, {}, out, {}, {}};
+  Context c{&study, {}, {}, out, {}, {}};
 
   io::ParameterValues initial;
   for (const io::RehabParameter& p : study.parameters) initial[p.name] = p.initial;
+  // The case at the start, built but not run: a mistake in the study (an unknown key, a tooth
+  // that is not there, a target region the case has not) fails now, at its line in the study,
+  // not after the target and the first evaluations have run.
+  const io::Scenario probe = io::makeCase(study.cases, initial);
+  checkTargetRegions(study, io::buildModel(probe).model);
+  for (const auto& p : probe.phases) c.phases.push_back(p.name);
   // The target distribution.
-  if (!study.target.shares.empty()) {
-    io::Scenario probe = io::makeCase(study.cases, initial);  // its phases
+  if (!study.target.shares.empty() || !study.target.balance.empty()) {
     for (const auto& [region, share] : study.target.shares)
       for (const auto& p : probe.phases) c.target[{p.name, region}] = share;
   } else if (!study.target.run_dir.empty()) {
@@ -260,7 +308,7 @@ int rehabCommand(const RehabOptions& options) {
   for (std::size_t k = 0; k < c.path.size(); ++k)
     if (c.path[k].failure.empty() && c.path[k].residual_pp <= best)
       best = c.path[k].residual_pp, x = c.path[k].x, best_k = k;
-  const Difference at_best = difference(c.path[best_k].shares, c.target, study.target);
+  const Difference at_best = difference(c.path[best_k].shares, c.target, study.target, c.phases);
 
   nlohmann::json j;
   j["study"] = study.file;

@@ -16,6 +16,7 @@
 
 #include "engine/core/error.h"
 #include "engine/io/csv_writer.h"
+#include "engine/io/model_builder.h"
 #include "engine/io/run_folder.h"
 #include "engine/io/study.h"
 #include "tools/quern/commands.h"
@@ -33,20 +34,42 @@ std::string caseId(std::size_t k) {
   return id;
 }
 
+// Each case built (not run) from the study itself, so that a mistake in it (an unknown key, a
+// tooth that is not there) stops the sweep before any case runs, named at its line in the study
+// rather than in a generated case file or only in a case's run.log.
+void validate(const io::SweepStudy& study, const std::vector<io::ParameterValues>& cases) {
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    try {
+      io::buildModel(io::makeCase(study.cases, cases[k]));
+    } catch (const InputError& e) {
+      std::string values;
+      for (const auto& [name, value] : cases[k]) {
+        char text[96];
+        std::snprintf(text, sizeof text, "%s%s = %g", values.empty() ? "" : ", ", name.c_str(),
+                      value);
+        values += text;
+      }
+      throw InputError(std::string(e.what()) + " (in " + caseId(k) +
+                       (values.empty() ? "" : ": " + values) + "; no case was run)");
+    }
+  }
+}
+
 // Writes each case as a derived scenario file and the index, sweep.json.
 nlohmann::json prepare(const io::SweepStudy& study, const fs::path& out) {
+  const auto cases = study.combinations();
+  validate(study, cases);
   fs::create_directories(out / "cases");
   nlohmann::json index;
   index["name"] = study.name;
   index["study"] = study.file;
   index["parameters"] = study.parameter_names;
-  const auto cases = study.combinations();
   for (std::size_t k = 0; k < cases.size(); ++k) {
     const fs::path dir = out / "cases" / caseId(k);
     fs::create_directories(dir);
     std::ofstream(dir / "scenario.yaml")
         << io::caseYaml(study.cases, cases[k], study.name + "_" + caseId(k));
-    // Parse it now, so that a bad case stops the sweep before anything runs.
+    // Parse it now: the file the case runs from must read as the study's case did.
     io::loadScenario((dir / "scenario.yaml").string());
     index["cases"].push_back(
         {{"id", caseId(k)}, {"dir", fs::absolute(dir).string()}, {"parameters", cases[k]}});
@@ -222,9 +245,13 @@ int sweepCommand(const SweepOptions& options) {
     rc = runLocal(index, options);
   }
   const int collected = collect(out);
-  PlotOptions plot;
-  plot.sweep_dir = out.string();
-  plotCommand(plot);
+  // As with --collect: plots of a sweep whose cases all have results (the plot script would
+  // otherwise add its own error about missing rows to the case's).
+  if (collected == 0) {
+    PlotOptions plot;
+    plot.sweep_dir = out.string();
+    plotCommand(plot);
+  }
   return rc ? rc : collected;
 }
 
