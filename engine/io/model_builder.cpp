@@ -362,7 +362,7 @@ BuiltModel buildModel(const Scenario& s) {
         const Part& p = out.parts.parts[i];
         if (p.jaw != jaw || !matches(jaw == Jaw::kUpper ? ps.upper : ps.lower, p.region)) continue;
         if (!taken_by[i].empty())
-          throw InputError(s.file, "contact.pairs", -1,
+          throw InputError(ps.file, "contact.pairs", ps.line,
                            "part '" + p.name + "' would serve both pairs '" + taken_by[i] +
                                "' and '" + ps.name + "'");
         taken_by[i] = ps.name;
@@ -378,7 +378,7 @@ BuiltModel buildModel(const Scenario& s) {
         names.push_back(p.name);
       }
       if (mesh.triangles.empty())
-        throw InputError(s.file, "contact.pairs", -1,
+        throw InputError(ps.file, "contact.pairs", ps.line,
                          "pair '" + ps.name + "' has no part on the " + jawName(jaw) + " jaw");
       if (jaw == Jaw::kLower) mesh = transformed(mesh, model.X_LW0);
       ContactSurface surface(std::move(mesh), std::move(offsets), std::move(node_label),
@@ -398,7 +398,7 @@ BuiltModel buildModel(const Scenario& s) {
   }
   for (const RegionSettings& r : s.regions)
     if (std::find(labels.begin(), labels.end(), r.name) == labels.end())
-      throw InputError(s.file, "regions." + r.name, -1,
+      throw InputError(r.written.file, "regions." + r.name, r.written.line,
                        "no part carries the label '" + r.name + "'");
 
   // Reported regions: every label in contact (both jaws' atoms of it), then the scenario's unions.
@@ -421,7 +421,8 @@ BuiltModel buildModel(const Scenario& s) {
   for (const ReportRegionSettings& rr : s.report_regions) {
     RegionModel r = region(rr.name, rr.labels);
     if (std::find(r.has_atom.begin(), r.has_atom.end(), 1) == r.has_atom.end())
-      throw InputError(s.file, "report_regions." + rr.name, -1, "no label matches its patterns");
+      throw InputError(rr.written.file, "report_regions." + rr.name, rr.written.line,
+                       "no label matches its patterns");
     std::erase_if(model.regions, [&](const RegionModel& e) { return e.name == rr.name; });
     model.regions.push_back(std::move(r));
   }
@@ -436,7 +437,7 @@ BuiltModel buildModel(const Scenario& s) {
       if (!l) {
         std::string known;
         for (const Landmark& k : out.parts.landmarks) known += (known.empty() ? "" : ", ") + k.name;
-        throw InputError(s.file, "nodes." + n.name + ".at", -1,
+        throw InputError(n.written.file, "nodes." + n.name + ".at", n.written.line,
                          "unknown landmark '" + n.landmark + "' (known: " + known + ")");
       }
       p_W = l->p_W;
@@ -471,7 +472,7 @@ BuiltModel buildModel(const Scenario& s) {
     const double gap = minimumGap(model, model.lower_body.X_WB0, label, kSeatSearch_m);
     if (!std::isfinite(gap))
       throw InputError(
-          s.file, "regions." + r.name + ".seat", -1,
+          r.written.file, "regions." + r.name + ".seat", r.written.line,
           "the two surfaces labelled '" + r.name + "' do not face each other within 10 mm");
     out.seated.push_back({r.name, gap});
     for (SurfaceModel& sm : model.surfaces) {

@@ -310,6 +310,7 @@ void applyFile(YamlMap& root, Scenario& s, const std::string& dir) {
       existing->seat = r.boolean("seat", existing->seat);
       existing->seat_upper_fraction =
           r.number("seat_upper_fraction", existing->seat_upper_fraction, Range::closed(0.0, 1.0));
+      existing->written = {s.file, r.line()};
       if (existing->seat && (existing->offset_upper_m > 0 || existing->offset_lower_m > 0))
         throw r.error("seat", "give either offsets or seat: true, not both");
       r.rejectUnknown();
@@ -328,6 +329,7 @@ void applyFile(YamlMap& root, Scenario& s, const std::string& dir) {
         const YAML::Node item = (*pairs)[i];
         PairSettings pair;
         pair.file = s.file;
+        pair.line = item.Mark().line + 1;
         if (item.IsScalar()) {
           pair.name = item.Scalar();
           pair.upper = pair.lower = {pair.name};
@@ -358,6 +360,7 @@ void applyFile(YamlMap& root, Scenario& s, const std::string& dir) {
       node.name = name;
       node.landmark = n.string("at", "");
       node.p_W = n.vector("point", Dimension::kLength);
+      node.written = {s.file, n.line()};
       if (node.landmark.empty() == !node.p_W.has_value())
         throw n.error("", "a node needs either 'at: <landmark>' or 'point_mm: [x, y, z]'");
       n.rejectUnknown();
@@ -374,7 +377,7 @@ void applyFile(YamlMap& root, Scenario& s, const std::string& dir) {
         throw rr->error(name, "a reported region needs at least one label pattern");
       std::erase_if(s.report_regions,
                     [&](const ReportRegionSettings& e) { return e.name == name; });
-      s.report_regions.push_back({name, labels});
+      s.report_regions.push_back({name, labels, {s.file, kv.second.Mark().line + 1}});
     }
     rr->rejectUnknown();
   }
@@ -547,6 +550,7 @@ Scenario loadChain(const std::string& path, std::vector<std::string>& visiting) 
     } catch (const InputError& e) {
       throw root.error("base", e.what());
     }
+    if (!fs::exists(base_path)) throw root.error("base", base_path + ": scenario file not found");
     s = loadChain(base_path, visiting);
     s.bases.insert(s.bases.begin(), s.file);
   }

@@ -74,6 +74,12 @@ struct MassSettings {
   Mat3 inertia_kg_m2 = Mat3::Zero();  // about the centre of mass, world axes
 };
 
+// Where a setting was written (a derived scenario may take it from its base), for messages.
+struct WrittenAt {
+  std::string file;
+  int line = -1;
+};
+
 struct RegionSettings {
   std::string name;
   double offset_upper_m = 0;
@@ -83,6 +89,7 @@ struct RegionSettings {
   // whose cartilage and disc were not segmented.
   bool seat = false;
   double seat_upper_fraction = 0.5;
+  WrittenAt written{};
 };
 
 enum class ContactMode { kTwoWay, kLowerNodes, kUpperNodes };
@@ -113,11 +120,13 @@ struct PairSettings {
   ContactMode mode = ContactMode::kTwoWay;
   YAML::Node overrides;  // the pair's own keys, applied over the defaults
   std::string file;
+  int line = -1;
 };
 
 struct ReportRegionSettings {
   std::string name;
   std::vector<std::string> labels;  // glob patterns over the part labels
+  WrittenAt written{};
 };
 
 // Teeth that overlap at the start (real scans often do): what a run does about it.
@@ -138,6 +147,7 @@ struct NodeSettings {
   std::string name;
   std::string landmark;     // either a landmark name ...
   std::optional<Vec3> p_W;  // ... or a point
+  WrittenAt written{};
 };
 
 struct SpringSettings {

@@ -218,10 +218,13 @@ TEST(Scenario, BaseLoopIsAnError) {
 
 TEST(Scenario, MissingBaseNamesTheFile) {
   TempDir dir;
-  const InputError e =
-      expectInputError([&] { loadScenario(dir.write("a.yaml", "base: nowhere.yaml\n")); });
-  EXPECT_THAT(e.what(), HasSubstr("nowhere.yaml"));
-  EXPECT_THAT(e.what(), HasSubstr("not found"));
+  const std::string file = dir.write("a.yaml", "name: a\nbase: nowhere.yaml\n");
+  const InputError e = expectInputError([&] { loadScenario(file); });
+  // Named at the key that refers to it, in the file that does.
+  EXPECT_EQ(e.file(), (dir.path() / "a.yaml").string());
+  EXPECT_EQ(e.key(), "base");
+  EXPECT_EQ(e.line(), 2);
+  EXPECT_THAT(e.what(), HasSubstr("nowhere.yaml: scenario file not found"));
 }
 
 TEST(Scenario, YamlSyntaxErrorNamesTheLine) {

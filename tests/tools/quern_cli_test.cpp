@@ -216,6 +216,22 @@ TEST(QuernCli, AValueOutOfRangeIsRejected) {
   EXPECT_THAT(r.err, HasSubstr("out of range"));
 }
 
+TEST(QuernCli, NamesThatMatchNoPartAreNamedAtTheirLine) {
+  testing::TempDir dir;
+  BoxScenario s(dir);
+  std::string file = s.write(s.text("  pairs: [R, Q]\n"));
+  Result r = run("run " + file + " --out " + dir.file("o"), dir);
+  expectOneClearError(r, file, "contact.pairs", 7);
+  EXPECT_THAT(r.err, HasSubstr("pair 'Q' has no part"));
+  // The base text has 12 lines; the mistakes follow it.
+  file = s.write(s.text() + "regions:\n  Q: {offset_mm: 0.1}\n");
+  r = run("run " + file + " --out " + dir.file("o"), dir);
+  expectOneClearError(r, file, "regions.Q", 14);
+  file = s.write(s.text() + "report_regions:\n  both: [X*]\n");
+  r = run("run " + file + " --out " + dir.file("o"), dir);
+  expectOneClearError(r, file, "report_regions.both", 14);
+}
+
 TEST(QuernCli, AMissingMeshNamesTheMeshAndThePartThatReadsIt) {
   testing::TempDir dir;
   BoxScenario s(dir);
