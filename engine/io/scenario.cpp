@@ -59,6 +59,9 @@ LoadLaw LawSettings::resolve(double duration_s) const {
 namespace {
 
 // A path field: expanded and resolved, with any error reported at the field.
+constexpr const char* kMeshUnitNeeded =
+    "a mesh needs the length of one file unit: unit: m, cm, mm or um";
+
 std::string readPath(YamlMap& m, const std::string& key, const std::string& dir) {
   const std::string text = m.requiredString(key);
   try {
@@ -207,6 +210,8 @@ void applyFile(YamlMap& root, Scenario& s, const std::string& dir) {
       part.jaw = readJaw(p, "jaw", "lower");
       part.region = p.requiredString("region");
       part.mesh_path = readPath(p, "mesh", dir);
+      // Mesh files carry no unit: a file in metres read as millimetres is a jaw 1000 times small.
+      if (!p.has("unit")) throw p.error("unit", kMeshUnitNeeded);
       const std::string unit = p.choice("unit", {"m", "cm", "mm", "um"}, "mm");
       part.unit_m = unit == "m" ? 1.0 : unit == "cm" ? 1e-2 : unit == "mm" ? 1e-3 : 1e-6;
       part.closed = p.boolean("closed", true);
@@ -503,6 +508,7 @@ void applyFile(YamlMap& root, Scenario& s, const std::string& dir) {
       part.jaw = readJaw(*add, "jaw", "lower");
       part.region = add->requiredString("region");
       part.mesh_path = readPath(*add, "mesh", dir);
+      if (!add->has("unit")) throw add->error("unit", kMeshUnitNeeded);
       const std::string unit = add->choice("unit", {"m", "cm", "mm", "um"}, "mm");
       part.unit_m = unit == "m" ? 1.0 : unit == "cm" ? 1e-2 : unit == "mm" ? 1e-3 : 1e-6;
       edit.jaw = part.jaw;

@@ -50,7 +50,7 @@ Scenario fullScenario(const TempDir& dir, const std::string& time_yaml) {
   return loadScenario(dir.write(
       "s.yaml",
       "name: full\n"
-      "parts:\n  - {name: a, jaw: upper, region: LDA, mesh: a.stl}\n"
+      "parts:\n  - {name: a, jaw: upper, region: LDA, mesh: a.stl, unit: mm}\n"
       "lower_jaw: {mass_from: given, mass_g: 200, centre_of_mass_mm: [1, 2, 3],\n"
       "            inertia_kg_mm2: [200, 300, 400, 10, 0, -5]}\n"
       "regions: {LJ: {offset_mm: 0.7}}\n"
@@ -63,7 +63,7 @@ Scenario fullScenario(const TempDir& dir, const std::string& time_yaml) {
       "    Fz: {law: table, t_s: [0, 0.2], F_N: [0, 1]}\n"
       "edits:\n  - move: {region: LDA, translate_mm: [0, 0.1, 0], rotate_deg: 1}\n"
       "  - remove: {region: T47}\n"
-      "  - add_part: {name: c, region: T46, mesh: c.stl}\n"
+      "  - add_part: {name: c, region: T46, mesh: c.stl, unit: mm}\n"
       "  - crown: {tooth: T47, height_offset_mm: -0.2, height_from: touch, shape: mirror}\n" +
           time_yaml + "phases:\n  - {name: clench, end_t_dimless: 0.5}\n"));
 }

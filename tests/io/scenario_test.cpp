@@ -104,7 +104,7 @@ TEST(Scenario, MinimalFileTakesItsNameFromTheFile) {
 TEST(Scenario, RelativePathsResolveAgainstTheFileThatNamesThem) {
   TempDir dir;
   dir.write("common/base.yaml",
-            "parts:\n  - {name: upper_LDA, jaw: upper, region: LDA, mesh: meshes/u.stl}\n"
+            "parts:\n  - {name: upper_LDA, jaw: upper, region: LDA, mesh: meshes/u.stl, unit: mm}\n"
             "  - {name: lower_LDA, jaw: lower, region: LDA, mesh: ../scans/l.stl, unit: um}\n");
   const Scenario s = loadScenario(dir.write("studies/child.yaml", "base: ../common/base.yaml\n"));
   ASSERT_EQ(s.parts.size(), 2u);
@@ -121,25 +121,26 @@ TEST(Scenario, MeshPathsExpandEnvironmentVariables) {
   TempDir dir;
   ScopedEnv env("QUERN_TEST_SCANS", (dir.path() / "scans").string().c_str());
   const Scenario s = loadScenario(dir.write(
-      "a/s.yaml", "parts:\n  - {name: p, region: R, mesh: \"${QUERN_TEST_SCANS:-x}/p.stl\"}\n"));
+      "a/s.yaml",
+      "parts:\n  - {name: p, region: R, mesh: \"${QUERN_TEST_SCANS:-x}/p.stl\", unit: mm}\n"));
   EXPECT_EQ(s.parts[0].mesh_path, (dir.path() / "scans/p.stl").string());
 }
 
 TEST(Scenario, ChildOverridesFieldsAndReplacesLists) {
   TempDir dir;
-  dir.write(
-      "base.yaml",
-      "name: base study\n"
-      "time: {duration_s: 0.4, output_interval_ms: 2}\n"
-      "regions: {LDA: {offset_mm: 0.1}, LJ: {offset_upper_mm: 0.7, offset_lower_mm: 0.6}}\n"
-      "parts:\n  - {name: a, region: LDA, mesh: a.stl}\n  - {name: b, region: LJ, mesh: b.stl}\n"
-      "clench:\n  springs:\n    - {node: NC, stiffness_N_per_m: 50000}\n    - {node: NR}\n");
+  dir.write("base.yaml",
+            "name: base study\n"
+            "time: {duration_s: 0.4, output_interval_ms: 2}\n"
+            "regions: {LDA: {offset_mm: 0.1}, LJ: {offset_upper_mm: 0.7, offset_lower_mm: 0.6}}\n"
+            "parts:\n  - {name: a, region: LDA, mesh: a.stl, unit: mm}\n  - {name: b, region: LJ, "
+            "mesh: b.stl, unit: mm}\n"
+            "clench:\n  springs:\n    - {node: NC, stiffness_N_per_m: 50000}\n    - {node: NR}\n");
   const Scenario s =
       loadScenario(dir.write("child.yaml",
                              "base: base.yaml\n"
                              "time: {duration_s: 0.8}\n"
                              "regions: {LDA: {offset_upper_mm: 0.2}}\n"
-                             "parts:\n  - {name: c, region: RDA, mesh: c.stl}\n"
+                             "parts:\n  - {name: c, region: RDA, mesh: c.stl, unit: mm}\n"
                              "clench:\n  springs:\n    - {node: NL, prestrain_mm: 10}\n"));
   EXPECT_EQ(s.name, "child");  // a derived scenario without a name is named after its file
   EXPECT_THAT(s.time.duration_s, IsRelNear(0.8, kRelUnit));
@@ -214,6 +215,15 @@ TEST(Scenario, BaseLoopIsAnError) {
   dir.write("self.yaml", "base: ./self.yaml\n");
   EXPECT_THAT(expectInputError([&] { loadScenario(dir.file("self.yaml")); }).what(),
               HasSubstr("loops"));
+}
+
+TEST(Scenario, AMeshWithoutItsUnitIsAnError) {
+  TempDir dir;
+  const std::string file =
+      dir.write("s.yaml", "name: s\nparts:\n  - {name: a, region: R, mesh: a.stl}\n");
+  const InputError e = expectInputError([&] { loadScenario(file); });
+  EXPECT_EQ(e.key(), "parts[0].unit");
+  EXPECT_EQ(e.line(), 3);
 }
 
 TEST(Scenario, MissingBaseNamesTheFile) {
@@ -403,6 +413,7 @@ TEST(Scenario, PartsSelectSideDepthAndFdiFrame) {
                              "  - name: lower\n"
                              "    region: fdi\n"
                              "    mesh: scans/lower.stl\n"
+                             "    unit: mm\n"
                              "    closed: false\n"
                              "    side: back\n"
                              "    max_depth_mm: 1.5\n"
@@ -442,7 +453,8 @@ TEST(Scenario, PartsSelectSideDepthAndFdiFrame) {
 TEST(Scenario, PartDefaultsSelectNothingSpecial) {
   TempDir dir;
   const PartSettings p =
-      loadScenario(dir.write("s.yaml", "parts:\n  - {name: a, region: R, mesh: a.stl}\n")).parts[0];
+      loadScenario(dir.write("s.yaml", "parts:\n  - {name: a, region: R, mesh: a.stl, unit: mm}\n"))
+          .parts[0];
   EXPECT_FALSE(p.select.any());
   EXPECT_FALSE(p.flip);
   EXPECT_TRUE(p.closed);
@@ -455,10 +467,11 @@ TEST(Scenario, PartDefaultsSelectNothingSpecial) {
 TEST(Scenario, SelectComponentsByWordOrIndexList) {
   TempDir dir;
   auto read = [&](const std::string& components) {
-    return loadScenario(dir.write("c.yaml",
-                                  "parts:\n  - name: a\n    region: R\n    mesh: a.stl\n    "
-                                  "select:\n      components: " +
-                                      components + "\n"))
+    return loadScenario(
+               dir.write("c.yaml",
+                         "parts:\n  - name: a\n    region: R\n    mesh: a.stl\n    unit: mm\n    "
+                         "select:\n      components: " +
+                             components + "\n"))
         .parts[0]
         .select;
   };
@@ -470,14 +483,15 @@ TEST(Scenario, SelectComponentsByWordOrIndexList) {
   EXPECT_TRUE(list.any());
   const InputError e = expectInputError([&] { read("shut"); });
   EXPECT_EQ(e.key(), "parts[0].select.components");
-  EXPECT_EQ(e.line(), 6);
+  EXPECT_EQ(e.line(), 7);
 }
 
 TEST(Scenario, ComponentAndVertexIndicesMustBeWholeNumbers) {
   // Bad input stops with an InputError naming the key and the line (README: exit code 2), not
   // with a YAML conversion exception from the reader.
   TempDir dir;
-  const std::string head = "parts:\n  - name: a\n    region: R\n    mesh: a.stl\n    select:\n";
+  const std::string head =
+      "parts:\n  - name: a\n    region: R\n    mesh: a.stl\n    unit: mm\n    select:\n";
   for (const std::string& bad :
        {std::string("      components: [0, first]\n"), std::string("      vertices: [1, 2.5]\n")}) {
     const std::string path = dir.write("bad.yaml", head + bad);
@@ -487,7 +501,7 @@ TEST(Scenario, ComponentAndVertexIndicesMustBeWholeNumbers) {
     } catch (const InputError& e) {
       EXPECT_EQ(e.file(), path);
       EXPECT_THAT(e.key(), HasSubstr("parts[0].select."));
-      EXPECT_EQ(e.line(), 6);
+      EXPECT_EQ(e.line(), 7);
     } catch (const std::exception& e) {
       ADD_FAILURE() << "not an InputError for '" << bad << "': " << e.what();
     }
@@ -496,10 +510,10 @@ TEST(Scenario, ComponentAndVertexIndicesMustBeWholeNumbers) {
 
 TEST(Scenario, SelectionByNamedGroups) {
   TempDir dir;
-  const Scenario s = loadScenario(
-      dir.write("g.yaml",
-                "parts:\n  - name: a\n    region: LJ\n    mesh: a.obj\n    closed: false\n"
-                "    select: {groups: [\"fossa_L*\", eminence_L]}\n"));
+  const Scenario s = loadScenario(dir.write(
+      "g.yaml",
+      "parts:\n  - name: a\n    region: LJ\n    mesh: a.obj\n    unit: mm\n    closed: false\n"
+      "    select: {groups: [\"fossa_L*\", eminence_L]}\n"));
   ASSERT_EQ(s.parts.size(), 1u);
   EXPECT_EQ(s.parts[0].select.groups, (std::vector<std::string>{"fossa_L*", "eminence_L"}));
   EXPECT_TRUE(s.parts[0].select.any());
@@ -507,7 +521,7 @@ TEST(Scenario, SelectionByNamedGroups) {
 
 TEST(Scenario, SelectionErrorsNameTheirKeys) {
   TempDir dir;
-  const std::string head = "parts:\n  - name: a\n    region: R\n    mesh: a.stl\n";
+  const std::string head = "parts:\n  - name: a\n    region: R\n    mesh: a.stl\n    unit: mm\n";
   {
     const InputError e = expectInputError([&] {
       loadScenario(dir.write("b.yaml", head + "    select:\n      box: {min_mm: [0, 0, 0]}\n"));
@@ -521,7 +535,7 @@ TEST(Scenario, SelectionErrorsNameTheirKeys) {
                                               "{point_mm: [0, 0, 0], normal: [0, 0, 0]}\n"));
     });
     EXPECT_EQ(e.key(), "parts[0].select.half_spaces[0]");
-    EXPECT_EQ(e.line(), 7);
+    EXPECT_EQ(e.line(), 8);
   }
   {
     // A point without its unit.
@@ -550,19 +564,20 @@ TEST(Scenario, FdiDirectionsMustBeNonZeroAndNotParallel) {
   // vector, every tooth gets the same coordinate along it, and the numbering silently puts every
   // tooth on one side (or sorts them in no particular order).
   TempDir dir;
-  const std::string path = dir.write(
-      "z.yaml",
-      "parts:\n  - name: a\n    region: fdi\n    mesh: a.stl\n    fdi: {left: [0, 0, 0]}\n");
+  const std::string path = dir.write("z.yaml",
+                                     "parts:\n  - name: a\n    region: fdi\n    mesh: a.stl\n    "
+                                     "unit: mm\n    fdi: {left: [0, 0, 0]}\n");
   const InputError zero = expectInputError([&] { loadScenario(path); });
   EXPECT_EQ(zero.key(), "parts[0].fdi.left");
-  EXPECT_EQ(zero.line(), 5);
+  EXPECT_EQ(zero.line(), 6);
   // Parallel directions leave the sides undefined.
-  const std::string parallel = dir.write("p.yaml",
-                                         "parts:\n  - name: a\n    region: fdi\n    mesh: a.stl\n  "
-                                         "  fdi: {left: [0, 2, 0], anterior: [0, -1, 0]}\n");
+  const std::string parallel =
+      dir.write("p.yaml",
+                "parts:\n  - name: a\n    region: fdi\n    mesh: a.stl\n    unit: mm\n  "
+                "  fdi: {left: [0, 2, 0], anterior: [0, -1, 0]}\n");
   const InputError same = expectInputError([&] { loadScenario(parallel); });
   EXPECT_THAT(same.key(), HasSubstr("parts[0].fdi."));
-  EXPECT_EQ(same.line(), 5);
+  EXPECT_EQ(same.line(), 6);
 }
 
 TEST(Scenario, ContactPairsInMapFormWithPatterns) {
@@ -822,9 +837,9 @@ TEST(Scenario, EditErrorsNameTheirKeys) {
             }).line(),
             2);
   EXPECT_EQ(expectInputError([&] {
-              loadScenario(dir.write(
-                  "c.yaml",
-                  "edits:\n  - add_part: {name: i, region: T36, mesh: i.stl, closed: false}\n"));
+              loadScenario(dir.write("c.yaml",
+                                     "edits:\n  - add_part: {name: i, region: T36, mesh: i.stl, "
+                                     "closed: false, unit: mm}\n"));
             }).key(),
             "edits[0].add_part.closed");
   EXPECT_EQ(expectInputError([&] {
