@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 
 #include "engine/analysis/occlusion_report.h"
@@ -55,6 +56,73 @@ std::string joined(const std::vector<std::string>& v) {
   std::string s;
   for (const std::string& x : v) s += (s.empty() ? "" : ", ") + x;
   return s.empty() ? "none" : s;
+}
+
+bool hasRegion(const io::RunFolder& run, const std::string& region) {
+  return std::find(run.regions.begin(), run.regions.end(), region) != run.regions.end();
+}
+
+// Every case's regions, so that a region the reference lacks (a tooth it has removed) still gets
+// a row: the reference's order, then the others' new regions; a new tooth goes before the first
+// tooth of higher FDI number, so the teeth stay in the order the runs write them.
+std::vector<std::string> allRegions(const std::vector<io::RunFolder>& runs) {
+  std::vector<std::string> all = runs.front().regions;
+  for (const io::RunFolder& run : runs)
+    for (const std::string& r : run.regions) {
+      if (std::find(all.begin(), all.end(), r) != all.end()) continue;
+      auto at = all.end();
+      if (const std::optional<int> n = toothNumber(r)) {
+        auto last_tooth = all.end();
+        for (auto it = all.begin(); it != all.end(); ++it) {
+          const std::optional<int> m = toothNumber(*it);
+          if (!m) continue;
+          last_tooth = it;
+          if (*m > *n) {
+            at = it;
+            break;
+          }
+        }
+        if (at == all.end() && last_tooth != all.end()) at = last_tooth + 1;
+      }
+      all.insert(at, r);
+    }
+  return all;
+}
+
+// A case's region at a phase end; null when the case lacks the region or the phase.
+const io::RegionAtPhase* regionAt(const io::RunFolder& run, const std::string& phase,
+                                  const std::string& region) {
+  const io::PhaseResult* p = run.phase(phase);
+  if (!p || !hasRegion(run, region) || !p->regions.count(region)) return nullptr;
+  return &p->regions.at(region);
+}
+
+bool inContactAt(const io::RunFolder& run, const std::string& phase, const std::string& region) {
+  const io::RegionAtPhase* x = regionAt(run, phase, region);
+  return x && x->contact_nodes > 0;
+}
+
+// The first output time at which the region has contact nodes; none if never or absent.
+std::optional<double> firstContact_s(const io::RunFolder& run, const std::string& region) {
+  if (!hasRegion(run, region) || !run.nodes_series.count(region)) return std::nullopt;
+  const std::vector<int>& nodes = run.nodes_series.at(region);
+  for (std::size_t k = 0; k < nodes.size() && k < run.times_s.size(); ++k)
+    if (nodes[k] > 0) return run.times_s[k];
+  return std::nullopt;
+}
+
+// Two runs' output times of the same instant agree to resultants.csv's 10 significant digits,
+// far below any output step.
+constexpr double kSameOutputTime_s = 1e-9;
+
+nlohmann::json orNull(const std::optional<double>& x) {
+  return x ? nlohmann::json(*x) : nlohmann::json(nullptr);
+}
+
+std::string seconds(double t) {
+  char s[32];
+  std::snprintf(s, sizeof s, "%.4g s", t);
+  return s;
 }
 
 }  // namespace
@@ -130,58 +198,146 @@ int compareCommand(const CompareOptions& options) {
       md << "\n";
     }
 
+  const std::vector<std::string> regions = allRegions(runs);
+
+  // Contact against the reference: which regions touch at each phase end in the case but not in
+  // the reference (gains) or the other way round (loses), and whose first contact comes at
+  // another time. A region a case lacks has no contact there.
+  std::printf("\nContact against %s (at each phase end, and the first contact)\n",
+              ref.name.c_str());
+  md << "\n## Contact against " << ref.name << "\n\n";
+  for (std::size_t k = 1; k < runs.size(); ++k) {
+    const io::RunFolder& run = runs[k];
+    nlohmann::json jc;
+    std::vector<std::string> missing, extra;
+    for (const std::string& region : regions) {
+      if (hasRegion(ref, region) && !hasRegion(run, region)) missing.push_back(region);
+      if (!hasRegion(ref, region) && hasRegion(run, region)) extra.push_back(region);
+    }
+    jc["missing_regions"] = missing;
+    jc["extra_regions"] = extra;
+    std::printf("  %s\n", run.name.c_str());
+    md << "- **" << run.name << "**";
+    if (!missing.empty()) md << " (without " << joined(missing) << ")";
+    if (!extra.empty()) md << " (with " << joined(extra) << ", which " << ref.name << " lacks)";
+    md << "\n";
+    for (const io::PhaseResult& phase : ref.phases) {
+      std::vector<std::string> gains, loses;
+      for (const std::string& region : regions) {
+        const bool in_ref = inContactAt(ref, phase.name, region),
+                   in_case = inContactAt(run, phase.name, region);
+        if (in_case && !in_ref) gains.push_back(region);
+        if (in_ref && !in_case) loses.push_back(region);
+      }
+      jc["phases"][phase.name] = {{"gains", gains}, {"loses", loses}};
+      std::string line = gains.empty() && loses.empty() ? "no change" : "";
+      if (!gains.empty()) line += "gains " + joined(gains);
+      if (!loses.empty()) line += (line.empty() ? "loses " : "; loses ") + joined(loses);
+      std::printf("    %-22s %s\n", ("end of " + phase.name + ":").c_str(), line.c_str());
+      md << "  - end of " << phase.name << ": " << line << "\n";
+    }
+    std::vector<std::string> first;
+    for (const std::string& region : regions) {
+      const std::optional<double> t_ref = firstContact_s(ref, region),
+                                  t_case = firstContact_s(run, region);
+      std::string change;
+      if (t_case && !t_ref)
+        change = "gains";
+      else if (t_ref && !t_case)
+        change = "loses";
+      else if (t_ref && t_case && *t_case < *t_ref - kSameOutputTime_s)
+        change = "earlier";
+      else if (t_ref && t_case && *t_case > *t_ref + kSameOutputTime_s)
+        change = "later";
+      if (change.empty()) continue;
+      jc["first_contact_s"][region] = {
+          {"change", change}, {"reference_s", orNull(t_ref)}, {"case_s", orNull(t_case)}};
+      std::string item = region + " " + change;
+      if (t_case) item += " at " + seconds(*t_case);
+      if (t_ref) item += (t_case ? " (reference " : " (reference from ") + seconds(*t_ref) + ")";
+      first.push_back(item);
+    }
+    if (!jc.contains("first_contact_s")) jc["first_contact_s"] = nlohmann::json::object();
+    std::printf("    %-22s %s\n",
+                "first contact:", first.empty() ? "as in the reference" : joined(first).c_str());
+    md << "  - first contact: " << (first.empty() ? "as in the reference" : joined(first)) << "\n";
+    j["contact_vs_reference"][run.name] = jc;
+  }
+
   for (const io::PhaseResult& phase : ref.phases) {
     std::printf(
-        "\nPhase %s (shares of the vertical contact force; shifts of the action points against "
-        "%s)\n",
+        "\nPhase %s (shares %% of the vertical contact force; shifts against %s of the action "
+        "point, shift_mm, and of the contact centroid, c_shift_mm; -: absent)\n",
         phase.name.c_str(), ref.name.c_str());
     md << "\n## Phase " << phase.name << "\n\n| region |";
-    for (const io::RunFolder& r : runs) md << " " << r.name << " share % | " << r.name << " F_N |";
-    for (std::size_t k = 1; k < runs.size(); ++k) md << " shift vs " << ref.name << " mm |";
+    for (const io::RunFolder& r : runs)
+      md << " " << r.name << " share % | " << r.name << " F_N | " << r.name << " F_xyz_N |";
+    for (std::size_t k = 1; k < runs.size(); ++k)
+      md << " action point shift vs " << ref.name << " mm | centroid shift vs " << ref.name
+         << " mm |";
     md << "\n|---|";
-    for (std::size_t k = 0; k < 2 * runs.size() + runs.size() - 1; ++k) md << "---|";
+    for (std::size_t k = 0; k < 3 * runs.size() + 2 * (runs.size() - 1); ++k) md << "---|";
     md << "\n";
     std::printf("  %-10s", "region");
     for (const io::RunFolder& r : runs) std::printf(" %14.14s", r.name.c_str());
-    for (std::size_t k = 1; k < runs.size(); ++k) std::printf(" %10s", "shift_mm");
+    for (std::size_t k = 1; k < runs.size(); ++k)
+      std::printf(" %10s %12s", "shift_mm", "c_shift_mm");
     std::printf("\n");
-    for (const std::string& region : ref.regions) {
+    for (const std::string& region : regions) {
       md << "| " << region << " |";
       std::printf("  %-10s", region.c_str());
       nlohmann::json jr;
-      const io::RegionAtPhase* a =
-          phase.regions.count(region) ? &phase.regions.at(region) : nullptr;
+      const io::RegionAtPhase* a = regionAt(ref, phase.name, region);
       for (const io::RunFolder& r : runs) {
-        const io::PhaseResult* p = r.phase(phase.name);
-        const io::RegionAtPhase* x =
-            p && p->regions.count(region) ? &p->regions.at(region) : nullptr;
-        const double share = x ? x->vertical_share_pct : 0.0, force = x ? x->F_N.norm() : 0.0;
+        const io::RegionAtPhase* x = regionAt(r, phase.name, region);
+        if (!x) {
+          jr[r.name] = nullptr;
+          std::printf(" %14s", "-");
+          md << " - | - | - |";
+          continue;
+        }
+        const double share = x->vertical_share_pct, force = x->F_N.norm();
         jr[r.name] = {{"vertical_share_pct", share},
                       {"F_N", force},
-                      {"contact_nodes", x ? x->contact_nodes : 0}};
-        if (x && x->action_point_mm)
+                      {"F_xyz_N", {x->F_N.x(), x->F_N.y(), x->F_N.z()}},
+                      {"contact_nodes", x->contact_nodes}};
+        if (x->action_point_mm)
           jr[r.name]["action_point_mm"] = {x->action_point_mm->x(), x->action_point_mm->y(),
                                            x->action_point_mm->z()};
+        if (x->centroid_mm)
+          jr[r.name]["centroid_mm"] = {x->centroid_mm->x(), x->centroid_mm->y(),
+                                       x->centroid_mm->z()};
         std::printf(" %14.1f", share);
-        char cell[64];
-        std::snprintf(cell, sizeof cell, " %.1f | %.1f |", share, force);
+        char cell[160];
+        std::snprintf(cell, sizeof cell, " %.1f | %.1f | %.1f, %.1f, %.1f |", share, force,
+                      x->F_N.x(), x->F_N.y(), x->F_N.z());
         md << cell;
       }
       for (std::size_t k = 1; k < runs.size(); ++k) {
-        const io::PhaseResult* p = runs[k].phase(phase.name);
-        const io::RegionAtPhase* b =
-            p && p->regions.count(region) ? &p->regions.at(region) : nullptr;
-        if (a && b && a->action_point_mm && b->action_point_mm) {
-          const double shift = (*b->action_point_mm - *a->action_point_mm).norm();
-          jr["shift_mm"][runs[k].name] = shift;
-          std::printf(" %10.2f", shift);
-          char cell[32];
-          std::snprintf(cell, sizeof cell, " %.2f |", shift);
-          md << cell;
-        } else {
-          std::printf(" %10s", "-");
-          md << " - |";
-        }
+        const io::RegionAtPhase* b = regionAt(runs[k], phase.name, region);
+        // The seed's action point (of the central axis, nearest the origin) and, beside it, the
+        // force-weighted contact centroid, whose shift stays meaningful for a long arch.
+        auto shift = [&](const std::optional<Vec3> io::RegionAtPhase::*point,
+                         const char* key) -> std::optional<double> {
+          if (!a || !b || !(a->*point) || !(b->*point)) return std::nullopt;
+          const double d = (*(b->*point) - *(a->*point)).norm();
+          jr[key][runs[k].name] = d;
+          return d;
+        };
+        const std::optional<double> ap = shift(&io::RegionAtPhase::action_point_mm, "shift_mm"),
+                                    cen =
+                                        shift(&io::RegionAtPhase::centroid_mm, "centroid_shift_mm");
+        char cell[64];
+        if (ap)
+          std::printf(" %10.2f", *ap), std::snprintf(cell, sizeof cell, " %.2f |", *ap);
+        else
+          std::printf(" %10s", "-"), std::snprintf(cell, sizeof cell, " - |");
+        md << cell;
+        if (cen)
+          std::printf(" %12.2f", *cen), std::snprintf(cell, sizeof cell, " %.2f |", *cen);
+        else
+          std::printf(" %12s", "-"), std::snprintf(cell, sizeof cell, " - |");
+        md << cell;
       }
       std::printf("\n");
       md << "\n";
