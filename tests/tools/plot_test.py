@@ -204,7 +204,8 @@ def write_run(run_dir, extra_regions=0, steps=200, frame="goat"):
 LOWER_X = [2.7, 8.2, 13.2, 16.8, 19.6, 22.6, 25.2, 27.3]
 CLENCH_WEIGHTS = {1: 0.0, 2: 0.0, 3: 1.0, 4: 3.0, 5: 5.0, 6: 14.0, 7: 13.0, 8: 8.0}   # molars carry most
 # Working side (right) at the end of the excursion: the canine leads, the molars still help.
-EXCURSION_WEIGHTS = {1: 0.0, 2: 0.0, 3: 30.0, 4: 10.0, 5: 8.0, 6: 22.0, 7: 18.0, 8: 12.0}
+# (No tooth at exactly 10 % of the working side, the guiding threshold: 44 has 9 of 99.)
+EXCURSION_WEIGHTS = {1: 0.0, 2: 0.0, 3: 30.0, 4: 9.0, 5: 8.0, 6: 22.0, 7: 18.0, 8: 12.0}
 TEETH_COLUMNS = ["time_s", "tooth_fdi", "jaw", "Fx_N", "Fy_N", "Fz_N", "F_N", "share_pct", "contact_nodes"]
 OCCLUSION_COLUMNS = ["time_s", "jaw", "bite_N", "left_pct", "right_pct", "anterior_pct", "posterior_pct",
                      "cofx_mm", "cofy_mm", "cofz_mm"]
@@ -297,10 +298,12 @@ def write_human_run(run_dir, steps=200):
                                   for n, c in centroids.items()}}
     summary["occlusion"] = {"first_contact": {"tooth": "T36", "time_s": 0.005 * DURATION_S}}
     k_end = [int(np.searchsorted(t, HUMAN_CLENCH_END)), len(t) - 1]
-    guidance = [{"working_side": "left", "guiding_teeth": [36, 37], "kind": "posterior contact",
-                 "canine_pct": 2.3},
-                {"working_side": "right", "guiding_teeth": [43, 44, 45, 46], "kind": "group function",
-                 "canine_pct": 30.0}]
+    # What the engine's rule gives (docs/outputs.md): no sideways motion at the clench's end; at
+    # the excursion's end the right teeth 43, 46, 47, 48 carry over 10 % of that side (44 9 %).
+    guidance = [{"kind": "no excursion", "lateral_mm": 0.0},
+                {"working_side": "right", "guiding_teeth": [43, 46, 47, 48], "balancing_contacts": [],
+                 "kind": "group function", "canine_pct": 100 * 30 / 99, "working_side_pct": 100.0,
+                 "lateral_mm": -3.2}]
     summary["phases"] = [{"name": "clench", "end_s": HUMAN_CLENCH_END * DURATION_S,
                           "end_t_dimless": HUMAN_CLENCH_END, "regions": {}},
                          {"name": "excursion_right", "end_s": DURATION_S, "end_t_dimless": 1.0,
@@ -309,6 +312,7 @@ def write_human_run(run_dir, steps=200):
         phase["teeth"] = {f"T{n}": {"share_pct": float(v[k]), "vertical_N": float(v[k] / 100 * bite[k])}
                           for n, v in shares.items()}
         phase["guidance"] = g
+        phase["snapshot_s"] = float(t[k] * DURATION_S)
     with open(os.path.join(run_dir, "summary.json"), "w") as f:
         json.dump(summary, f, indent=2)
     return run_dir
@@ -432,6 +436,81 @@ def check_orientation(script):
               f"{frame} frame: the lower incisors should be at the top")
 
 
+def map_captions(module, run_dir, times):
+    """The occlusal map's caption under each column (its bottom panels' x labels), and the FDI
+    numbers with a dashed (balancing) and with a bold solid (guiding) ring, per column."""
+    catcher = FigureCatcher()
+    warnings = io.StringIO()
+    with contextlib.redirect_stderr(warnings):
+        module.fig_occlusal_map(module.Run(run_dir), catcher, os.path.join(run_dir, "map.png"), times)
+    fig = catcher.figures[-1]
+    bottom = [ax for ax in fig.axes if ax.get_xlabel()]
+    rings = []
+    lower = [ax for ax in fig.axes if ax.get_title().count("\n") == 1]   # the top row: two-line titles
+    for ax in lower:
+        dashed, bold = set(), set()
+        for patch in ax.patches:
+            if patch.get_fill() or patch.get_linewidth() < 2:
+                continue
+            centre = np.asarray(patch.center)
+            label = min((t for t in ax.texts if t.get_text().isdigit()),
+                        key=lambda t: np.linalg.norm(np.asarray(t.get_position()) - centre))
+            (dashed if patch.get_linestyle() in ("--", "dashed") else bold).add(int(label.get_text()))
+        rings.append((sorted(dashed), sorted(bold)))
+    return [ax.get_xlabel() for ax in bottom], rings, warnings.getvalue()
+
+
+def check_guidance_at_times(script, human, tmp):
+    """The map's guidance is that of the chosen time (the engine's rule on teeth.csv and pose.csv),
+    not of the nearest phase end; without what it needs, the nearest phase end's, said so."""
+    module = load_plot_module(script)
+    # t/T 0.6: the jaw has slid 3.2 mm x smoothstep(1/3) = 0.83 mm right (> 0.1 mm: an
+    # excursion); of the right (working) side 43 carries 14.6 %, 46 27.6, 47 24.5, 48 15.5 (44 7.8,
+    # 45 9.9: below the 10 % threshold); the canine guides with others but carries under half:
+    # group function. Of the whole arch the left 36 carries 11.4 %, 37 10.6 % (38 6.5): balancing
+    # contacts. The nearest phase end (t/T 0.5, the clench) has no excursion at all.
+    captions, rings, warned = map_captions(module, human, [0.6, 0.5])
+    if not check(len(captions) == 2, f"guidance: two captions expected, got {captions}"):
+        return
+    at_06, at_05 = captions
+    check(not warned.strip(), f"guidance: warnings on a consistent run:\n{warned}")
+    check("guidance at t/T 0.60" in at_06 and "end of" not in at_06,
+          f"guidance at t/T 0.6 should be of that time, not of a phase end:\n{at_06}")
+    check("group function, working side right" in at_06 and "guiding teeth 43, 46, 47, 48" in at_06
+          and "balancing contacts 36, 37" in at_06,
+          f"guidance at t/T 0.6: group function on the right (43, 46, 47, 48), balancing 36, 37:\n{at_06}")
+    check("no excursion" in at_05, f"guidance at t/T 0.5 (still a clench): no excursion:\n{at_05}")
+    check(rings and rings[0] == ([36, 37], [43, 46, 47, 48]),
+          f"t/T 0.6: dashed rings on 36, 37 and bold ones on 43, 46, 47, 48: {rings}")
+    check(len(rings) > 1 and rings[1] == ([], []), f"t/T 0.5: no rings without an excursion: {rings}")
+
+    # Without pose.csv (no displacement): the nearest phase end's guidance, labelled as such, and
+    # the chosen time's own split of the lower bite (t/T 0.6: the left teeth 35.8 %).
+    no_pose = os.path.join(tmp, "human_no_pose")
+    shutil.copytree(human, no_pose, ignore=shutil.ignore_patterns("*.png"))
+    os.remove(os.path.join(no_pose, "pose.csv"))
+    captions, _, warned = map_captions(module, no_pose, [0.6])
+    check("nearest phase end" in warned and "pose.csv" in warned,
+          f"guidance without pose.csv: a warning should say why:\n{warned}")
+    check(captions and "guidance at the end of clench, t/T 0.50" in captions[0]
+          and "at t/T 0.60, lower teeth: L 36 | R 64 %" in captions[0],
+          f"guidance without pose.csv: the phase end's, labelled, and the split at 0.6:\n{captions}")
+
+    # A summary.json whose guidance the rule does not reproduce: the same fallback, and a warning.
+    other = os.path.join(tmp, "human_other_guidance")
+    shutil.copytree(human, other, ignore=shutil.ignore_patterns("*.png"))
+    with open(os.path.join(other, "summary.json")) as f:
+        summary = json.load(f)
+    summary["phases"][1]["guidance"]["kind"] = "canine guidance"
+    with open(os.path.join(other, "summary.json"), "w") as f:
+        json.dump(summary, f)
+    captions, _, warned = map_captions(module, other, [0.6])
+    check("summary.json canine guidance" in warned,
+          f"guidance disagreeing with summary.json: a warning should say so:\n{warned}")
+    check(captions and "guidance at the end of" in captions[0],
+          f"guidance disagreeing with summary.json: the phase end's, labelled:\n{captions}")
+
+
 def check_human_run(script, base, tmp):
     human = write_human_run(os.path.join(base, "synthetic_human"))
     map_png = os.path.join(human, "fig_occlusal_map.png")
@@ -445,6 +524,7 @@ def check_human_run(script, base, tmp):
     check_occlusal_map(map_png, "human")
     check("fig_occlusal_map.png" in proc.stdout,
           f"human: the map is not among the files written:\n{proc.stdout}")
+    check_guidance_at_times(script, human, tmp)
 
     # 6. --times: the same region table as before, then a per-tooth table; maps at those times.
     out = os.path.join(base, "synthetic_human_times")

@@ -1174,6 +1174,167 @@ def phase_nearest(run, t_dimless):
     return name, record
 
 
+# The engine's guidance rule (engine/analysis/occlusion_report.h/.cpp, classifyGuidance, and the
+# summary's "no excursion" in engine/io/run_recorder.cpp), for the map's chosen times.
+EXCURSION_MM = 0.1        # kExcursion_m: less sideways motion of the control node is no excursion
+GUIDING_SHARE = 0.10      # kGuidingShare: a guiding tooth carries this part of the working side
+CANINE_DOMINANCE = 0.5    # kCanineDominance: canine guidance when the canine carries half
+
+
+def read_tooth_vertical(run, axis):
+    """{fdi: force along the clench axis [N] per teeth.csv output time} (NaN = no row), or None
+    when teeth.csv lacks the force columns."""
+    path = run.teeth["path"]
+    cols = read_csv_columns(path, TEETH_REQUIRED, JAW_TEXT_COLUMNS)
+    missing = [c for c in ("Fx_N", "Fy_N", "Fz_N") if c not in cols]
+    if missing:
+        warn(f"{path}: no column '{missing[0]}': the map's guidance is the nearest phase end's")
+        return None
+    times = run.teeth["time_s"]
+    k = np.searchsorted(times, cols["time_s"])
+    F = np.vstack([cols["Fx_N"], cols["Fy_N"], cols["Fz_N"]])
+    vertical = np.nan_to_num(axis @ F)
+    fdi = cols["tooth_fdi"].astype(int)
+    out = {}
+    for n in np.unique(fdi):
+        rows = fdi == n
+        out[int(n)] = np.full(len(times), math.nan)
+        out[int(n)][k[rows]] = vertical[rows]
+    return out
+
+
+def lower_left_direction(centroids, axis):
+    """Toward the subject's left: from the mean of the lower right (quadrant 4) crowns' centroids
+    to that of the lower left (3), as leftDirection (which weights by surface nodes); zero without
+    teeth on both sides."""
+    L = [c for n, c in centroids.items() if n // 10 == 3]
+    R = [c for n, c in centroids.items() if n // 10 == 4]
+    if not L or not R:
+        return np.zeros(3)
+    v = np.mean(L, axis=0) - np.mean(R, axis=0)
+    return v / (np.linalg.norm(v) or 1.0)
+
+
+def classify_guidance(vertical, lateral_mm):
+    """classifyGuidance on {fdi: vertical N} (lower teeth used) and the control node's sideways
+    motion [mm] along the subject's left: a dict as summary.json's guidance, with "excursion"
+    (False: the summary writes "no excursion"; the rest then follows the heavier side)."""
+    lower = {n: v for n, v in vertical.items() if n // 10 in (3, 4) and math.isfinite(v)}
+    total = sum(lower.values())
+    g = {"lateral_mm": lateral_mm, "excursion": abs(lateral_mm) >= EXCURSION_MM,
+         "working_side": "", "guiding_teeth": [], "balancing_contacts": [], "kind": "none",
+         "canine_pct": 0.0, "working_side_pct": 0.0}
+    if not total > 0:
+        return g
+    left_pct = 100.0 * sum(v for n, v in lower.items() if n // 10 == 3) / total
+    left = lateral_mm > 0 if abs(lateral_mm) > EXCURSION_MM else left_pct >= 100.0 - left_pct
+    work = 3 if left else 4
+    side = sum(max(0.0, v) for n, v in lower.items() if n // 10 == work)
+    canine = sum(max(0.0, v) for n, v in lower.items() if n // 10 == work and n % 10 == 3)
+    g["working_side"] = "left" if left else "right"
+    g["guiding_teeth"] = sorted(n for n, v in lower.items()
+                                if n // 10 == work and side > 0 and v >= GUIDING_SHARE * side)
+    g["balancing_contacts"] = sorted(n for n, v in lower.items()
+                                     if n // 10 != work and v >= GUIDING_SHARE * total)
+    g["canine_pct"] = 100.0 * canine / side if side > 0 else 0.0
+    g["working_side_pct"] = 100.0 * side / total
+    canine_guides = any(n % 10 == 3 for n in g["guiding_teeth"])
+    if not side > 0:
+        g["kind"] = "none"
+    elif canine >= CANINE_DOMINANCE * side:
+        g["kind"] = "canine guidance"
+    elif canine_guides and len(g["guiding_teeth"]) >= 2:
+        g["kind"] = "group function"
+    else:
+        g["kind"] = "posterior contact"
+    return g
+
+
+class GuidanceAtTimes:
+    """The guidance at any teeth.csv output time, by the engine's rule, from teeth.csv (forces),
+    pose.csv (the control node's displacement) and the crowns' positions. Usable (ok) only when
+    these are there and the rule gives summary.json's guidance at every phase end it reports."""
+
+    def __init__(self, run, centroids):
+        self.ok, self.why = False, ""
+        if run.pose is None or not all(f"dNC{c}_mm" in run.pose for c in "xyz"):
+            self.why = "no control-node displacement (pose.csv dNC*_mm)"
+            return
+        axis = clench_axis(run)
+        self.vertical = read_tooth_vertical(run, axis)
+        if self.vertical is None:
+            self.why = "no tooth forces (teeth.csv Fx_N, Fy_N, Fz_N)"
+            return
+        self.run = run
+        self.left = lower_left_direction(centroids, axis)
+        self.pose_t = run.pose["t_dimless"]
+        self.d = np.vstack([run.pose[f"dNC{c}_mm"] for c in "xyz"])
+        self.ok = True
+        for name, end, record in run.phase_records:
+            expected, at = dig(record, "guidance"), as_float(dig(record, "snapshot_s"))
+            if not isinstance(expected, dict) or at is None or at < 0:
+                continue
+            k = int(np.argmin(np.abs(run.teeth["time_s"] - at)))
+            got = self.at(k)
+            if expected.get("kind") == "no excursion":
+                same = not got["excursion"]
+            else:   # older engines classified still phases too: by the heavier side
+                same = (got["kind"] == expected.get("kind")
+                        and got["working_side"] == expected.get("working_side", got["working_side"])
+                        and got["guiding_teeth"] == sorted(int(n) for n in expected.get("guiding_teeth") or []))
+            if not same:
+                self.ok = False
+                self.why = (f"the engine's rule on teeth.csv and pose.csv gives {got['kind']} "
+                            f"(working side {got['working_side'] or '-'}, guiding teeth "
+                            f"{fdi_list(got['guiding_teeth']) or '-'}) at the end of {name}, "
+                            f"summary.json {expected.get('kind')}")
+                return
+
+    def at(self, k):
+        """The guidance at teeth.csv output time k."""
+        t = self.run.teeth["t_dimless"][k]
+        i = int(np.argmin(np.abs(self.pose_t - t)))
+        d = np.nan_to_num(self.d[:, i])
+        return classify_guidance({n: v[k] for n, v in self.vertical.items()}, float(self.left @ d))
+
+
+def guidance_at_text(t_dimless, g):
+    """A few short lines on the guidance at a chosen time (classify_guidance's dict)."""
+    head = f"guidance at t/T {t_dimless:.2f}:"
+    if not g["excursion"]:
+        return "\n".join([head, f"no excursion (the jaw moved {abs(g['lateral_mm']):.2f} mm sideways, "
+                                f"< {EXCURSION_MM:g} mm)"])
+    if g["kind"] != "none":
+        lines = [head, f"{g['kind']}, working side {g['working_side']}"]
+    elif g["working_side"]:   # the jaw moved to a side whose teeth do not touch
+        lines = [head, f"none: no contact on the working side ({g['working_side']})"]
+    else:
+        lines = [head, "none: no bite"]
+    more = []
+    if g["guiding_teeth"]:
+        more.append(f"guiding teeth {fdi_list(g['guiding_teeth'])}")
+    if g["working_side_pct"] > 0:
+        more.append(f"canine {g['canine_pct']:.0f} % of the working side")
+    if more:
+        lines.append(" · ".join(more))
+    if g["working_side"]:
+        lines.append(f"working side {g['working_side_pct']:.0f} % of the bite"
+                     + (f" · balancing contacts {fdi_list(g['balancing_contacts'])}"
+                        if g["balancing_contacts"] else " · no balancing contacts"))
+    return "\n".join(lines)
+
+
+def split_text(shares):
+    """'L 2 | R 98 % · ant 0 | post 100 %' of the lower teeth's shares at one time (teeth.csv)."""
+    v = {n: max(x, 0.0) for n, x in shares.items() if n // 10 in (3, 4) and math.isfinite(x)}
+    total = sum(v.values())
+    if not total > 0:
+        return "lower teeth: no contact"
+    left = 100.0 * sum(x for n, x in v.items() if n // 10 == 3) / total
+    front = 100.0 * sum(x for n, x in v.items() if n % 10 <= 3) / total
+    return f"lower teeth: L {left:.0f} | R {100 - left:.0f} % · ant {front:.0f} | post {100 - front:.0f} %"
+
+
 def guidance_text(name, end, guidance):
     """Two short lines on a phase's guidance (summary.json), and the guiding teeth."""
     if not isinstance(guidance, dict):
@@ -1182,8 +1343,8 @@ def guidance_text(name, end, guidance):
     kind = str(guidance.get("kind") or "none")
     side = guidance.get("working_side")
     canine = as_float(guidance.get("canine_pct"))
-    when = f"end of {name.replace('_', ' ')}" + (f", t/T {end:.2f}" if end is not None else "")
-    lines = [f"guidance ({when}):", kind + (f", working side {side}" if side and kind != "none" else "")]
+    when = f"at the end of {name.replace('_', ' ')}" + (f", t/T {end:.2f}" if end is not None else "")
+    lines = [f"guidance {when}:", kind + (f", working side {side}" if side and kind != "none" else "")]
     more = ([f"guiding teeth {fdi_list(teeth)}"] if teeth else []) + \
            ([f"canines {canine:.0f} %"] if canine is not None else [])
     if more:
@@ -1264,6 +1425,12 @@ def fig_occlusal_map(run, plt, out_path, requested):
 
     chosen = map_times(run, requested)
     shares = {k: {n: s[k] for n, s in teeth["share"].items()} for k, _ in chosen}
+    # The guidance at each chosen time by the engine's rule; where that cannot be had (or does not
+    # reproduce summary.json's at the phase ends), the nearest phase end's, labelled as such, with
+    # the chosen time's own split of the bite.
+    guidance = GuidanceAtTimes(run, centroids)
+    if not guidance.ok and run.phase_records:
+        warn(f"{teeth['path']}: the map shows the guidance at the nearest phase end: {guidance.why}")
     top = max([v for d in shares.values() for v in d.values() if math.isfinite(v)] + [0.0])
     norm = Normalize(0.0, max(10.0, 10.0 * math.ceil(top / 10.0)))
     cmap = plt.get_cmap("turbo")
@@ -1293,9 +1460,17 @@ def fig_occlusal_map(run, plt, out_path, requested):
     all_axes = []
     for c, (k, phase) in enumerate(chosen):
         t_dimless, time_s = teeth["t_dimless"][k], teeth["time_s"][k]
-        guide_phase, record = phase_nearest(run, t_dimless)
-        guide, guiding = guidance_text(guide_phase, run.phase_end(guide_phase), dig(record, "guidance")) \
-            if record else (None, [])
+        balancing = []
+        if guidance.ok:
+            g = guidance.at(k)
+            guide = guidance_at_text(t_dimless, g)
+            guiding, balancing = (g["guiding_teeth"], g["balancing_contacts"]) if g["excursion"] else ([], [])
+        else:
+            guide_phase, record = phase_nearest(run, t_dimless)
+            guide, guiding = guidance_text(guide_phase, run.phase_end(guide_phase), dig(record, "guidance")) \
+                if record else (None, [])
+            if guide:
+                guide += f"\nat t/T {t_dimless:.2f}, {split_text(shares[k])}"
         phase = phase or next((name for name, end in run.phases if abs(end - t_dimless) < 2e-3), None)
         when = f"t/T = {t_dimless:.2f}  ({time_s:.3g} s)"
         if phase:
@@ -1331,9 +1506,9 @@ def fig_occlusal_map(run, plt, out_path, requested):
                 ax.add_patch(Circle(xy[m], r, facecolor=cmap(norm(v)), edgecolor="0.15", lw=0.6,
                                     alpha=0.9, zorder=3))
             for m in ns:
-                ring = m in guiding
+                ring = m in guiding or m in balancing
                 ax.add_patch(Circle(xy[m], r_tooth, fill=False, edgecolor="k" if ring else "0.55",
-                                    lw=2.2 if ring else 0.9, zorder=4))
+                                    lw=2.2 if ring else 0.9, ls="--" if m in balancing else "-", zorder=4))
                 v = values[m]
                 r = max(r_full * math.sqrt(v / 100.0), r_tooth) if math.isfinite(v) and v > 0 else r_tooth
                 ax.text(*(xy[m] + normals[m] * (r + 0.75 * r_tooth)), str(m), ha="center", va="center",
@@ -1358,7 +1533,8 @@ def fig_occlusal_map(run, plt, out_path, requested):
     first = (f"; first contact {first.get('tooth')} at {as_float(first.get('time_s')):.3g} s"
              if isinstance(first, dict) and as_float(first.get("time_s")) is not None else "")
     key = ("incisors up, subject's right on the left · disc area and colour: the tooth's share "
-           "(teeth.csv) · hollow: no contact · bold ring: guiding tooth · ×: centre of force "
+           "(teeth.csv) · hollow: no contact · bold ring: guiding tooth, dashed: balancing contact · "
+           "×: centre of force "
            "(occlusion.csv), grey: its path over the run")
     fig.suptitle(f"{run.name}: per-tooth share of the bite, occlusal view (virtual T-Scan){first}\n"
                  + textwrap.fill(key, int(13 * fig.get_figwidth())), fontsize=10.5)
