@@ -111,9 +111,8 @@ TEST(FunctionalSurface, UpperNodesUnderThePatch) {
 
 TEST(FunctionalSurface, OverlappingSurfacesAreFunctional) {
   // "whose gap to the same region on the other jaw, past the offsets, is under band_m": a node
-  // 3 mm inside the antagonist has a gap of -3 mm, under any band. (The BVH query is cut off at
-  // band + offsets, so such a node is not found at all; the same pattern as the candidate list,
-  // see UNIT_TEST_FINDINGS.md.)
+  // 3 mm inside the antagonist has a gap of -3 mm, under any band, although a BVH query cut off
+  // at band + offsets would not find it (as CandidateList.DeeplyPenetratingNodesAreListed).
   const Model m = model(patch(true), -3.0 * kMm);
   EXPECT_EQ(functionalNodes(m, Jaw::kLower, {"R"}, 2.0 * kMm).size(), 36u);
 }
