@@ -93,7 +93,10 @@ TEST_F(GoatStudy, LoweredArchAtFirstLeavesThreeContactZones) {
 }
 
 TEST_F(GoatStudy, LoweredArchThenBalancesTheJoints) {
-  // Seed: "In both joints forces of approximately equal magnitude are established": within 20 %.
+  // Seed: "In both joints forces of approximately equal magnitude are established". It gives no
+  // figure; its own healthy static clench, which it reads as balanced left and right, has the
+  // joints at 32 % and 36 % of the vertical load, 12 % of their mean apart. "Approximately equal"
+  // is taken as within 20 % of the mean (the lowered case here: 231 N and 274 N, 17 % apart).
   const io::PhaseSnapshot& p = lowered_.phase("static_clench");
   const double lj = region(p, "LJ").axis.F.norm(), rj = region(p, "RJ").axis.F.norm();
   EXPECT_LE(std::abs(lj - rj), 0.20 * 0.5 * (lj + rj)) << "LJ " << lj << " N, RJ " << rj << " N";

@@ -316,7 +316,7 @@ TEST(GoatJaw, UpperBuccalTuberclesLieThreeToFiveAndAHalfMillimetresBelowLingual)
       const double drop = lingual.y() - buccal.y();
       // Seed: "the cheek tubers of upper molars are up to 5 mm lower than the lingual tubers".
       EXPECT_GE(drop, 3.0 * kMillimetre) << side << " " << t.name;
-      EXPECT_LE(drop, 5.5 * kMillimetre) << side << " " << t.name;
+      EXPECT_LE(drop, 5.0 * kMillimetre) << side << " " << t.name;
       RecordProperty(std::string(side) + "_" + t.name + "_buccal_drop_mm",
                      std::to_string(drop / kMillimetre));
     }
