@@ -1,9 +1,11 @@
 // Undamped, frictionless motion of a block on penalty contact under a constant load is
 // conservative: kinetic + penalty + load potential energy must stay constant. Semi-implicit
 // Euler conserves a nearby energy exactly; the true energy then oscillates with relative
-// amplitude about omega dt / 2, with no drift. With omega dt = 1e-3 the bound 0.1 % over 1e5
-// steps tests that nothing in the force path (contact, loads, Bullet's integration) adds or
-// removes energy.
+// amplitude about omega dt / 2 of the oscillation's energy, with no drift. With omega dt = 1e-3
+// the bound 0.1 % of the oscillation's energy (twice that amplitude) over 1e5 steps tests that
+// nothing in the force path (contact, loads, Bullet's integration) adds or removes energy. The
+// oscillation's energy, not the total, is the scale: the total also holds the static penalty
+// energy of the resting block, about ten times larger here, which would hide a drift.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -61,13 +63,18 @@ TEST(Energy, UndampedContactConservesEnergy) {
     const double load_potential = -load_W.dot(sim.X_WL() * p_LC - p_WC0);
     return sim.kineticEnergy_J() + sim.contactEnergy_J() + load_potential;
   };
+  // The block starts at its rest pose, where the potential is least: the oscillation's energy
+  // is the kinetic energy it is given.
+  const double e_oscillation = sim.kineticEnergy_J();
   const double e0 = energy();
   double worst = 0;
   while (sim.stepIndex() < kSteps) {
     sim.step();
-    if (sim.stepIndex() % 100 == 0) worst = std::max(worst, std::abs(energy() - e0) / e0);
+    if (sim.stepIndex() % 100 == 0)
+      worst = std::max(worst, std::abs(energy() - e0) / e_oscillation);
   }
   EXPECT_LT(worst, 1e-3);
+  RecordProperty("worst_relative_to_oscillation", std::to_string(worst));
 }
 
 }  // namespace
