@@ -169,6 +169,8 @@ TEST(QuernCli, InfoPrintsTheEffectiveScenarioAfterAllChanges) {
   const Result r = run("info " + derived, dir);
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_THAT(r.out, HasSubstr("derived from"));
+  EXPECT_THAT(r.out, HasSubstr("settings changed against"));
+  EXPECT_THAT(r.out, HasSubstr("mu: 0.02 -> 0.05"));  // the base's friction and the derived one
   EXPECT_THAT(r.out, HasSubstr("changes, in order:"));
   EXPECT_THAT(r.out, HasSubstr("\"translate_mm\":[0.0,-4.0,0.0]"));
   EXPECT_THAT(r.out, HasSubstr("Effective scenario"));

@@ -28,6 +28,27 @@ void printSphere(const char* label, const SphereFit& f) {
       f.rms_residual_m * kMm, f.points);
 }
 
+// The effective settings a derived scenario changes against its base (edits are listed apart).
+void printChangedKeys(const nlohmann::json& base, const nlohmann::json& derived,
+                      const std::string& base_file) {
+  const nlohmann::json from = base.flatten(), to = derived.flatten();
+  auto shown = [](const std::string& key) {
+    return key.rfind("/edits", 0) != 0 && key != "/name" && key != "/file" &&
+           key.rfind("/bases", 0) != 0;
+  };
+  std::vector<std::string> lines;
+  for (const auto& [key, value] : to.items())
+    if (shown(key) && (!from.contains(key) || from[key] != value))
+      lines.push_back(key + ": " + (from.contains(key) ? from[key].dump() : "(not set)") + " -> " +
+                      value.dump());
+  for (const auto& [key, value] : from.items())
+    if (shown(key) && !to.contains(key))
+      lines.push_back(key + ": " + value.dump() + " -> (removed)");
+  if (lines.empty()) return;
+  std::printf("  settings changed against %s:\n", base_file.c_str());
+  for (const std::string& l : lines) std::printf("    %s\n", l.c_str());
+}
+
 }  // namespace
 
 int infoCommand(const std::string& path) {
@@ -37,6 +58,8 @@ int infoCommand(const std::string& path) {
   std::printf("Scenario %s (%s)\n", scenario.name.c_str(), scenario.file.c_str());
   for (const std::string& b : scenario.bases) std::printf("  derived from %s\n", b.c_str());
   const nlohmann::json effective = io::toJson(scenario);
+  if (!scenario.bases.empty())
+    printChangedKeys(io::toJson(io::loadScenario(scenario.bases[0])), effective, scenario.bases[0]);
   if (effective.contains("edits")) {
     std::printf("  changes, in order:\n");
     for (const nlohmann::json& e : effective["edits"]) std::printf("    %s\n", e.dump().c_str());
