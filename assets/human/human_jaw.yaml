@@ -7,12 +7,12 @@
 # length 87, width 117, height 71 mm), placed like F1 (a 35-year-old male, CT).
 #
 # What it produces (measured with this recipe; checked by tests/tools/human_jaw_test.cpp):
-#   edge 0.5 mm: 28,430 nodes, 56,716 triangles (crowns 16,922 nodes, joints 11,508); F1's meshes:
+#   edge 0.5 mm: 28,576 nodes, 57,008 triangles (crowns 16,922 nodes, joints 11,654); F1's meshes:
 #                27,205 + 17,992 triangles. Generated in 0.04-0.09 s (Release build, 2 cores)
-#   edge 1.0 mm:  8,672 nodes, 17,200 triangles;  edge 0.25 mm: 110,670 nodes, 221,196 triangles, ~0.9 s
+#   edge 1.0 mm:  8,672 nodes, 17,200 triangles;  edge 0.25 mm: 110,892 nodes, 221,640 triangles, ~0.9 s
 #   size: 87.0 x 117.0 x 71.0 mm (the scaling factors are 1.0000); landmarks near F1: incisal point
 #   (0, -48.3, 44.8), condyle tops z 84.1, bite points (+-23.0, -21.7, 45.9) (F1 +-24.8, -20.4,
-#   47.0), condyle-head centres (+-48.8, 33.2, 79.6) (F1's TMJ points +-51.8, 31.5, 79.6)
+#   47.0), condyle-head centres (+-48.9, 33.2, 79.3) (F1's TMJ points +-51.8, 31.5, 79.6)
 #   lower occlusal nodes' least-squares sphere: centre (0, -32.4, 143.6) mm, radius 101.8 mm
 #   (rms under 1 mm; edge 1.0: 100.5 mm); curve of Spee 2.3 mm deep (first molar below the chord from
 #   the canine tip to the third molar); lower molars' buccal cusps above the lingual ones (Wilson)
@@ -22,16 +22,21 @@
 #   lower buccal cusps and upper palatal cusps in the opposing fossae (upper M1's mesiopalatal
 #   cusp in the lower M1's central fossa); upper crowns seated 0.5-3.3 mm from their designed
 #   heights, no lower crown needed to rise
-#   joints: condyle tops exactly 1.000 mm from the fossa roofs, common normal vertical (1.4 deg
-#   for the facets); occlusal plane (incisal point, lower M1 mesiobuccal cusps) 3.1 deg to x-y;
-#   eminence posterior slope 31.1 deg to it (34.3 deg to x-y; F1: 25-30 deg); the left condyle
-#   moved 4 mm forward and 1 mm medially has to descend 2.0 mm to keep the joint gap
+#   joints: condyle poles exactly 1.000 mm from the fossa roofs, the common normal there 11 deg
+#   from vertical toward the midline (1.6 deg off it for the facets); occlusal plane (incisal
+#   point, lower M1 mesiobuccal cusps) 3.1 deg to x-y; eminence posterior slope 30.3 deg to it
+#   (33.4 deg to x-y; F1: 25-30 deg; 31.1 deg with upright condyles); the left condyle moved 4 mm
+#   forward and 1 mm medially has to descend 2.2 mm to keep the joint gap
+#   quern info's sphere fits (nodes within 2 mm of the antagonist): articular (LJ+RJ lower)
+#   centre (0, 37.5, 347.3) mm, radius 270 mm (F1: (0.1, 16.0, 342.5), 267 mm; upright condyles:
+#   a near-plane centred 4.4 m below); Monson (lower teeth + condyles) (0, -36.1, 152.6) mm,
+#   110 mm; lower teeth alone (0, -34.2, 155.6) mm, 113 mm
 #   Table 5 subjects (below): closed, in centric occlusion, joint gap 1.000 mm, size within
-#   0.05 mm; scaling steepens what it stretches vertically: eminence slopes 39 / 35 / 46 / 40 deg,
+#   0.05 mm; scaling steepens what it stretches vertically: eminence slopes 39 / 34 / 45 / 40 deg,
 #   least-squares occlusal spheres (now ellipsoids) of radius 64 / 89 / 53 / 66 mm
 #
 # Subjects of the seed's Table 5 (the seed scaled its mesh in the three directions; so does this
-# generator, about the midpoint of the condyle-head centres (0, 33.2, 79.6) mm; the rest pose,
+# generator, about the midpoint of the condyle-head centres (0, 33.2, 79.3) mm; the rest pose,
 # joint_gap and anterior_clearance are then set again on the scaled meshes). As overrides:
 #   subject 1 (28 F): {length_mm: 60, width_mm: 106, height_mm: 69}
 #   subject 2 (42 M): {length_mm: 86, width_mm: 122, height_mm: 83}
@@ -100,13 +105,21 @@ edge_rounding_mm: 0.5      # incisal edges and canine tips rounded over ~0.5 mm 
 anterior_clearance_mm: 0.3 # incisors and canines 0.3 mm apart vertically in centric occlusion (normal 0.1-0.5 mm)
 
 # --- temporomandibular joints ----------------------------------------------------------------
-condyle_centre_x_mm: 48.755 # head centres: lateral poles at +-58.5 mm, the seed's 117 mm width (F1: 117.7 mm)
+condyle_centre_x_mm: 48.896 # head centres (of the tilted condyles): lateral borders at +-58.5 mm, the seed's 117 mm width (F1: 117.7 mm)
 condyle_centre_y_mm: 33.22 # F1 head 27.0-38.7 mm antero-posteriorly; posterior border 38.7 (F1 38.9)
-condyle_top_z_mm: 84.1     # F1 condyle tops z = 84.1
+condyle_top_z_mm: 84.1     # F1 condyle tops z = 84.1 (the tilted condyle's highest point; its pole is 0.4 mm lower)
 condyle_mediolateral_mm: 20      # adult condylar head 18-22 mm medio-laterally ...
 condyle_anteroposterior_mm: 10   # ... by 8-10 mm antero-posteriorly
 condyle_vertical_mm: 9     # ellipsoid 9 mm tall: top radii 22 mm along the axis, 5.6 mm across it
 condyle_axis_angle_deg: 15 # long axes 10-20 deg from the transverse, meeting behind the condyles
+condyle_frontal_tilt_deg: 11 # condyle and fossa turned together about the antero-posterior axis through
+                           # the pole: the articular surfaces face medially (superior surface inclined toward
+                           # the midline in the frontal plane), so the two joints' normals meet above the jaw.
+                           # F1: the functional condyle patches (nodes within 2 mm of the fossae, as quern
+                           # info selects them, tests/validation/human_f1_clench.yaml) have area-weighted
+                           # mean normals 11.7 deg (left) and 10.6 deg (right) from vertical toward the
+                           # midline; their sphere fit (centre z 342.5 mm over patches at |x| 49.7, z 80.6)
+                           # gives atan(49.7 / 261.9) = 10.7 deg
 joint_gap_mm: 1.0          # cartilage 2 x 0.5 mm, applied by the engine as offsets on both surfaces
 eminence_slope_deg: 30     # posterior slope of the eminence to the occlusal plane (25-40 deg; ~35 deg to F1's x-y plane)
 eminence_height_mm: 7      # fossa roof 6-8 mm above the eminence crest

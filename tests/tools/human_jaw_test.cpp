@@ -17,15 +17,19 @@
 #include <optional>
 #include <regex>
 
+#include "engine/analysis/functional_surface.h"
 #include "engine/core/error.h"
 #include "engine/core/tolerances.h"
 #include "engine/core/units.h"
 #include "engine/geometry/mesh_topology.h"
 #include "engine/geometry/point_triangle.h"
 #include "engine/geometry/sphere_fit.h"
+#include "engine/io/model_builder.h"
 #include "tests/support/expect_error.h"
 #include "tests/support/temp_dir.h"
 #include "tools/generators/human_jaw_recipe.h"
+#include "tools/generators/human_joint.h"
+#include "tools/generators/registry.h"
 
 namespace quern::generators {
 namespace {
@@ -522,9 +526,9 @@ TEST(HumanJaw, LowerOcclusalSurfaceLiesOnAMonsonSphereAboveTheArch) {
     const std::vector<Vec3> nodes = lowerOcclusalNodes(*jaw);
     const SphereFit s = fitSphere(nodes);
     ASSERT_TRUE(s.valid);
-    // Monson: a sphere of about 4 inches; the brief's band 80-120 mm.
-    EXPECT_GE(s.radius_m, 80.0 * mm);
-    EXPECT_LE(s.radius_m, 120.0 * mm);
+    // Monson: a sphere of about 4 inches; adults 90-110 mm (the recipe's band).
+    EXPECT_GE(s.radius_m, 90.0 * mm);
+    EXPECT_LE(s.radius_m, 110.0 * mm);
     // In the midsagittal plane (symmetric node set: round-off only) ...
     EXPECT_NEAR(s.centre.x(), 0.0, 1.0 * kMicrometre);
     // ... above the occlusal surface and over the arch, between incisors and last molars.
@@ -585,7 +589,12 @@ TEST(HumanJaw, CurveOfSpeeIsConcaveUpAndCurveOfWilsonTiltsTheMolarsLingually) {
 
 TEST(HumanJaw, CondylesAreTwentyByTenMillimetresWithAxesTurnedTowardTheMidlinePosteriorly) {
   const HumanJawRecipe r = assetRecipe();
-  const TriMesh& c = part(defaultJaw(), "lower_LJ").mesh_W;
+  // Measured in the plane across the articular normal: the condyle turned back by its frontal
+  // tilt about the y axis (the seat's normal checks the tilt itself, expectJointGap).
+  TriMesh c = part(defaultJaw(), "lower_LJ").mesh_W;
+  const Mat3 untilt =
+      Eigen::AngleAxisd(r.condyle_frontal_tilt_rad, Vec3::UnitY()).toRotationMatrix();
+  for (Vec3& v : c.vertices) v = untilt * v;
   // The plan diameter and its direction: the widest projection over directions 0.05 deg apart.
   double best = 0.0, best_angle = 0.0;
   for (int k = 0; k < 3600; ++k) {
@@ -636,26 +645,41 @@ JointAtRest jointAtRest(const PartSet& jaw, const std::string& side) {
   return j;
 }
 
+// The articular normal at the seat of the left (LJ) or right joint: e_z turned toward the midline
+// by the recipe's frontal tilt, then through the subject's scaling (normals scale by 1 / factor).
+Vec3 articularNormal(const HumanJawRecipe& r, const char* side) {
+  const HumanJawLayout l = humanJawLayout(r);
+  const double medial = std::string(side) == "LJ" ? -1.0 : 1.0;
+  const Vec3 n(medial * std::sin(r.condyle_frontal_tilt_rad), 0.0,
+               std::cos(r.condyle_frontal_tilt_rad));
+  return n.cwiseQuotient(l.factor).normalized();
+}
+
 void expectJointGap(const PartSet& jaw, const HumanJawRecipe& r) {
   const double joint_gap_m = r.joint_gap_m, edge_m = r.edge_m;
   const HumanJawLayout l = humanJawLayout(r);
   const double s = std::min(l.factor.x(), l.factor.y());
   const double roof_radius_m = r.fossa_anteroposterior_radius_m * s * s / l.factor.z();
+  const Vec3 pole_LJ = l.apply(leftJointFrame(r).pole());
   for (const char* side : {"LJ", "RJ"}) {
     const JointAtRest j = jointAtRest(jaw, side);
     // Exactly joint_gap: the generator moved the roof to it; 1 um (1/10 of a relevant
     // penetration) allows for nothing but round-off.
     EXPECT_NEAR(j.seat.distance, joint_gap_m, 1.0 * kMicrometre) << side;
-    // The seat is the condyle's top and the common normal there is vertical (a vertical clench
-    // loads the joint straight), but for the facets: the closest facet of a roof of curvature
-    // radius rho, gridded at the edge h, tilts by up to ~h / rho (rho: the smaller radius,
-    // across the condyle's axis, after scaling).
+    // The seat is the condyle's pole and the common normal there the articular normal, turned
+    // toward the midline by the frontal tilt (a clench loads the joint along it), but for the
+    // facets: the closest facet of a roof of curvature radius rho, gridded at the edge h, tilts by
+    // up to ~h / rho (rho: the smaller radius, across the condyle's axis, after scaling).
     const Vec3 n = (j.seat.to - j.seat.from).normalized();
-    EXPECT_LT(std::acos(std::min(n.z(), 1.0)), std::atan(edge_m / roof_radius_m)) << side;
-    EXPECT_NEAR(j.seat.from.z(),
-                boundingBox(part(jaw, std::string("lower_") + side).mesh_W).max.z(),
-                1.0 * kMicrometre)
-        << side;
+    const Vec3 expected = articularNormal(r, side);
+    EXPECT_LT(std::acos(std::min(n.dot(expected), 1.0)), std::atan(edge_m / roof_radius_m)) << side;
+    // The pole is a node and, unscaled, the seat (1 um: round-off). Scaling turns normals by
+    // 1 / factor but moves points by factor, so on a stretched subject (factors beyond 1 %) the
+    // closest pair may be a neighbouring node: within 1.5 edges (a diagonal one is sqrt(2) away).
+    const Vec3 pole =
+        std::string(side) == "LJ" ? pole_LJ : Vec3(-pole_LJ.x(), pole_LJ.y(), pole_LJ.z());
+    const bool stretched = (l.factor - Vec3::Ones()).cwiseAbs().maxCoeff() > 0.01;
+    EXPECT_LT((j.seat.from - pole).norm(), stretched ? 1.5 * edge_m : 1.0 * kMicrometre) << side;
     EXPECT_LT((j.seat.from - landmark(jaw, std::string(side) + "_seat")).norm(), 0.05 * mm);
   }
 }
@@ -665,10 +689,13 @@ TEST(HumanJaw, JointSurfacesAreJointGapApartAtTheSeat) {
   HumanJawRecipe coarse = assetRecipe();
   coarse.edge_m = 1.0 * mm;
   expectJointGap(coarseJaw(), coarse);
-  // Another gap: the rest pose is computed, not assumed; and every scaled subject.
+  // Another gap: the rest pose is computed, not assumed; no tilt; and every scaled subject.
   HumanJawRecipe r = assetRecipe();
   r.joint_gap_m = 0.7 * mm;
   expectJointGap(generateHumanJaw(r), r);
+  HumanJawRecipe upright = coarse;
+  upright.condyle_frontal_tilt_rad = 0.0;
+  expectJointGap(generateHumanJaw(upright), upright);
   for (const Subject& s : kTable5) {
     SCOPED_TRACE("subject " + std::to_string(s.number));
     expectJointGap(subjectJaw(s.number), subjectRecipe(s.number));
@@ -720,7 +747,10 @@ TEST(HumanJaw, BalancingCondyleMovingForwardAndMediallyMustDescendTheEminence) {
     return c;
   };
   const double rest = clearance(Vec3::Zero());
-  EXPECT_NEAR(rest, r.joint_gap_m, 0.02 * mm) << "vertical clearance at rest ~ the normal gap";
+  // Vertically, the gap along the tilted normal is longer by 1 / cos(tilt) (parallel tangent
+  // planes at the seat; the curvatures change it by less than the 0.02 mm of mesh sag).
+  EXPECT_NEAR(rest, r.joint_gap_m / std::cos(r.condyle_frontal_tilt_rad), 0.02 * mm)
+      << "vertical clearance at rest ~ the normal gap";
   // In a lateral excursion to the right the left (balancing) condyle travels forward, down and
   // medially. 4 mm forward and 1 mm medially take its top ~4.1 mm across the roof, where the
   // fossa (radius 8 mm) lies R - sqrt(R^2 - t^2) = 1.14 mm lower: the condyle must come down at
@@ -732,6 +762,60 @@ TEST(HumanJaw, BalancingCondyleMovingForwardAndMediallyMustDescendTheEminence) {
   // Backward it cannot go far either: the postglenoid slope closes the gap too.
   EXPECT_LT(clearance(Vec3(0.0, 2.0 * mm, 0.0)), rest);
   RecordProperty("descent_for_4mm_forward_mm", std::to_string((rest - moved) / mm));
+}
+
+// --- sphere fits (quern info) -------------------------------------------------------------------
+
+TEST(HumanJaw, FunctionalSurfacesFitSpheresCentredAboveTheJaws) {
+  // The fits quern info prints, through the nodes within 2 mm of the antagonist, on the shipped
+  // human grinding scenario (the asset's jaw, 0.5 mm cartilage on each joint surface).
+  generators::registerProjectGenerators();
+  const io::BuiltModel built = io::buildModel(
+      io::loadScenario(std::string(QUERN_SOURCE_DIR) + "/scenarios/human_grinding.yaml"));
+  constexpr double kFunctionalBand_m = 2e-3;  // as quern info
+  const Model& model = built.model;
+  const SphereFit lower =
+      fitFunctionalSphere(model, Jaw::kLower, {"T3?", "T4?"}, kFunctionalBand_m);
+  const SphereFit upper =
+      fitFunctionalSphere(model, Jaw::kUpper, {"T1?", "T2?"}, kFunctionalBand_m);
+  const SphereFit articular =
+      fitFunctionalSphere(model, Jaw::kLower, {"LJ", "RJ"}, kFunctionalBand_m);
+  const SphereFit monson =
+      fitFunctionalSphere(model, Jaw::kLower, {"T3?", "T4?", "LJ", "RJ"}, kFunctionalBand_m);
+  double condyle_top = -1.0;
+  for (const Part& p : built.parts.parts)
+    if (p.region == "LJ" || p.region == "RJ")
+      condyle_top = std::max(condyle_top, boundingBox(p.mesh_W).max.z());
+  for (const auto& [name, fit] :
+       {std::pair{"occlusal lower", lower}, std::pair{"occlusal upper", upper},
+        std::pair{"articular", articular}, std::pair{"Monson", monson}}) {
+    ASSERT_TRUE(fit.valid) << name;
+    // Over the midline (mirror-symmetric node sets: round-off only) and above the jaws: higher
+    // than the condyles' tops, the highest articular nodes.
+    EXPECT_NEAR(fit.centre.x(), 0.0, 1.0 * kMicrometre) << name;
+    EXPECT_GT(fit.centre.z(), condyle_top) << name;
+    RecordProperty(std::string(name) + "_fit", "centre_mm (" + std::to_string(fit.centre.y() / mm) +
+                                                   ", " + std::to_string(fit.centre.z() / mm) +
+                                                   ") radius_mm " +
+                                                   std::to_string(fit.radius_m / mm));
+  }
+  // Radii. Monson's sphere (teeth and condyles): about 4 inches; through the contact areas alone
+  // (cusp tips and fossae, not the whole occlusal tables, which fit 100 mm: the test above) the
+  // generated jaw's fits are flatter, 110-125 mm: the "about 100 mm" as 80-120 mm for the
+  // lower jaw; the upper contact areas within 30 %, 80-130 mm.
+  EXPECT_GE(monson.radius_m, 80.0 * mm);
+  EXPECT_LE(monson.radius_m, 120.0 * mm);
+  EXPECT_GE(lower.radius_m, 80.0 * mm);
+  EXPECT_LE(lower.radius_m, 120.0 * mm);
+  EXPECT_GE(upper.radius_m, 80.0 * mm);
+  EXPECT_LE(upper.radius_m, 130.0 * mm);
+  // The articular surfaces: F1's condyles fit 267 mm (quern info on
+  // tests/validation/human_f1_clench.yaml): within a factor 1.5 of it, and larger than the
+  // occlusal sphere, as the goat seed finds (its Fig. 7). Upright condyles (no frontal tilt) face
+  // the same way and fit a near-plane below the jaw instead.
+  EXPECT_GE(articular.radius_m, 267.0 / 1.5 * mm);
+  EXPECT_LE(articular.radius_m, 267.0 * 1.5 * mm);
+  EXPECT_GT(articular.radius_m, monson.radius_m);
 }
 
 // --- size -------------------------------------------------------------------------------------
@@ -906,6 +990,7 @@ TEST(HumanJawRecipe, AssetLoadsAndMatchesTheDocumentedDefaults) {
   QUERN_SAME(condyle_anteroposterior_m);
   QUERN_SAME(condyle_vertical_m);
   QUERN_SAME(condyle_axis_angle_rad);
+  QUERN_SAME(condyle_frontal_tilt_rad);
   QUERN_SAME(joint_gap_m);
   QUERN_SAME(eminence_slope_rad);
   QUERN_SAME(eminence_height_m);

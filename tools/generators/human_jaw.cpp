@@ -106,13 +106,13 @@ HumanJawLayout humanJawLayout(const HumanJawRecipe& r) {
   l.monson_centre_template =
       Vec3(0.0, r.monson_centre_y_m, r.incisal_z_m + std::sqrt(R * R - dy * dy));
   const JointFrame joint = leftJointFrame(r);
-  const double a = joint.semi_axes.x(), b = joint.semi_axes.y(), alpha = r.condyle_axis_angle_rad;
-  const double lateral = joint.centre.x() + std::hypot(a * std::cos(alpha), b * std::sin(alpha));
-  const double posterior = joint.centre.y() + std::hypot(a * std::sin(alpha), b * std::cos(alpha));
+  const Vec3 head = joint.headCentre();
+  const double lateral = head.x() + joint.support(Vec3::UnitX());
+  const double posterior = head.y() + joint.support(Vec3::UnitY());
   l.template_width_m = 2.0 * lateral;
   l.template_length_m = posterior - l.incisal_point_template.y();
   l.template_height_m = r.condyle_top_z_m - r.menton_z_m;
-  l.fixed_point = Vec3(0.0, joint.centre.y(), joint.centre.z());
+  l.fixed_point = Vec3(0.0, head.y(), head.z());
   l.factor = Vec3(r.width_m / l.template_width_m, r.length_m / l.template_length_m,
                   r.height_m / l.template_height_m);
   const Vec3 mb = lowerFirstMolar(r, l.monson_centre_template).mesiobuccal;
@@ -212,16 +212,20 @@ PartSet generateHumanJaw(const HumanJawRecipe& r, HumanJawReport* report) {
   auto scaledLength = [&layout](const Vec3& axis, double length) {
     return layout.factor.cwiseProduct(axis).norm() * length;
   };
+  // Designed about a vertical axis, then both parts turned by the frontal tilt, then scaled.
+  const Vec3 e_u = joint.R_tilt * joint.e_u, e_t = joint.R_tilt * joint.e_t;
   const Eigen::Vector3i cells(
-      evenCellsFor(scaledLength(joint.e_u, 0.5 * units::kPi * joint.semi_axes.x()), h),
-      evenCellsFor(scaledLength(joint.e_t, 0.5 * units::kPi * joint.semi_axes.y()), h),
-      evenCellsFor(scaledLength(joint.e_z, 0.5 * units::kPi * joint.semi_axes.z()), h));
+      evenCellsFor(scaledLength(e_u, 0.5 * units::kPi * joint.semi_axes.x()), h),
+      evenCellsFor(scaledLength(e_t, 0.5 * units::kPi * joint.semi_axes.y()), h),
+      evenCellsFor(scaledLength(joint.normal(), 0.5 * units::kPi * joint.semi_axes.z()), h));
   TriMesh condyle = ellipsoidSolid(joint, cells);
+  tiltJointMesh(joint, condyle);
   for (Vec3& p : condyle.vertices) p = scaled(p);
   const GlenoidSpec glenoid = leftGlenoid(r, joint, tilt);
-  const int fu = cellsFor(scaledLength(joint.e_u, 2.0 * glenoid.u_half_m), h);
-  const int fv = cellsFor(scaledLength(joint.e_t, glenoid.t_posterior_m + glenoid.t_anterior_m), h);
+  const int fu = cellsFor(scaledLength(e_u, 2.0 * glenoid.u_half_m), h);
+  const int fv = cellsFor(scaledLength(e_t, glenoid.t_posterior_m + glenoid.t_anterior_m), h);
   TriMesh fossa = glenoidSolid(glenoid, fu, fv, back);
+  tiltJointMesh(joint, fossa);
   for (Vec3& p : fossa.vertices) p = scaled(p);
   // Move the roof until the closest approach is joint_gap; along the common normal a vertical
   // shift s changes it by s n_z, so this converges at once (a second pass catches a new pair).
@@ -229,7 +233,7 @@ PartSet generateHumanJaw(const HumanJawRecipe& r, HumanJawReport* report) {
   const std::size_t fossa_functional =
       static_cast<std::size_t>(fu + 1) * static_cast<std::size_t>(fv + 1);
   const FacetPlan fossa_plan(fossa, fossa_functional, kBucket_m);
-  // The roof's height over the condyle's top bounds the closest approach from above; a closer
+  // The roof's height over the condyle's pole bounds the closest approach from above; a closer
   // pair lies within that distance in plan too.
   const Vec3 pole = scaled(joint.pole());
   double search = fossa_plan.heightAt(pole.x(), pole.y(), false).value() - pole.z();
@@ -261,8 +265,8 @@ PartSet generateHumanJaw(const HumanJawRecipe& r, HumanJawReport* report) {
   jaw.parts.push_back(mirrored(upper_lj, "upper_RJ", "RJ"));
 
   // 5. Landmarks.
-  const Vec3 lj_head = scaled(joint.centre);
-  const Vec3 top = scaled(joint.pole());
+  const Vec3 lj_head = scaled(joint.headCentre());
+  const double top_z = boundingBox(lower_lj.mesh_W).max.z();  // the turned condyle's highest node
   const Vec3 menton = scaled(Vec3(0.0, r.menton_y_m, r.menton_z_m));
   const double posterior =
       layout.fixed_point.y() +
@@ -282,7 +286,7 @@ PartSet generateHumanJaw(const HumanJawRecipe& r, HumanJawReport* report) {
   }
   const Vec3 bite = 0.5 * (lower_m1 + upper_m1);
   jaw.landmarks = {
-      {"mandible_centre", Vec3(0.0, 0.5 * (posterior + incisal.y()), 0.5 * (top.z() + menton.z()))},
+      {"mandible_centre", Vec3(0.0, 0.5 * (posterior + incisal.y()), 0.5 * (top_z + menton.z()))},
       {"LJ_head", lj_head},
       {"RJ_head", mirror(lj_head)},
       {"LJ_seat", seat.on_lower},

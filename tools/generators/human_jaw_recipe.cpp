@@ -84,6 +84,8 @@ void applyHumanJawRecipe(io::YamlMap& map, HumanJawRecipe& r) {
   readLength(map, "condyle_anteroposterior", r.condyle_anteroposterior_m, positive);
   readLength(map, "condyle_vertical", r.condyle_vertical_m, positive);
   readAngle(map, "condyle_axis_angle", r.condyle_axis_angle_rad, Range::closed(0.0, 30.0 * deg));
+  readAngle(map, "condyle_frontal_tilt", r.condyle_frontal_tilt_rad,
+            Range::closed(0.0, 25.0 * deg));
   readLength(map, "joint_gap", r.joint_gap_m, {0.0, 3.0 * mm, false});  // (0, 3] mm
   readAngle(map, "eminence_slope", r.eminence_slope_rad, Range::closed(25.0 * deg, 40.0 * deg));
   readLength(map, "eminence_height", r.eminence_height_m, positive);
@@ -147,6 +149,7 @@ nlohmann::json humanJawRecipeJson(const HumanJawRecipe& r) {
   writeLength(j, "condyle_anteroposterior", r.condyle_anteroposterior_m);
   writeLength(j, "condyle_vertical", r.condyle_vertical_m);
   writeAngle(j, "condyle_axis_angle", r.condyle_axis_angle_rad);
+  writeAngle(j, "condyle_frontal_tilt", r.condyle_frontal_tilt_rad);
   writeLength(j, "joint_gap", r.joint_gap_m);
   writeAngle(j, "eminence_slope", r.eminence_slope_rad);
   writeLength(j, "eminence_height", r.eminence_height_m);
@@ -209,7 +212,9 @@ void validateHumanJawRecipe(const HumanJawRecipe& r, const std::string& file) {
   // Joints: the seat is the condyle's top only if there the roof curves less than the condyle's
   // surface offset by the joint gap (roof radii > condyle radii + gap, in every direction), on
   // the scaled jaw: scaling by (s_x, s_y, s_z) turns a Hessian H into s_z D^-1 H D^-1,
-  // D = diag(s_x, s_y); the offset surface's curvature is K (I + gap K)^-1.
+  // D = diag(s_x, s_y); the offset surface's curvature is K (I + gap K)^-1. Taken before the
+  // frontal tilt: the rotation keeps both curvatures and changes how scaling acts on them only at
+  // order tilt^2 (sin^2 11 deg = 4 %), alike for both surfaces.
   const JointFrame joint = leftJointFrame(r);
   const Vec3& s = joint.semi_axes;
   Eigen::Matrix2d axes;

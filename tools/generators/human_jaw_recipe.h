@@ -96,16 +96,17 @@ struct HumanJawRecipe {
   double anterior_clearance_m = 0.3 * mm;   // incisors and canines: vertical gap at rest
 
   // Condyles (ellipsoidal heads) and glenoid fossae with articular eminences.
-  double condyle_centre_x_m = 48.755 * mm;  // |x| of the head centre: lateral poles at +-58.5 mm
+  double condyle_centre_x_m = 48.896 * mm;  // |x| of the head centre: lateral borders at +-58.5 mm
   double condyle_centre_y_m = 33.22 * mm;
   double condyle_top_z_m = 84.1 * mm;
   double condyle_mediolateral_m = 20.0 * mm;
   double condyle_anteroposterior_m = 10.0 * mm;
   double condyle_vertical_m = 9.0 * mm;
-  double condyle_axis_angle_rad = 15.0 * deg;  // long axis turned toward the midline posteriorly
-  double joint_gap_m = 1.0 * mm;               // articular surfaces apart at the seat
-  double eminence_slope_rad = 30.0 * deg;      // posterior slope, to the occlusal plane
-  double eminence_height_m = 7.0 * mm;         // fossa roof above the eminence crest
+  double condyle_axis_angle_rad = 15.0 * deg;    // long axis turned toward the midline posteriorly
+  double condyle_frontal_tilt_rad = 11.0 * deg;  // articular surfaces turned to face medially
+  double joint_gap_m = 1.0 * mm;                 // articular surfaces apart at the seat
+  double eminence_slope_rad = 30.0 * deg;        // posterior slope, to the occlusal plane
+  double eminence_height_m = 7.0 * mm;           // fossa roof above the eminence crest
   double fossa_anteroposterior_radius_m = 9.0 * mm;  // roof curvature across the condyle's axis
   double fossa_mediolateral_radius_m = 30.0 * mm;    // roof curvature along it
   double eminence_crest_radius_m = 5.0 * mm;

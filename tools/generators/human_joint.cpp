@@ -1,5 +1,6 @@
 #include "tools/generators/human_joint.h"
 
+#include <Eigen/Geometry>
 #include <cmath>
 
 #include "engine/geometry/primitives.h"
@@ -28,6 +29,12 @@ double EminenceProfile::operator()(double t) const {
   return h_c_ + r_e_ - std::sqrt(r_e_ * r_e_ - dt * dt);
 }
 
+double JointFrame::support(const Vec3& d) const {
+  const Vec3 along(semi_axes.x() * (R_tilt * e_u).dot(d), semi_axes.y() * (R_tilt * e_t).dot(d),
+                   semi_axes.z() * (R_tilt * e_z).dot(d));
+  return along.norm();
+}
+
 JointFrame leftJointFrame(const HumanJawRecipe& r) {
   JointFrame f;
   const double a = r.condyle_axis_angle_rad;
@@ -36,7 +43,14 @@ JointFrame leftJointFrame(const HumanJawRecipe& r) {
   f.e_z = Vec3::UnitZ();
   f.semi_axes =
       0.5 * Vec3(r.condyle_mediolateral_m, r.condyle_anteroposterior_m, r.condyle_vertical_m);
-  f.centre = Vec3(r.condyle_centre_x_m, r.condyle_centre_y_m, r.condyle_top_z_m - f.semi_axes.z());
+  // About +y a negative angle turns e_z toward -x, the midline of the left side.
+  f.R_tilt = Eigen::AngleAxisd(-r.condyle_frontal_tilt_rad, Vec3::UnitY()).toRotationMatrix();
+  // The turned condyle's centre at the recipe's (x, y), its highest point at condyle_top_z; the
+  // designed centre lies straight below the pole, which the tilt leaves in place.
+  const Vec3 head(r.condyle_centre_x_m, r.condyle_centre_y_m,
+                  r.condyle_top_z_m - f.support(Vec3::UnitZ()));
+  const Vec3 pole = head + f.semi_axes.z() * (f.R_tilt * f.e_z);
+  f.centre = pole - f.semi_axes.z() * f.e_z;
   return f;
 }
 
@@ -55,6 +69,10 @@ TriMesh ellipsoidSolid(const JointFrame& f, const Eigen::Vector3i& cells) {
   return mesh;
 }
 
+void tiltJointMesh(const JointFrame& f, TriMesh& mesh) {
+  for (Vec3& p : mesh.vertices) p = f.tilted(p);  // a rotation keeps the winding
+}
+
 double GlenoidSpec::roofZ(double x, double y) const {
   const Vec3 d(x - frame.centre.x(), y - frame.centre.y(), 0.0);
   const double u = d.dot(frame.e_u), t = d.dot(frame.e_t);
@@ -63,9 +81,14 @@ double GlenoidSpec::roofZ(double x, double y) const {
 }
 
 GlenoidSpec leftGlenoid(const HumanJawRecipe& r, const JointFrame& frame, double tilt) {
-  // The sagittal section runs along -y, at angle a to e_t: slopes along e_t are steeper by 1/cos a.
+  // The sagittal section runs along -y, at angle a to e_t, and the frontal tilt phi then turns the
+  // roof (slopes p_x, p_y) to the sagittal slope p_y / (cos phi - p_x sin phi). With p_x = T sin a,
+  // p_y = T cos a on the straight slope (T = tan theta_t), that is tan(slope + tilt) when
+  //   T = tan(slope + tilt) cos phi / (cos a + tan(slope + tilt) sin a sin phi).
+  const double a = r.condyle_axis_angle_rad, phi = r.condyle_frontal_tilt_rad;
+  const double sagittal = std::tan(r.eminence_slope_rad + tilt);
   const double slope_t =
-      std::atan(std::tan(r.eminence_slope_rad + tilt) / std::cos(r.condyle_axis_angle_rad));
+      std::atan(sagittal * std::cos(phi) / (std::cos(a) + sagittal * std::sin(a) * std::sin(phi)));
   GlenoidSpec g{frame,
                 EminenceProfile(r.fossa_anteroposterior_radius_m, slope_t, r.eminence_height_m,
                                 r.eminence_crest_radius_m, r.postglenoid_slope_rad),

@@ -14,11 +14,21 @@
 //   anteriorly by a straight posterior slope of the eminence at angle theta_t down to a circle of
 //   radius R_e whose lowest point is the crest, eminence_height below the seat; posteriorly by a
 //   straight postglenoid slope. C1 everywhere. theta_t is chosen so that the sagittal section
-//   (along -y) falls at eminence_slope + the occlusal plane's tilt to the horizontal, i.e. at
-//   eminence_slope to the occlusal plane: tan theta_t = tan(slope + tilt) / cos(axis angle).
+//   (along -y) of the tilted roof (below) falls at eminence_slope + the occlusal plane's tilt to
+//   the horizontal, i.e. at eminence_slope to the occlusal plane; without frontal tilt
+//   tan theta_t = tan(slope + tilt) / cos(axis angle).
 // Both surfaces have their tops straight above the same point, with horizontal tangent planes
-// there, so their common normal at the seat is vertical and a vertical clench loads the joint;
-// moving the condyle anteriorly (+t) closes the gap, so it must descend along the eminence.
+// there, so their common normal at the seat is e_z; moving the condyle anteriorly (+t) closes the
+// gap, so it must descend along the eminence.
+//
+// Frontal tilt: the joint so designed (condyle and roof block together) is then turned rigidly by
+// condyle_frontal_tilt about the antero-posterior axis through the pole, the superior surfaces
+// toward the midline (-x on the left), as F1's condyles face: the seat, the joint gap and the
+// common normal (now e_n, tilted by that angle) turn with it, so the two joints' normals converge
+// above the jaw and the articular surfaces lie near a sphere centred there. The recipe's head
+// centre and condyle top are those of the turned condyle (its centre and highest point); the
+// designed frame is placed so that it lands there. The sagittal section of the turned roof is
+// steeper than the designed one's; theta_t allows for it (leftGlenoid).
 #pragma once
 
 #include <Eigen/Core>
@@ -42,18 +52,29 @@ class EminenceProfile {
   double t_a_, h_a_, t_b_, t_c_, h_c_, t_p_, h_p_;
 };
 
+// The designed joint (e_z vertical) and its frontal tilt about the pole.
 struct JointFrame {
-  Vec3 centre;  // condyle head centre
+  Vec3 centre;  // condyle head centre, designed
   Vec3 e_u, e_t, e_z;
-  Vec3 semi_axes;  // along e_u, e_t, e_z
+  Vec3 semi_axes;                  // along e_u, e_t, e_z
+  Mat3 R_tilt = Mat3::Identity();  // the frontal tilt: a rotation about the y axis
   Vec3 pole() const { return centre + semi_axes.z() * e_z; }
+  // A designed point turned about the antero-posterior axis through the pole.
+  Vec3 tilted(const Vec3& p) const { return pole() + R_tilt * (p - pole()); }
+  Vec3 headCentre() const { return tilted(centre); }
+  Vec3 normal() const { return R_tilt * e_z; }  // e_n: the articular surfaces' normal at the pole
+  // Extent of the turned condyle from its head centre along the unit vector d.
+  double support(const Vec3& d) const;
 };
 
 JointFrame leftJointFrame(const HumanJawRecipe& recipe);
 
 // Closed ellipsoid about frame.centre with the frame's semi-axes: a cube's faces (cells per axis,
-// even, so the pole is a vertex) pushed onto the ellipsoid at equal angles.
+// even, so the pole is a vertex) pushed onto the ellipsoid at equal angles; designed, not tilted.
 TriMesh ellipsoidSolid(const JointFrame& frame, const Eigen::Vector3i& cells);
+
+// Turns a designed joint mesh (condyle or roof block) by the frame's frontal tilt.
+void tiltJointMesh(const JointFrame& frame, TriMesh& mesh);
 
 struct GlenoidSpec {
   JointFrame frame;
@@ -68,7 +89,8 @@ struct GlenoidSpec {
 GlenoidSpec leftGlenoid(const HumanJawRecipe& recipe, const JointFrame& frame,
                         double occlusal_tilt_rad);
 
-// The closed roof block; its first (cells_u + 1)(cells_v + 1) vertices are the articular grid.
+// The closed roof block, designed (not tilted); its first (cells_u + 1)(cells_v + 1) vertices are
+// the articular grid.
 TriMesh glenoidSolid(const GlenoidSpec& spec, int cells_u, int cells_v, double back_spacing_m);
 
 }  // namespace quern::generators
