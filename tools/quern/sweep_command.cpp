@@ -36,22 +36,47 @@ std::string caseId(std::size_t k) {
 
 // Each case built (not run) from the study itself, so that a mistake in it (an unknown key, a
 // tooth that is not there) stops the sweep before any case runs, named at its line in the study
-// rather than in a generated case file or only in a case's run.log.
+// rather than in a generated case file or only in a case's run.log. The cases are read in turn
+// (their YAML comes from one shared template) and built on all cores (building is a good share of
+// a short case's cost); the first bad case in order is reported.
 void validate(const io::SweepStudy& study, const std::vector<io::ParameterValues>& cases) {
+  auto fail = [&](std::size_t k, const std::string& what) {
+    std::string values;
+    for (const auto& [name, value] : cases[k]) {
+      char text[96];
+      std::snprintf(text, sizeof text, "%s%s = %g", values.empty() ? "" : ", ", name.c_str(),
+                    value);
+      values += text;
+    }
+    return InputError(what + " (in " + caseId(k) + (values.empty() ? "" : ": " + values) +
+                      "; no case was run)");
+  };
+  std::vector<io::Scenario> scenarios;
   for (std::size_t k = 0; k < cases.size(); ++k) {
     try {
-      io::buildModel(io::makeCase(study.cases, cases[k]));
+      scenarios.push_back(io::makeCase(study.cases, cases[k]));
     } catch (const InputError& e) {
-      std::string values;
-      for (const auto& [name, value] : cases[k]) {
-        char text[96];
-        std::snprintf(text, sizeof text, "%s%s = %g", values.empty() ? "" : ", ", name.c_str(),
-                      value);
-        values += text;
-      }
-      throw InputError(std::string(e.what()) + " (in " + caseId(k) +
-                       (values.empty() ? "" : ": " + values) + "; no case was run)");
+      throw fail(k, e.what());
     }
+  }
+  std::vector<std::string> errors(cases.size());
+  std::vector<char> input_error(cases.size(), 0);
+  const long n = static_cast<long>(cases.size());
+#pragma omp parallel for schedule(dynamic, 1)
+  for (long k = 0; k < n; ++k) {
+    try {
+      io::buildModel(scenarios[k]);
+    } catch (const InputError& e) {
+      errors[k] = e.what();
+      input_error[k] = 1;
+    } catch (const std::exception& e) {
+      errors[k] = e.what();
+    }
+  }
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    if (errors[k].empty()) continue;
+    if (!input_error[k]) throw std::runtime_error(errors[k] + " (in " + caseId(k) + ")");
+    throw fail(k, errors[k]);
   }
 }
 
