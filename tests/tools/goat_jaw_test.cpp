@@ -20,6 +20,7 @@
 #include "engine/geometry/mesh_topology.h"
 #include "engine/geometry/sphere_fit.h"
 #include "tests/support/expect_error.h"
+#include "tests/support/recipe_json.h"
 #include "tests/support/temp_dir.h"
 #include "tools/generators/goat_jaw_layout.h"
 #include "tools/generators/goat_jaw_recipe.h"
@@ -28,6 +29,7 @@ namespace quern::generators {
 namespace {
 
 using quern::testing::expectInputError;
+using quern::testing::expectJsonMatchesRecipeFile;
 using units::kMicrometre;
 using units::kMillimetre;
 
@@ -570,29 +572,6 @@ TEST(GoatJaw, SeedModelSizeAtFineEdge) {
 std::string writeTemp(const std::string& name, const std::string& text) {
   static quern::testing::TempDir dir;
   return dir.write(name + ".yaml", text);
-}
-
-// The resolved recipe's JSON against a recipe file that gives every parameter: the same keys,
-// and each value the file's (numbers and lists of numbers).
-void expectJsonMatchesRecipeFile(const nlohmann::json& j, const std::string& path) {
-  const YAML::Node file = YAML::LoadFile(path);
-  EXPECT_EQ(j.size(), file.size()) << j.dump();
-  for (const auto& kv : file) {
-    const std::string key = kv.first.as<std::string>();
-    ASSERT_TRUE(j.contains(key)) << key << " missing from " << j.dump();
-    std::vector<double> given, shown;
-    if (kv.second.IsSequence()) {
-      given = kv.second.as<std::vector<double>>();
-      shown = j[key].get<std::vector<double>>();
-    } else {
-      given = {kv.second.as<double>()};
-      shown = {j[key].get<double>()};
-    }
-    ASSERT_EQ(shown.size(), given.size()) << key;
-    // Only the round trip mm -> m -> mm (deg -> rad -> deg) separates them.
-    for (std::size_t i = 0; i < given.size(); ++i)
-      EXPECT_NEAR(shown[i], given[i], 1e-12 * std::max(1.0, std::abs(given[i]))) << key;
-  }
 }
 
 TEST(GoatJawRecipe, AssetLoadsAndMatchesTheDocumentedDefaults) {

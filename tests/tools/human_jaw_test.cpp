@@ -26,6 +26,7 @@
 #include "engine/geometry/sphere_fit.h"
 #include "engine/io/model_builder.h"
 #include "tests/support/expect_error.h"
+#include "tests/support/recipe_json.h"
 #include "tests/support/temp_dir.h"
 #include "tools/generators/human_jaw_recipe.h"
 #include "tools/generators/human_joint.h"
@@ -35,6 +36,7 @@ namespace quern::generators {
 namespace {
 
 using quern::testing::expectInputError;
+using quern::testing::expectJsonMatchesRecipeFile;
 using units::kDegree;
 using units::kMicrometre;
 using units::kMillimetre;
@@ -1055,29 +1057,6 @@ TEST(HumanJawRecipe, InlineOverridesLeaveOtherKeysToTheCaller) {
   const InputError e = expectInputError([&] { map.rejectUnknown(); });
   EXPECT_EQ(e.key(), "generator");
   EXPECT_EQ(e.line(), 1);
-}
-
-// The resolved recipe's JSON against a recipe file that gives every parameter: the same keys,
-// and each value the file's (numbers and lists of numbers).
-void expectJsonMatchesRecipeFile(const nlohmann::json& j, const std::string& path) {
-  const YAML::Node file = YAML::LoadFile(path);
-  EXPECT_EQ(j.size(), file.size()) << j.dump();
-  for (const auto& kv : file) {
-    const std::string key = kv.first.as<std::string>();
-    ASSERT_TRUE(j.contains(key)) << key << " missing from " << j.dump();
-    std::vector<double> given, shown;
-    if (kv.second.IsSequence()) {
-      given = kv.second.as<std::vector<double>>();
-      shown = j[key].get<std::vector<double>>();
-    } else {
-      given = {kv.second.as<double>()};
-      shown = {j[key].get<double>()};
-    }
-    ASSERT_EQ(shown.size(), given.size()) << key;
-    // Only the round trip mm -> m -> mm (deg -> rad -> deg) separates them.
-    for (std::size_t i = 0; i < given.size(); ++i)
-      EXPECT_NEAR(shown[i], given[i], 1e-12 * std::max(1.0, std::abs(given[i]))) << key;
-  }
 }
 
 TEST(HumanJawRecipe, EdgeStopsAtTheCoarsestGridThatBuildsTheJaw) {
