@@ -592,7 +592,8 @@ def fig4_action_points(run, plt, colours, regions, out_path):
             ax.plot(0, 0, "+", color="0.3", ms=12, mew=1.2, zorder=2)
             ax.annotate("origin", (0, 0), xytext=(4, 4), textcoords="offset points", fontsize=8,
                         color="0.3")
-        ax.set_aspect("equal", adjustable="datalim")
+        # "box", not "datalim": the box takes the limits' shape, so no trace or arrow is cut off.
+        ax.set_aspect("equal", adjustable="box")
         ax.set_xlabel(xlabel)
         ax.set_ylabel(ylabel)
         ax.set_title(title, fontsize=11)
