@@ -1362,7 +1362,9 @@ def balance_text(occlusion, jaw, time_s):
 
     def pct(c):
         v = rec[c][i]
-        return f"{v:.0f}" if math.isfinite(v) else "-"
+        if not math.isfinite(v):
+            return "-"
+        return f"{0.0 if abs(v) < 0.5 else v:.0f}"  # rounding noise is not "-0"
     bite = rec["bite_N"][i]
     parts = [f"bite {bite:.0f} N"] if math.isfinite(bite) else []
     if not math.isfinite(bite) or bite > 0:
