@@ -338,7 +338,7 @@ BuiltModel buildModel(const Scenario& s) {
       for (const Part& p : out.parts.parts)
         if (p.region == label) (p.jaw == Jaw::kUpper ? upper : lower) = true;
       if (upper && lower)
-        pairs.push_back({label, {label}, {label}, s.default_law, s.default_mode, {}, s.file});
+        pairs.push_back({label, {label}, {label}, s.default_law, s.default_mode, {}, {s.file}});
     }
   }
   for (const PairSettings& ps : pairs)
@@ -362,7 +362,7 @@ BuiltModel buildModel(const Scenario& s) {
         const Part& p = out.parts.parts[i];
         if (p.jaw != jaw || !matches(jaw == Jaw::kUpper ? ps.upper : ps.lower, p.region)) continue;
         if (!taken_by[i].empty())
-          throw InputError(ps.file, "contact.pairs", ps.line,
+          throw InputError(ps.written.file, "contact.pairs", ps.written.line,
                            "part '" + p.name + "' would serve both pairs '" + taken_by[i] +
                                "' and '" + ps.name + "'");
         taken_by[i] = ps.name;
@@ -378,7 +378,7 @@ BuiltModel buildModel(const Scenario& s) {
         names.push_back(p.name);
       }
       if (mesh.triangles.empty())
-        throw InputError(ps.file, "contact.pairs", ps.line,
+        throw InputError(ps.written.file, "contact.pairs", ps.written.line,
                          "pair '" + ps.name + "' has no part on the " + jawName(jaw) + " jaw");
       if (jaw == Jaw::kLower) mesh = transformed(mesh, model.X_LW0);
       ContactSurface surface(std::move(mesh), std::move(offsets), std::move(node_label),
@@ -452,7 +452,8 @@ BuiltModel buildModel(const Scenario& s) {
   const InitialPenetrationSettings& ip = s.initial_penetration;
   if (ip.action == InitialPenetrationSettings::Action::kError &&
       out.penetration_at_rest.deepest_m > ip.tolerance_m)
-    throw InputError(ip.file.empty() ? s.file : ip.file, "initial_penetration.action", ip.line,
+    throw InputError(ip.written.file.empty() ? s.file : ip.written.file,
+                     "initial_penetration.action", ip.written.line,
                      describe(out.penetration_at_rest) +
                          " at the start; open the jaw (action: open or separate) or fix the "
                          "geometry");

@@ -59,9 +59,6 @@ LoadLaw LawSettings::resolve(double duration_s) const {
 namespace {
 
 // A path field: expanded and resolved, with any error reported at the field.
-constexpr const char* kMeshUnitNeeded =
-    "a mesh needs the length of one file unit: unit: m, cm, mm or um";
-
 std::string readPath(YamlMap& m, const std::string& key, const std::string& dir) {
   const std::string text = m.requiredString(key);
   try {
@@ -69,6 +66,15 @@ std::string readPath(YamlMap& m, const std::string& key, const std::string& dir)
   } catch (const InputError& e) {
     throw m.error(key, e.what());
   }
+}
+
+// The length of one mesh file unit, required: mesh files carry no unit, and a file in metres read
+// as millimetres is a jaw a thousand times too small.
+double readMeshUnit(YamlMap& m) {
+  if (!m.has("unit"))
+    throw m.error("unit", "a mesh needs the length of one file unit: unit: m, cm, mm or um");
+  const std::string unit = m.choice("unit", {"m", "cm", "mm", "um"}, "mm");
+  return unit == "m" ? 1.0 : unit == "cm" ? 1e-2 : unit == "mm" ? 1e-3 : 1e-6;
 }
 
 // A list of non-negative whole numbers (component or vertex indices) under `key` of m.
@@ -210,10 +216,7 @@ void applyFile(YamlMap& root, Scenario& s, const std::string& dir) {
       part.jaw = readJaw(p, "jaw", "lower");
       part.region = p.requiredString("region");
       part.mesh_path = readPath(p, "mesh", dir);
-      // Mesh files carry no unit: a file in metres read as millimetres is a jaw 1000 times small.
-      if (!p.has("unit")) throw p.error("unit", kMeshUnitNeeded);
-      const std::string unit = p.choice("unit", {"m", "cm", "mm", "um"}, "mm");
-      part.unit_m = unit == "m" ? 1.0 : unit == "cm" ? 1e-2 : unit == "mm" ? 1e-3 : 1e-6;
+      part.unit_m = readMeshUnit(p);
       part.closed = p.boolean("closed", true);
       part.flip = p.choice("side", {"front", "back"}, "front") == "back";
       part.max_depth_m =
@@ -333,8 +336,7 @@ void applyFile(YamlMap& root, Scenario& s, const std::string& dir) {
       for (std::size_t i = 0; i < pairs->size(); ++i) {
         const YAML::Node item = (*pairs)[i];
         PairSettings pair;
-        pair.file = s.file;
-        pair.line = item.Mark().line + 1;
+        pair.written = {s.file, item.Mark().line + 1};
         if (item.IsScalar()) {
           pair.name = item.Scalar();
           pair.upper = pair.lower = {pair.name};
@@ -389,8 +391,7 @@ void applyFile(YamlMap& root, Scenario& s, const std::string& dir) {
 
   if (auto ip = root.map("initial_penetration")) {
     InitialPenetrationSettings& q = s.initial_penetration;
-    q.file = s.file;
-    q.line = ip->line();
+    q.written = {s.file, ip->line()};
     // A derived file that leaves the action out keeps its base's, as every other key does.
     const auto& names = InitialPenetrationSettings::kActionNames;
     const std::string action = ip->choice("action", {std::begin(names), std::end(names)},
@@ -508,9 +509,7 @@ void applyFile(YamlMap& root, Scenario& s, const std::string& dir) {
       part.jaw = readJaw(*add, "jaw", "lower");
       part.region = add->requiredString("region");
       part.mesh_path = readPath(*add, "mesh", dir);
-      if (!add->has("unit")) throw add->error("unit", kMeshUnitNeeded);
-      const std::string unit = add->choice("unit", {"m", "cm", "mm", "um"}, "mm");
-      part.unit_m = unit == "m" ? 1.0 : unit == "cm" ? 1e-2 : unit == "mm" ? 1e-3 : 1e-6;
+      part.unit_m = readMeshUnit(*add);
       edit.jaw = part.jaw;
       edit.region = part.region;
       edit.part = part;
@@ -575,7 +574,7 @@ void resolvePairs(Scenario& s) {
     pair.law = s.default_law;
     pair.mode = s.default_mode;
     if (!pair.overrides) continue;
-    YamlMap m(pair.overrides, pair.file, "contact.pairs[" + std::to_string(i) + "]");
+    YamlMap m(pair.overrides, pair.written.file, "contact.pairs[" + std::to_string(i) + "]");
     m.string("region");
     m.string("name");
     m.stringList("upper");

@@ -119,8 +119,7 @@ struct PairSettings {
   ContactLaw law;  // resolved from the scenario's contact defaults and overrides
   ContactMode mode = ContactMode::kTwoWay;
   YAML::Node overrides;  // the pair's own keys, applied over the defaults
-  std::string file;
-  int line = -1;
+  WrittenAt written{};
 };
 
 struct ReportRegionSettings {
@@ -139,8 +138,7 @@ struct InitialPenetrationSettings {
   // How close to touching kSeparate stops; an overlap no deeper than this counts as touching
   // (surfaces seated or offset to meet exactly overlap by rounding, a fraction of a micrometre).
   double tolerance_m = 1e-6;
-  std::string file;  // where it was written, for messages
-  int line = -1;
+  WrittenAt written{};
 };
 
 struct NodeSettings {

@@ -74,7 +74,7 @@ PairSettings pair(const std::string& name, std::vector<std::string> upper,
   p.lower = std::move(lower);
   p.law = s.default_law;
   p.mode = s.default_mode;
-  p.file = s.file;
+  p.written.file = s.file;
   return p;
 }
 
