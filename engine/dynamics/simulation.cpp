@@ -94,7 +94,7 @@ void Simulation::integrate() {
       reach = std::max(reach, s.surface.boundCentre().norm() + s.surface.boundRadius());
   const double speed = body_.linearVelocity().norm() + body_.angularVelocity().norm() * reach;
   if (!std::isfinite(speed) || speed > model_.integrator.max_speed_m_per_s)
-    throw std::runtime_error(
+    throw InstabilityError(
         "the run became unstable at t = " + std::to_string(time_s()) +
         " s (the lower jaw moves at " + std::to_string(speed) + " m/s, beyond " +
         std::to_string(model_.integrator.max_speed_m_per_s) +

@@ -9,6 +9,7 @@
 //   integrate()             Bullet advances the lower jaw by dt under the summed wrench
 #pragma once
 
+#include <stdexcept>
 #include <vector>
 
 #include "engine/contact/contact_kernel.h"
@@ -17,6 +18,12 @@
 namespace quern {
 
 class Simulation;
+
+// The lower jaw moved faster than any jaw can: the run has become unstable.
+class InstabilityError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 class StepObserver {
  public:

@@ -398,11 +398,10 @@ RunStats runToEnd(Simulation& sim, RunRecorder& recorder) {
   try {
     while (!sim.done()) sim.step();
     sim.finish();
-  } catch (const std::exception& e) {
+  } catch (const InstabilityError& e) {
     // Surfaces that overlapped at the start are the likelier cause than the time step.
     const PenetrationReport& overlap = recorder.built().penetration_at_start;
-    if (overlap.deepest_m <= recorder.scenario().initial_penetration.tolerance_m ||
-        std::string(e.what()).find("unstable") == std::string::npos) {
+    if (overlap.deepest_m <= recorder.scenario().initial_penetration.tolerance_m) {
       recorder.writeSummary(sim, stats(), e.what());
       throw;
     }
@@ -410,7 +409,10 @@ RunStats runToEnd(Simulation& sim, RunRecorder& recorder) {
                             describe(overlap) +
                             "): initial_penetration: {action: open | separate} clears it";
     recorder.writeSummary(sim, stats(), why);
-    throw std::runtime_error(why);
+    throw InstabilityError(why);
+  } catch (const std::exception& e) {
+    recorder.writeSummary(sim, stats(), e.what());
+    throw;
   }
   const RunStats done = stats();
   recorder.writeSummary(sim, done);
