@@ -8,6 +8,7 @@
 #include "engine/io/model_builder.h"
 #include "engine/io/scenario_json.h"
 #include "tools/quern/commands.h"
+#include "tools/quern/penetration_text.h"
 
 namespace quern::cli {
 
@@ -120,20 +121,8 @@ int infoCommand(const std::string& path) {
   for (const RegionModel& r : model.regions) std::printf(" %s", r.name.c_str());
   std::printf("\n");
 
-  auto printPenetration = [&](const char* when, const PenetrationReport& p) {
-    std::printf("  %s: %s\n", when, describe(p, scenario.initial_penetration.tolerance_m).c_str());
-    for (const auto& [pass, n] : p.per_pass)
-      if (n) std::printf("    %-24s %zu\n", pass.c_str(), n);
-  };
-  std::printf("\nInitial penetration\n");
-  printPenetration("as given", built.penetration_at_rest);
-  if (built.opened_m > 0)
-    std::printf("  opened by %.4f mm along the clench axis\n", built.opened_m * kMm);
-  for (const auto& [region, layer] : built.seated)
-    std::printf("  %s seated: %.3f mm of cartilage and disc fill its joint space\n", region.c_str(),
-                layer * kMm);
-  if (built.opened_m > 0 || !built.seated.empty())
-    printPenetration("at the start", built.penetration_at_start);
+  std::printf("\n");
+  printInitialPenetration(built, scenario.initial_penetration.tolerance_m, true);
 
   std::printf(
       "\nSphere fits through the functional surfaces (nodes within %.1f mm of the antagonist)\n",

@@ -5,6 +5,7 @@
 #include "engine/io/model_builder.h"
 #include "engine/io/run_recorder.h"
 #include "tools/quern/commands.h"
+#include "tools/quern/penetration_text.h"
 #include "tools/quern/progress_bar.h"
 
 namespace quern::cli {
@@ -34,17 +35,7 @@ int runCommand(const RunOptions& options) {
   const io::BuiltModel built = io::buildModel(scenario);
   for (const std::string& w : built.warnings)
     std::fprintf(stderr, "quern: warning: %s\n", w.c_str());
-  const double tolerance_m = scenario.initial_penetration.tolerance_m;
-  std::printf("Initial penetration as given: %s\n",
-              describe(built.penetration_at_rest, tolerance_m).c_str());
-  if (built.opened_m > 0 || !built.seated.empty()) {
-    if (built.opened_m > 0)
-      std::printf("  opened by %.4f mm along the clench axis\n", built.opened_m * 1e3);
-    for (const auto& [region, layer] : built.seated)
-      std::printf("  %s seated: %.3f mm of cartilage and disc fill its joint space\n",
-                  region.c_str(), layer * 1e3);
-    std::printf("  at the start: %s\n", describe(built.penetration_at_start, tolerance_m).c_str());
-  }
+  printInitialPenetration(built, scenario.initial_penetration.tolerance_m, false);
 
   ProgressBar bar(!options.quiet);
   io::RunRecorder recorder(built, scenario, options.out_dir,
