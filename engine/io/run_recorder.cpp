@@ -20,13 +20,6 @@ namespace {
 
 constexpr double kMm = 1e3;  // metres to millimetres at the I/O boundary
 
-nlohmann::json mmJson(const Vec3& v) {
-  return {v.x() * kMm, v.y() * kMm, v.z() * kMm};
-}
-nlohmann::json vecJson(const Vec3& v) {
-  return {v.x(), v.y(), v.z()};
-}
-
 const char* kindName(ResultantKind k) {
   return k == ResultantKind::kForce ? "force" : k == ResultantKind::kCouple ? "couple" : "none";
 }
@@ -41,12 +34,12 @@ Vec3 controlNode_L(const Model& model) {
 nlohmann::json regionJson(const RegionResult& r) {
   nlohmann::json j = {
       {"resultant", kindName(r.axis.kind)}, {"vertical_share_pct", r.vertical_share_pct},
-      {"F_over_clench", r.F_over_clench},   {"F_N", vecJson(r.axis.F)},
-      {"M_Nm", vecJson(r.axis.M_O)},        {"contact_nodes", r.contact_nodes},
+      {"F_over_clench", r.F_over_clench},   {"F_N", jsonVec(r.axis.F)},
+      {"M_Nm", jsonVec(r.axis.M_O)},        {"contact_nodes", r.contact_nodes},
       {"area_mm2", r.area_m2 * 1e6},        {"max_pen_mm", r.max_penetration_m * kMm}};
-  if (r.axis.kind == ResultantKind::kForce) j["action_point_mm"] = mmJson(r.axis.r);
-  if (r.has_centroid) j["centroid_mm"] = mmJson(r.centroid_W);
-  if (r.has_pierce) j["pierce_mm"] = mmJson(r.pierce_W);
+  if (r.axis.kind == ResultantKind::kForce) j["action_point_mm"] = jsonMm(r.axis.r);
+  if (r.has_centroid) j["centroid_mm"] = jsonMm(r.centroid_W);
+  if (r.has_pierce) j["pierce_mm"] = jsonMm(r.pierce_W);
   return j;
 }
 
@@ -283,10 +276,10 @@ void RunRecorder::writeSummary(const Simulation& sim, const RunStats& stats,
   m["labels"] = model.labels;  // region_id in the VTK frames indexes this list
   m["lower_jaw"] = {
       {"mass_kg", model.lower_body.mass_kg},
-      {"centre_of_mass_mm", mmJson(model.lower_body.X_WB0.translation())},
-      {"principal_inertia_kg_mm2", vecJson(model.lower_body.principal_inertia_kg_m2 * 1e6)}};
+      {"centre_of_mass_mm", jsonMm(model.lower_body.X_WB0.translation())},
+      {"principal_inertia_kg_mm2", jsonVec(model.lower_body.principal_inertia_kg_m2 * 1e6)}};
   for (const NamedNode& n : model.nodes)
-    m["nodes_mm"][n.name] = mmJson(model.lower_body.X_WB0 * n.p_LN);
+    m["nodes_mm"][n.name] = jsonMm(model.lower_body.X_WB0 * n.p_LN);
   nlohmann::json& c = j["clench"];
   for (const ClenchSpring& s : model.springs)
     c["springs"].push_back({{"node", s.name},
@@ -299,7 +292,7 @@ void RunRecorder::writeSummary(const Simulation& sim, const RunStats& stats,
   j["initial_penetration"] = {{"at_rest_nodes", rest.nodes},
                               {"at_rest_deepest_mm", rest.deepest_m * kMm},
                               {"at_rest_deepest_label", rest.deepest_label},
-                              {"at_rest_deepest_at_mm", mmJson(rest.deepest_p_W)},
+                              {"at_rest_deepest_at_mm", jsonMm(rest.deepest_p_W)},
                               {"opened_mm", built_.opened_m * kMm},
                               {"at_start_nodes", start.nodes},
                               {"at_start_deepest_mm", start.deepest_m * kMm},
@@ -340,7 +333,7 @@ void RunRecorder::writeSummary(const Simulation& sim, const RunStats& stats,
         Vec3 centroid = e.first / e.second;
         if (sm.jaw == Jaw::kLower) centroid = X_WL0 * centroid;
         j["model"]["teeth"][model.labels[label]] = {{"jaw", jawName(sm.jaw)},
-                                                    {"centroid_mm", mmJson(centroid)}};
+                                                    {"centroid_mm", jsonMm(centroid)}};
       }
     }
   }
@@ -366,7 +359,7 @@ void RunRecorder::writeSummary(const Simulation& sim, const RunStats& stats,
                                        {"anterior_pct", a.anterior_pct},
                                        {"posterior_pct", a.posterior_pct}};
         if (a.has_centre)
-          pj["balance"][jawName(jaw)]["centre_of_force_mm"] = mmJson(a.centre_of_force_W);
+          pj["balance"][jawName(jaw)]["centre_of_force_mm"] = jsonMm(a.centre_of_force_W);
       }
       const double lateral_m = left_W_.dot(p.control_displacement_W);
       if (std::abs(lateral_m) < kExcursion_m) {

@@ -29,13 +29,6 @@ nlohmann::json yamlJson(const YAML::Node& n) {
   return n.as<std::string>();
 }
 
-nlohmann::json mm(const Vec3& v) {
-  return {v.x() * 1e3, v.y() * 1e3, v.z() * 1e3};
-}
-nlohmann::json vec(const Vec3& v) {
-  return {v.x(), v.y(), v.z()};
-}
-
 nlohmann::json lawJson(const ContactLaw& law) {
   return {
       {"law", law.penalty.law == StiffnessLaw::kPerNode ? "per_node" : "pressure"},
@@ -100,10 +93,10 @@ nlohmann::json editJson(const EditSettings& e) {
       return {{"move",
                {{"jaw", jawName(e.jaw)},
                 {"region", e.region},
-                {"translate_mm", mm(e.translation_m)},
+                {"translate_mm", jsonMm(e.translation_m)},
                 {"rotate_deg", e.rotation_rad * 180.0 / 3.14159265358979323846},
-                {"axis", vec(e.rotation_axis)},
-                {"about_mm", mm(e.rotation_centre_m)}}}};
+                {"axis", jsonVec(e.rotation_axis)},
+                {"about_mm", jsonMm(e.rotation_centre_m)}}}};
     case EditSettings::Kind::kRemove:
       return {{"remove", {{"jaw", jawName(e.jaw)}, {"region", e.region}}}};
     case EditSettings::Kind::kAddPart:
@@ -146,7 +139,7 @@ nlohmann::json toJson(const Scenario& s) {
                     {"density_kg_per_m3", s.mass.density_kg_per_m3}};
   if (!s.mass.from_meshes) {
     j["lower_jaw"]["mass_kg"] = s.mass.mass_kg;
-    j["lower_jaw"]["centre_of_mass_mm"] = mm(s.mass.p_Wcom);
+    j["lower_jaw"]["centre_of_mass_mm"] = jsonMm(s.mass.p_Wcom);
     // In the reader's order [Ixx, Iyy, Izz, Ixy, Iyz, Izx].
     const Mat3& I = s.mass.inertia_kg_m2;
     j["lower_jaw"]["inertia_kg_m2"] = {I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(1, 2), I(2, 0)};
@@ -177,8 +170,8 @@ nlohmann::json toJson(const Scenario& s) {
   }
   for (const NodeSettings& n : s.nodes)
     j["nodes"][n.name] =
-        n.p_W ? nlohmann::json{{"point_mm", mm(*n.p_W)}} : nlohmann::json{{"at", n.landmark}};
-  j["clench"]["axis"] = vec(s.clench_axis_W);
+        n.p_W ? nlohmann::json{{"point_mm", jsonMm(*n.p_W)}} : nlohmann::json{{"at", n.landmark}};
+  j["clench"]["axis"] = jsonVec(s.clench_axis_W);
   for (const SpringSettings& sp : s.springs)
     j["clench"]["springs"].push_back({{"node", sp.node},
                                       {"stiffness_N_per_m", sp.stiffness_N_per_m},
@@ -193,7 +186,7 @@ nlohmann::json toJson(const Scenario& s) {
                {"dt_safety", s.time.dt_safety},
                {"output_interval_s", s.time.output_interval_s},
                {"mass_damping_per_s", s.time.mass_damping_per_s},
-               {"gravity_m_per_s2", vec(s.time.gravity_m_per_s2)}};
+               {"gravity_m_per_s2", jsonVec(s.time.gravity_m_per_s2)}};
   // As a scenario writes it: the step with its unit, or the word auto under the bare key.
   if (s.time.dt_s)
     j["time"]["dt_s"] = *s.time.dt_s;

@@ -9,6 +9,14 @@
 
 namespace quern::io {
 
+// A vector as [x, y, z]; a length in metres as [x, y, z] in mm (keys say `_mm`).
+inline nlohmann::json jsonVec(const Vec3& v) {
+  return {v.x(), v.y(), v.z()};
+}
+inline nlohmann::json jsonMm(const Vec3& v_m) {
+  return jsonVec(v_m * 1e3);
+}
+
 // A generator's recipe resolved for `settings` (its file with the inline overrides applied), every
 // parameter under its key with its unit. Generators live outside the engine
 // (tools/generators/registry.cpp) and register this beside their generate function.

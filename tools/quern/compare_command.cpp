@@ -12,6 +12,7 @@
 #include "engine/analysis/occlusion_report.h"
 #include "engine/core/error.h"
 #include "engine/io/run_folder.h"
+#include "engine/io/scenario_json.h"
 #include "tools/quern/commands.h"
 
 namespace quern::cli {
@@ -299,14 +300,10 @@ int compareCommand(const CompareOptions& options) {
         const double share = x->vertical_share_pct, force = x->F_N.norm();
         jr[r.name] = {{"vertical_share_pct", share},
                       {"F_N", force},
-                      {"F_xyz_N", {x->F_N.x(), x->F_N.y(), x->F_N.z()}},
+                      {"F_xyz_N", io::jsonVec(x->F_N)},
                       {"contact_nodes", x->contact_nodes}};
-        if (x->action_point_mm)
-          jr[r.name]["action_point_mm"] = {x->action_point_mm->x(), x->action_point_mm->y(),
-                                           x->action_point_mm->z()};
-        if (x->centroid_mm)
-          jr[r.name]["centroid_mm"] = {x->centroid_mm->x(), x->centroid_mm->y(),
-                                       x->centroid_mm->z()};
+        if (x->action_point_mm) jr[r.name]["action_point_mm"] = io::jsonVec(*x->action_point_mm);
+        if (x->centroid_mm) jr[r.name]["centroid_mm"] = io::jsonVec(*x->centroid_mm);
         std::printf(" %14.1f", share);
         char cell[160];
         std::snprintf(cell, sizeof cell, " %.1f | %.1f | %.1f, %.1f, %.1f |", share, force,
@@ -327,17 +324,18 @@ int compareCommand(const CompareOptions& options) {
         const std::optional<double> ap = shift(&io::RegionAtPhase::action_point_mm, "shift_mm"),
                                     cen =
                                         shift(&io::RegionAtPhase::centroid_mm, "centroid_shift_mm");
-        char cell[64];
-        if (ap)
-          std::printf(" %10.2f", *ap), std::snprintf(cell, sizeof cell, " %.2f |", *ap);
-        else
-          std::printf(" %10s", "-"), std::snprintf(cell, sizeof cell, " - |");
-        md << cell;
-        if (cen)
-          std::printf(" %12.2f", *cen), std::snprintf(cell, sizeof cell, " %.2f |", *cen);
-        else
-          std::printf(" %12s", "-"), std::snprintf(cell, sizeof cell, " - |");
-        md << cell;
+        // One column of the table and of the Markdown per shift; "-" where there is none.
+        auto put = [&](const std::optional<double>& shift_mm, int width) {
+          char cell[32];
+          if (shift_mm)
+            std::printf(" %*.2f", width, *shift_mm),
+                std::snprintf(cell, sizeof cell, " %.2f |", *shift_mm);
+          else
+            std::printf(" %*s", width, "-"), std::snprintf(cell, sizeof cell, " - |");
+          md << cell;
+        };
+        put(ap, 10);
+        put(cen, 12);
       }
       std::printf("\n");
       md << "\n";
