@@ -12,6 +12,11 @@
 
 namespace quern::testing {
 
+// Only the round trip mm -> m -> mm (deg -> rad -> deg) separates a recipe file's value from the
+// resolved recipe's: two roundings of ~1e-16 relative on values up to a few hundred, far below
+// 1e-12.
+constexpr double kRecipeRoundTrip = 1e-12;
+
 // The resolved recipe's JSON against a recipe file that gives every parameter: the same keys,
 // and each value the file's (numbers and lists of numbers).
 inline void expectJsonMatchesRecipeFile(const nlohmann::json& j, const std::string& path) {
@@ -29,9 +34,8 @@ inline void expectJsonMatchesRecipeFile(const nlohmann::json& j, const std::stri
       shown = {j[key].get<double>()};
     }
     ASSERT_EQ(shown.size(), given.size()) << key;
-    // Only the round trip mm -> m -> mm (deg -> rad -> deg) separates them.
     for (std::size_t i = 0; i < given.size(); ++i)
-      EXPECT_NEAR(shown[i], given[i], 1e-12 * std::max(1.0, std::abs(given[i]))) << key;
+      EXPECT_NEAR(shown[i], given[i], kRecipeRoundTrip * std::max(1.0, std::abs(given[i]))) << key;
   }
 }
 

@@ -30,6 +30,7 @@ namespace {
 
 using quern::testing::expectInputError;
 using quern::testing::expectJsonMatchesRecipeFile;
+using quern::testing::kRecipeRoundTrip;
 using units::kMicrometre;
 using units::kMillimetre;
 
@@ -678,13 +679,13 @@ TEST(GoatJawRecipe, JsonShowsOverridesOverTheFilesValues) {
   GoatJawRecipe r = readGoatJawRecipe(kAsset);
   applyGoatJawRecipe(map, r);
   const nlohmann::json j = goatJawRecipeJson(r);
-  EXPECT_NEAR(j["edge_mm"].get<double>(), 0.8, 1e-12);
+  EXPECT_NEAR(j["edge_mm"].get<double>(), 0.8, kRecipeRoundTrip);
   // Given in um, shown in the file's unit: one key per parameter.
-  EXPECT_NEAR(j["joint_gap_mm"].get<double>(), 1.5, 1e-12);
+  EXPECT_NEAR(j["joint_gap_mm"].get<double>(), 1.5, kRecipeRoundTrip);
   EXPECT_FALSE(j.contains("joint_gap_um"));
   // The rest as the file gives it.
-  EXPECT_NEAR(j["occlusal_sphere_radius_mm"].get<double>(), 80.0, 1e-12);
-  EXPECT_NEAR(j["row_divergence_deg"].get<double>(), 4.0, 1e-12);
+  EXPECT_NEAR(j["occlusal_sphere_radius_mm"].get<double>(), 80.0, kRecipeRoundTrip);
+  EXPECT_NEAR(j["row_divergence_deg"].get<double>(), 4.0, kRecipeRoundTrip);
   EXPECT_EQ(j["lower_tooth_lengths_mm"].size(), 6u);
 }
 

@@ -37,6 +37,7 @@ namespace {
 
 using quern::testing::expectInputError;
 using quern::testing::expectJsonMatchesRecipeFile;
+using quern::testing::kRecipeRoundTrip;
 using units::kDegree;
 using units::kMicrometre;
 using units::kMillimetre;
@@ -1081,14 +1082,14 @@ TEST(HumanJawRecipe, JsonShowsOverridesOverTheFilesValues) {
   HumanJawRecipe r = readHumanJawRecipe(kAsset);
   applyHumanJawRecipe(map, r);
   const nlohmann::json j = humanJawRecipeJson(r);
-  EXPECT_NEAR(j["edge_mm"].get<double>(), 0.8, 1e-12);
+  EXPECT_NEAR(j["edge_mm"].get<double>(), 0.8, kRecipeRoundTrip);
   // Given in um, shown in the file's unit: one key per parameter.
-  EXPECT_NEAR(j["joint_gap_mm"].get<double>(), 0.8, 1e-12);
+  EXPECT_NEAR(j["joint_gap_mm"].get<double>(), 0.8, kRecipeRoundTrip);
   EXPECT_FALSE(j.contains("joint_gap_um"));
   EXPECT_EQ(j["teeth_per_jaw"], 14);
   // The rest as the file gives it.
-  EXPECT_NEAR(j["monson_radius_mm"].get<double>(), 100.0, 1e-12);
-  EXPECT_NEAR(j["eminence_slope_deg"].get<double>(), 30.0, 1e-12);
+  EXPECT_NEAR(j["monson_radius_mm"].get<double>(), 100.0, kRecipeRoundTrip);
+  EXPECT_NEAR(j["eminence_slope_deg"].get<double>(), 30.0, kRecipeRoundTrip);
   EXPECT_EQ(j["lower_mesiodistal_mm"].size(), 8u);
 }
 
