@@ -1811,10 +1811,11 @@ def compare_fig6_forces(runs, names, plt, colours, regions, out_path):
 
 
 def phase_share(run, phase, region):
-    """summary.json phases[name].regions[region].vertical_share_pct, or None."""
-    for name, _, record in run.phase_records:
-        if name == phase:
-            return as_float(dig(record, "regions", region, "vertical_share_pct"))
+    """The region's share at the end of the phase named `phase` (end_of_phase_share), or None if the
+    run has no such phase or region."""
+    for record in run.phase_records:
+        if record[0] == phase and region in run.regions:
+            return end_of_phase_share(run, record, region)
     return None
 
 
