@@ -29,6 +29,10 @@ struct Landmark {
 struct PartSet {
   std::vector<Part> parts;
   std::vector<Landmark> landmarks;
+  // From the frame of the template a generator scaled to the world frame: anatomy given on the
+  // template (F1's muscle table on the generated human jaw) follows the subject. Identity for
+  // meshes read as they are.
+  Eigen::Affine3d template_to_W = Eigen::Affine3d::Identity();
 };
 
 }  // namespace quern

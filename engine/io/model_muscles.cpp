@@ -1,6 +1,7 @@
 #include "engine/io/model_muscles.h"
 
 #include <algorithm>
+#include <cstdio>
 
 #include "engine/core/error.h"
 #include "engine/dynamics/muscle_groups.h"
@@ -30,10 +31,24 @@ std::string describe(const SkippedMuscle& m) {
   return m.name + " (line " + std::to_string(m.line) + "): " + m.reason;
 }
 
+// The table's points carried by the generated jaw's scaling, which quern info reports.
+void followScaling(const Eigen::Affine3d& template_to_W, MuscleTable& table, BuiltModel& out) {
+  for (MuscleTableRow& row : table.muscles) {
+    row.p_origin_m = template_to_W * row.p_origin_m;
+    row.p_insertion_m = template_to_W * row.p_insertion_m;
+  }
+  const Eigen::Matrix3d A = template_to_W.linear();
+  char factors[96];
+  std::snprintf(factors, sizeof factors, "(%.4f, %.4f, %.4f)", A(0, 0), A(1, 1), A(2, 2));
+  out.muscle_notes.push_back("the table's points follow the geometry's scaling " +
+                             std::string(factors) + " (muscles.follow_geometry_scaling)");
+}
+
 // The attached muscles the scenario keeps (muscles.only), the rest noted.
 std::vector<AttachedMuscle> keptMuscles(const MusclesSettings& ms, BuiltModel& out) {
   MuscleTable table;
   if (!ms.table_path.empty()) table = readMuscleTable(ms.table_path);
+  if (ms.follow_geometry_scaling) followScaling(out.parts.template_to_W, table, out);
   for (const MuscleTableRow& row : ms.inline_rows) table.muscles.push_back(row);
   const MuscleAttachment a = attachMuscles(table, ms.bodies);
   for (const SkippedMuscle& m : a.skipped) out.muscle_notes.push_back(describe(m) + ": left out");

@@ -27,6 +27,9 @@ struct MusclesSettings {
   double given_pressure_Pa = 0.0;  // (unit: Pa; the bite-plate seed's 0.37 MPa)
   ActivationSettings activation;
   std::optional<BodySide> working_side;
+  // The table's points move with a generated jaw's scaling (PartSet::template_to_W): F1's table on
+  // a scaled subject of the generated human jaw, as the human FE seed scaled its whole model.
+  bool follow_geometry_scaling = false;
   std::string file;  // where it was written, for messages
   int line = -1;
 };

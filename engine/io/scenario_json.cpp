@@ -53,6 +53,8 @@ nlohmann::json timeJson(const TimeValue& t) {
   return t.dimless ? nlohmann::json{{"t_dimless", t.value}} : nlohmann::json{{"s", t.value}};
 }
 
+}  // namespace
+
 nlohmann::json loadLawJson(const LawSettings& l) {
   switch (l.kind) {
     case LoadLaw::Kind::kZero:
@@ -79,6 +81,8 @@ nlohmann::json loadLawJson(const LawSettings& l) {
   }
   return {};
 }
+
+namespace {
 
 nlohmann::json partJson(const PartSettings& p) {
   return {{"name", p.name},
@@ -221,6 +225,7 @@ nlohmann::json toJson(const Scenario& s) {
   j["time"] = timeSettingsJson(s.time);
   for (const PhaseSettings& p : s.phases)
     j["phases"].push_back({{"name", p.name}, {"end", timeJson(p.end)}});
+  addMuscleJson(s, j);
   j["output"] = {{"vtk_frames", s.output.vtk_frames}};
   return j;
 }

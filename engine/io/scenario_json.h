@@ -24,6 +24,13 @@ inline nlohmann::json jsonMm(const Vec3& v_m) {
 using RecipeJsonFunction = std::function<nlohmann::json(const GeneratorSettings&)>;
 void registerRecipeJson(const std::string& generator, RecipeJsonFunction resolve);
 
+// A load or excitation law as the scenario writes it, with its unit keys.
+nlohmann::json loadLawJson(const LawSettings& law);
+
+// The muscles, groups, excitations and bolus (scenario_json_muscles.cpp), when the scenario has
+// them, added to `out`.
+void addMuscleJson(const Scenario& scenario, nlohmann::json& out);
+
 // geometry.recipe_resolved holds the registered generator's resolved recipe (an error in the
 // recipe or its overrides is the InputError the generator would throw).
 nlohmann::json toJson(const Scenario& scenario);

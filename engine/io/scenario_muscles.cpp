@@ -89,6 +89,7 @@ void readMuscles(YamlMap& root, Scenario& s, const std::string& dir) {
                     Range::positive());
     a->rejectUnknown();
   }
+  out.follow_geometry_scaling = mu->boolean("follow_geometry_scaling", out.follow_geometry_scaling);
   if (mu->has("working_side")) out.working_side = readSide(*mu, "working_side", "right");
   if (out.working_side == BodySide::kMidline)
     throw mu->error("working_side", "the working side is left or right");
