@@ -91,7 +91,7 @@ std::vector<RegionResult> reduceRegions(const Simulation& sim) {
       res.has_pierce =
           pierce(model, model.regions[r], X_WL, res.axis.r, res.axis.F.normalized(), res.centroid_W,
                  a.upper_side ? Jaw::kUpper : Jaw::kLower, res.pierce_W);
-    res.F_over_clench = clench > 0 ? a.F.norm() / clench : 0.0;
+    res.F_over_clench = clench > 0 ? a.F.norm() / clench : std::numeric_limits<double>::quiet_NaN();
     res.vertical_share_pct =
         vertical_total != 0 ? 100.0 * a.F.dot(model.vertical_W) / vertical_total : 0.0;
   }

@@ -23,7 +23,9 @@ struct RegionResult {
   double area_m2 = 0;  // mean of the two sides' contact areas in two-way contact
   double max_penetration_m = 0;
   double vertical_share_pct = 0;  // F.vertical as a percentage of the total vertical contact force
-  double F_over_clench = 0;       // |F| / initial clench force (seed Fig. 6)
+  // |F| / initial clench force (seed Fig. 6); NaN without clench springs (a muscle-driven run has
+  // no clench force to divide by: resultants.csv writes nan, summary.json null).
+  double F_over_clench = 0;
 };
 
 std::vector<RegionResult> reduceRegions(const Simulation& sim);

@@ -1,8 +1,10 @@
 #include "engine/io/run_folder.h"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "engine/core/error.h"
@@ -39,7 +41,9 @@ void readMaxima(const nlohmann::json& m, PhaseResult& phase) {
 RegionAtPhase regionAtPhase(const nlohmann::json& r) {
   RegionAtPhase rp;
   rp.vertical_share_pct = r.at("vertical_share_pct").get<double>();
-  rp.F_over_clench = r.at("F_over_clench").get<double>();
+  const nlohmann::json& ratio = r.at("F_over_clench");  // null: no clench springs
+  rp.F_over_clench =
+      ratio.is_number() ? ratio.get<double>() : std::numeric_limits<double>::quiet_NaN();
   rp.F_N = vec(r.at("F_N"));
   rp.contact_nodes = r.at("contact_nodes").get<int>();
   if (r.contains("action_point_mm")) rp.action_point_mm = vec(r.at("action_point_mm"));
@@ -89,7 +93,8 @@ void readResultants(RunFolder& run, const std::string& path) {
   const CsvTable csv = readCsvTable(path, run.completed ? CutLastLine::kKeep : CutLastLine::kDrop);
   const std::size_t c_time = csv.column("time_s"), c_region = csv.column("region"),
                     c_share = csv.column("vertical_share_pct"),
-                    c_nodes = csv.column("contact_nodes"), c_force = csv.column("F_over_clench");
+                    c_nodes = csv.column("contact_nodes"), c_Fx = csv.column("Fx_N"),
+                    c_Fy = csv.column("Fy_N"), c_Fz = csv.column("Fz_N");
   std::size_t rows = csv.rows.size();
   if (!run.completed) {
     std::size_t whole = 0;  // rows up to the end of the last output time with every region
@@ -108,7 +113,8 @@ void readResultants(RunFolder& run, const std::string& path) {
     if (run.times_s.empty() || run.times_s.back() != t) run.times_s.push_back(t);
     run.share_series[region].push_back(csv.number(row, c_share));
     run.nodes_series[region].push_back(nodes);
-    run.force_series[region].push_back(csv.number(row, c_force));
+    run.force_series[region].push_back(
+        std::hypot(csv.number(row, c_Fx), csv.number(row, c_Fy), csv.number(row, c_Fz)));
     ContactHistory& h = run.contact[region];
     auto it = last_nodes.find(region);
     if (it == last_nodes.end()) {

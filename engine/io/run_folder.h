@@ -62,7 +62,7 @@ struct RunFolder {
   // region -> per output time: vertical share, contact nodes
   std::map<std::string, std::vector<double>> share_series;
   std::map<std::string, std::vector<int>> nodes_series;
-  std::map<std::string, std::vector<double>> force_series;  // |F| / clench
+  std::map<std::string, std::vector<double>> force_series;  // |F| (unit: N)
   const PhaseResult* phase(const std::string& name) const;
 };
 

@@ -23,8 +23,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The first output time at which the contact carries half of the clench force, and which regions
-// carry load then (contact zones "at first").
+// The first output time at which the contact carries half of the clench force (without clench
+// springs, half of its own peak: a muscle-driven run), and which regions carry load then (contact
+// zones "at first").
 struct FirstLoad {
   double time_s = -1;
   std::vector<std::string> zones;
@@ -41,12 +42,15 @@ bool isUpperTooth(const std::string& r) {
 }
 
 FirstLoad firstLoad(const io::RunFolder& run, const std::vector<std::string>& zones) {
-  FirstLoad f;
-  for (std::size_t k = 0; k < run.times_s.size(); ++k) {
-    double total = 0;
+  std::vector<double> total(run.times_s.size(), 0.0);  // each contact once (N)
+  for (std::size_t k = 0; k < total.size(); ++k)
     for (const std::string& r : zones)
-      if (!isUpperTooth(r)) total += run.force_series.at(r)[k];
-    if (total < 0.5) continue;
+      if (!isUpperTooth(r)) total[k] += run.force_series.at(r)[k];
+  const double peak_N = total.empty() ? 0.0 : *std::max_element(total.begin(), total.end());
+  const double half_N = 0.5 * (run.clench_N > 0 ? run.clench_N : peak_N);
+  FirstLoad f;
+  for (std::size_t k = 0; k < total.size(); ++k) {
+    if (total[k] < half_N || total[k] <= 0) continue;
     f.time_s = run.times_s[k];
     for (const std::string& r : zones)
       if (run.nodes_series.at(r)[k] > 0) f.zones.push_back(r);

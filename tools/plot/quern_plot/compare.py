@@ -129,13 +129,17 @@ def compare_fig6_forces(runs, names, plt, colours, regions, out_path):
                           top=1 - 0.8 / fig.get_figheight(), bottom=bottom_margin(fig, legends))
 
     ax_a = fig.add_subplot(gs[0])
+    # Over each case's clench force; in N when a case has no clench springs (muscle-driven).
+    over_clench = all(run.clench_N for run in runs)
     for k, run in enumerate(runs):
         for r in regions:
             s = run.regions.get(r)
             if s is not None:
-                ax_a.plot(s["t_dimless"], s["F_over_clench"], color=colours[r], ls=case_style(k),
+                F = s["F_over_clench"] if over_clench else \
+                    np.sqrt(s["Fx_N"] ** 2 + s["Fy_N"] ** 2 + s["Fz_N"] ** 2)
+                ax_a.plot(s["t_dimless"], F, color=colours[r], ls=case_style(k),
                           lw=2.1 if k == 0 else 1.8, zorder=3 if k == 0 else 2)
-    ax_a.set_ylabel("|F| / clench force  [-]")
+    ax_a.set_ylabel("|F| / clench force  [-]" if over_clench else "|F|  [N]  (no clench springs)")
     ax_a.set_title("(a) resultant contact force per region", fontsize=11, loc="left")
     lo, hi = ax_a.get_ylim()
     ax_a.set_ylim(min(lo, 0), hi * 1.08)

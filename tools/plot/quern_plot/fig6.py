@@ -15,7 +15,7 @@ TOOTH_PANEL_MAX = 8
 
 
 def summed_over_regions(run, regions, axis=(0.0, 1.0, 0.0)):
-    """Per output time: sum of |F|/clench and of F along the clench axis over the regions (NaN
+    """Per output time: sum of |F| and of F along the clench axis over the regions, in N (NaN
     fields count as 0)."""
     times = np.unique(np.concatenate([run.regions[r]["t_dimless"] for r in regions]))
     times = times[np.isfinite(times)]
@@ -24,7 +24,8 @@ def summed_over_regions(run, regions, axis=(0.0, 1.0, 0.0)):
         s = run.regions[r]
         i = np.searchsorted(times, s["t_dimless"])
         ok = np.isfinite(s["t_dimless"])
-        np.add.at(mag, i[ok], np.nan_to_num(s["F_over_clench"][ok]))
+        F = np.sqrt(s["Fx_N"] ** 2 + s["Fy_N"] ** 2 + s["Fz_N"] ** 2)
+        np.add.at(mag, i[ok], np.nan_to_num(F[ok]))
         along = axis[0] * s["Fx_N"] + axis[1] * s["Fy_N"] + axis[2] * s["Fz_N"]
         np.add.at(vert, i[ok], np.nan_to_num(along[ok]))
     return times, mag, vert
@@ -51,19 +52,19 @@ def panel_forces(ax, run, colours, regions):
 def panel_totals(ax, run, frame):
     """(b) totals over the own regions (no union of teeth counted on top of its teeth): the sum
     of magnitudes and the sum along the clench axis; with pose.csv also |sum F|, which shows how
-    much the regions' lateral components cancel."""
+    much the regions' lateral components cancel. Over the clench force, or in N without clench
+    springs (a muscle-driven run)."""
     own, own_note = own_regions(run.order)
     t, mag, vert = summed_over_regions(run, own, frame.axis)
-    ax.plot(t, mag, color="k", lw=2, label="Σ |F| / clench")
-    if run.clench_N:
-        ax.plot(t, vert / run.clench_N, color="k", lw=1.5, ls="--",
-                label=f"Σ {frame.vertical_name()} / clench")
-        if run.pose is not None and all(f"contact_F{c}_N" in run.pose for c in "xyz"):
-            p = run.pose
-            total = np.sqrt(p["contact_Fx_N"] ** 2 + p["contact_Fy_N"] ** 2 + p["contact_Fz_N"] ** 2)
-            ax.plot(p["t_dimless"], total / run.clench_N, color="tab:green", lw=1.5, ls=":",
-                    label="|Σ F| / clench (pose.csv)")
-    ax.set_ylabel("total / clench force  [-]")
+    scale, unit = (run.clench_N, " / clench") if run.clench_N else (1.0, "")
+    ax.plot(t, mag / scale, color="k", lw=2, label=f"Σ |F|{unit}")
+    ax.plot(t, vert / scale, color="k", lw=1.5, ls="--", label=f"Σ {frame.vertical_name()}{unit}")
+    if run.pose is not None and all(f"contact_F{c}_N" in run.pose for c in "xyz"):
+        p = run.pose
+        total = np.sqrt(p["contact_Fx_N"] ** 2 + p["contact_Fy_N"] ** 2 + p["contact_Fz_N"] ** 2)
+        ax.plot(p["t_dimless"], total / scale, color="tab:green", lw=1.5, ls=":",
+                label=f"|Σ F|{unit} (pose.csv)")
+    ax.set_ylabel("total / clench force  [-]" if run.clench_N else "total  [N]  (no clench springs)")
     clench = f", clench {run.clench_N:.0f} N" if run.clench_N else ""
     where = "all regions" if own_note == "all regions" else f"own regions ({own_note.split(';')[0]})"
     ax.set_title(f"(b) total over {where}{clench}", fontsize=11, loc="left")

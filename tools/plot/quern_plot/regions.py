@@ -33,14 +33,16 @@ def own_regions(names):
     With teeth (T## by FDI number) the own labels are the teeth and LJ/RJ; the rest (LDA, RDA,
     molars, ...) are unions of teeth. A tooth contact also lies in one upper and one lower tooth
     (a region holds a contact when either side's node is in it), so only one jaw's teeth are
-    added up: the upper ones (the jaw the forces act on), or the lower ones if there are none."""
+    added up: the upper ones (the jaw the forces act on), or the lower ones if there are none.
+    A food bolus (the engine's region `bolus`, a part of the upper jaw) is a label of its own: its
+    contacts lie in it and in the lower tooth it sits on, in no upper tooth."""
     teeth = [r for r in names if tooth_number(r) is not None]
     if not teeth:
         return list(names), "all regions"
     upper = [r for r in teeth if fdi_jaw(tooth_number(r)) == "upper"]
     lower = [r for r in teeth if fdi_jaw(tooth_number(r)) == "lower"]
     jaw_teeth, jaw, other = (upper, "upper", lower) if upper else (lower, "lower", upper)
-    joints = [r for r in names if r in ("LJ", "RJ")]
+    joints = [r for r in names if r in ("LJ", "RJ", "bolus")]
     own = [r for r in names if r in jaw_teeth or r in joints]
     unions = [r for r in names if r not in teeth and r not in joints]
     note = f"{jaw} teeth" + (f", {', '.join(joints)}" if joints else "")

@@ -137,11 +137,17 @@ def plot_sweep(sweep_dir, out_dir):
     os.makedirs(out_dir, exist_ok=True)
     plt = pyplot()
     written = []
+    force = ("F_over_clench", "|F| / clench force  [-]")
+    cols = sweep["cols"]
+    if not np.isfinite(cols["F_over_clench"]).any() and all(f"F{a}_N" in cols for a in "xyz"):
+        # No clench springs (muscle-driven cases): F_over_clench is nan; the force in N instead.
+        cols["F_N"] = np.sqrt(cols["Fx_N"] ** 2 + cols["Fy_N"] ** 2 + cols["Fz_N"] ** 2)
+        force = ("F_N", "|F|  [N]  (no clench springs)")
     for name, metric, what, ylabel, percent in (
             ("sweep_shares.png", "vertical_share_pct", "each region's vertical share",
              "vertical share of the resultant contact force  [%]", True),
-            ("sweep_forces.png", "F_over_clench", "each region's resultant contact force",
-             "|F| / clench force  [-]", False)):
+            ("sweep_forces.png", force[0], "each region's resultant contact force", force[1],
+             False)):
         path = os.path.join(out_dir, name)
         sweep_figure(sweep, plt, metric, what, ylabel, path, percent)
         written.append(path)
