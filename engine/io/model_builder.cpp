@@ -7,6 +7,7 @@
 
 #include "engine/core/error.h"
 #include "engine/io/geometry_edits.h"
+#include "engine/io/model_bite_plate.h"
 #include "engine/io/model_muscles.h"
 #include "engine/io/motion_builder.h"
 #include "engine/io/part_sources.h"
@@ -335,13 +336,16 @@ BuiltModel buildModel(const Scenario& s) {
   addComputedLandmarks(out.parts);  // before edits: the muscles' nodes stay where anatomy puts them
   applyEdits(s, out.parts, s.clench_axis_W);
   addBolusPart(s, out.parts, s.clench_axis_W);
+  addBitePlatePart(s, out.parts);
   placeLowerBody(s, out);
   PairPlan plan{effectivePairs(s, out.parts), std::vector<std::string>(out.parts.parts.size())};
+  if (s.bite_plate.present) plan.pairs.push_back(bitePlatePair(s));
   assignLabels(out.parts, plan, out.model);
   assemblePairs(s, out.parts, plan, out.model);
   addReportedRegions(s, out.parts, plan, out.model);
   placeNodes(s, out.parts, out.model);
   resolveInitialOverlap(s, out);
+  openToBitePlate(s, out);
   seatRegions(s, out);
   addMuscles(s, out);
   addSpringsAndLoads(s, out.model);

@@ -37,6 +37,10 @@ struct BuiltModel {
   std::vector<std::string> warnings;
   // The muscles: what was done with each that could not be attached as written (quern info).
   std::vector<std::string> muscle_notes;
+  // The start pose before a bite plate's opening (the jaw's pose at start without a plate): the
+  // muscles' rest lengths belong to it, so the opening stretches them (model_bite_plate.h).
+  Iso3 X_WL_closed = Iso3::Identity();
+  BitePlatePlacement bite_plate;  // with scenario.bite_plate
 };
 
 BuiltModel buildModel(const Scenario& scenario);

@@ -108,14 +108,15 @@ void addMuscles(const Scenario& s, BuiltModel& out) {
     return;
   }
   Model& model = out.model;
-  // The table's points belong to the rest pose, before the opening.
-  Iso3 X_WL_rest = model.lower_body.X_WB0;
+  // The table's points belong to the rest pose, before the opening; the optimal lengths to the
+  // closed start pose (a bite plate's opening stretches them).
+  Iso3 X_WL_rest = out.X_WL_closed;
   X_WL_rest.translation() += out.opened_m * model.vertical_W;
   auto mus = std::make_shared<Musculature>();
   for (const AttachedMuscle& m : keptMuscles(ms, out)) {
     Muscle mu{m.row.tag, straightPath(m, X_WL_rest.inverse()), {}, ms.activation, {}};
     const double l0 =
-        mu.path.evaluate(model.lower_body.X_WB0, Vec3::Zero(), Vec3::Zero(), false).length_m;
+        mu.path.evaluate(out.X_WL_closed, Vec3::Zero(), Vec3::Zero(), false).length_m;
     mu.law = lawOf(ms, m.row, l0);
     mus->muscles.push_back(std::move(mu));
   }

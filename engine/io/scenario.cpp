@@ -62,6 +62,7 @@ void applyFile(YamlMap& root, Scenario& s, const std::string& dir) {
   readGroups(root, s);
   readExcitation(root, s, dir);
   readBolus(root, s);
+  readBitePlate(root, s);
   readMotion(root, s, dir);
   root.rejectUnknown();
 }

@@ -20,6 +20,7 @@
 #include "engine/core/jaw.h"
 #include "engine/core/types.h"
 #include "engine/geometry/crown.h"
+#include "engine/io/bite_plate_settings.h"
 #include "engine/io/motion_settings.h"
 #include "engine/io/muscle_settings.h"
 #include "engine/model/clench_spring.h"
@@ -250,6 +251,7 @@ struct Scenario {
   std::vector<MuscleGroupSettings> groups;
   std::vector<ExcitationSettings> excitations;  // in order: a later one overrides an earlier
   BolusSettings bolus;
+  BitePlateSettings bite_plate;  // an orthodontic bite plate (bite_plate_settings.h)
   std::optional<MotionSettings> motion;  // the jaw driven by a motion instead of forces
 };
 
