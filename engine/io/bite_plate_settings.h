@@ -25,17 +25,18 @@ struct BitePlateSettings {
   Vec3 p_left_condyle_W = Vec3::Zero();   // the hinge axis of the opening (unit: m)
   Vec3 p_right_condyle_W = Vec3::Zero();  // (unit: m)
   Vec3 p_incisor_W = Vec3::Zero();  // the point whose drop along the vertical is the opening (m)
-  double margin_m = 1.0e-3;  // the plate reaches past the teeth on each side (unit: m)
-  std::string file;          // where it was written, for messages
+  double margin_m = 1.0e-3;         // the plate reaches past the teeth on each side (unit: m)
+  std::string file;                 // where it was written, for messages
   int line = -1;
 };
 
 // Where the model builder put the jaw and the plate (model_bite_plate.cpp), in W at the start.
 struct BitePlatePlacement {
-  double opening_rad = 0;                // the hinge rotation that opens the incisors
-  Vec3 normal_W = Vec3::UnitZ();         // the plate's faces' normal, toward the upper jaw
-  std::vector<std::string> teeth;        // as in the settings
-  std::vector<Vec3> long_axes_W;         // each tooth's long axis, occlusal (long_axis.h)
+  double opening_rad = 0;          // the hinge rotation that opens the incisors
+  Vec3 normal_W = Vec3::UnitZ();   // the plate's faces' normal, toward the upper jaw
+  std::vector<std::string> teeth;  // as in the settings
+  std::vector<Vec3> long_axes_W;   // each tooth's long axis, occlusal (long_axis.h)
+  std::vector<double> gaps_m;      // each tooth's highest point below the plate (unit: m)
 };
 
 }  // namespace quern::io

@@ -10,12 +10,6 @@ namespace quern::io {
 
 namespace {
 
-std::string number(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.17g", v);  // round-trips exactly
-  return buffer;
-}
-
 const std::regex& placeholderPattern() {
   static const std::regex placeholder(R"(\$\{([A-Za-z_][A-Za-z0-9_]*)\})");
   return placeholder;
@@ -33,7 +27,7 @@ void substituteInPlace(YAML::Node n, const ParameterValues& values) {
       const std::string name = (*it)[1].str();
       auto v = values.find(name);
       if (v == values.end()) continue;  // not a parameter: an environment variable in a path
-      out += text.substr(last, static_cast<std::size_t>(it->position()) - last) + number(v->second);
+      out += text.substr(last, static_cast<std::size_t>(it->position()) - last) + v->second.text();
       last = static_cast<std::size_t>(it->position() + it->length());
       changed = true;
     }
@@ -64,6 +58,13 @@ void checkPlaceholders(const YAML::Node& n, const ParameterValues& values,
 }
 
 }  // namespace
+
+std::string ParameterValue::text() const {
+  if (isWord()) return word;
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.17g", number);  // round-trips exactly
+  return buffer;
+}
 
 YAML::Node substitute(const CaseTemplate& t, const ParameterValues& values) {
   if (!t.changes || t.changes.IsNull()) return YAML::Node(YAML::NodeType::Map);

@@ -21,7 +21,18 @@ struct CaseTemplate {
   std::string source_yaml;
 };
 
-using ParameterValues = std::map<std::string, double>;
+// A parameter's value in one case: a number, or a word (a choice such as `orientation:
+// incisor_axis`) that is substituted as written.
+struct ParameterValue {
+  ParameterValue(double v = 0) : number(v) {}            // NOLINT: a number is a value
+  ParameterValue(std::string w) : word(std::move(w)) {}  // NOLINT: so is a word
+  double number = 0;
+  std::string word;  // empty: a number
+  bool isWord() const { return !word.empty(); }
+  std::string text() const;  // as substituted (numbers round-trip exactly)
+};
+
+using ParameterValues = std::map<std::string, ParameterValue>;
 
 // The changes with every ${name} replaced by its value, each node at its line in t.file. Throws
 // InputError for a placeholder that names no parameter.

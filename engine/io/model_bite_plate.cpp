@@ -81,6 +81,44 @@ PairSettings bitePlatePair(const Scenario& s) {
   return p;
 }
 
+namespace {
+
+// The plate's teeth's vertices where the opened jaw puts them (M after the overlap's shift).
+std::vector<Vec3> toothPoints(const PartSet& parts, const std::string& label, const Iso3& M,
+                              const Vec3& shift) {
+  std::vector<Vec3> points;
+  for (const Part& p : parts.parts)
+    if (p.jaw == Jaw::kLower && p.region == label)
+      for (const Vec3& v : p.mesh_W.vertices) points.push_back(M * (v + shift));
+  return points;
+}
+
+// The box on the teeth (in W), and each tooth's gap below it, into `placed`.
+TriMesh plateBox(const BitePlateSettings& b, const std::vector<std::vector<Vec3>>& teeth,
+                 BitePlatePlacement& placed) {
+  const Mat3 R = plateFrame(placed.normal_W, b.p_left_condyle_W - b.p_right_condyle_W);
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  for (const auto& points : teeth)
+    for (const Vec3& v : points) {
+      lo = lo.cwiseMin(R.transpose() * v);
+      hi = hi.cwiseMax(R.transpose() * v);
+    }
+  lo.head<2>() -= Vec3::Constant(b.margin_m).head<2>();
+  hi.head<2>() += Vec3::Constant(b.margin_m).head<2>();
+  lo.z() = hi.z();  // the lower face on the highest point of the teeth
+  hi.z() = lo.z() + b.thickness_m;
+  for (const auto& points : teeth) {
+    double top = -std::numeric_limits<double>::infinity();
+    for (const Vec3& v : points) top = std::max(top, placed.normal_W.dot(v));
+    placed.gaps_m.push_back(lo.z() - top);
+  }
+  TriMesh box = makeBox(lo, hi, kPlateCells);
+  for (Vec3& v : box.vertices) v = R * v;
+  return box;
+}
+
+}  // namespace
+
 void openToBitePlate(const Scenario& s, BuiltModel& out) {
   Model& model = out.model;
   out.X_WL_closed = model.lower_body.X_WB0;
@@ -98,41 +136,26 @@ void openToBitePlate(const Scenario& s, BuiltModel& out) {
   const Iso3 M = h.motion(placed.opening_rad);
   model.lower_body.X_WB0 = M * X_WL0;
   model.X_LW0 = model.lower_body.X_WB0.inverse();
-  // The plate's teeth where the jaw now is, and their long axes.
-  std::vector<Vec3> all;
   placed.teeth = b.teeth;
+  std::vector<std::vector<Vec3>> teeth;
   for (const std::string& label : b.teeth) {
-    std::vector<Vec3> points;
-    for (const Part& p : out.parts.parts)
-      if (p.jaw == Jaw::kLower && p.region == label)
-        for (const Vec3& v : p.mesh_W.vertices) points.push_back(M * (v + shift));
-    if (points.size() < 4) throw plateError(b, "no lower tooth " + label + " in the geometry");
-    placed.long_axes_W.push_back(longAxis(points, up));
-    all.insert(all.end(), points.begin(), points.end());
+    teeth.push_back(toothPoints(out.parts, label, M, shift));
+    if (teeth.back().size() < 4)
+      throw plateError(b, "no lower tooth " + label + " in the geometry");
+    placed.long_axes_W.push_back(longAxis(teeth.back(), up));
   }
   placed.normal_W = b.orientation == BitePlateSettings::Orientation::kVertical
                         ? up
                         : meanAxis(placed.long_axes_W, up);
-  const Mat3 R = plateFrame(placed.normal_W, b.p_left_condyle_W - b.p_right_condyle_W);
-  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-  for (const Vec3& v : all) {
-    lo = lo.cwiseMin(R.transpose() * v);
-    hi = hi.cwiseMax(R.transpose() * v);
-  }
-  lo.head<2>() -= Vec3::Constant(b.margin_m).head<2>();
-  hi.head<2>() += Vec3::Constant(b.margin_m).head<2>();
-  lo.z() = hi.z();  // the lower face on the highest point of the teeth
-  hi.z() = lo.z() + b.thickness_m;
-  TriMesh box = makeBox(lo, hi, kPlateCells);
-  for (Vec3& v : box.vertices) v = R * v;
+  const TriMesh box = plateBox(b, teeth, placed);
   for (Part& p : out.parts.parts)
     if (p.region == kPlate) p.mesh_W = box;
   for (SurfaceModel& sm : model.surfaces) {
     if (sm.pair != kPlate || sm.jaw != Jaw::kUpper) continue;
     const int atom = sm.surface.nodeLabel(0);
     const std::size_t nodes = box.vertexCount(), triangles = box.triangleCount();
-    sm.surface = ContactSurface(box, std::vector<double>(nodes, 0.0),
-                                std::vector<int>(nodes, atom), std::vector<int>(triangles, atom));
+    sm.surface = ContactSurface(box, std::vector<double>(nodes, 0.0), std::vector<int>(nodes, atom),
+                                std::vector<int>(triangles, atom));
   }
 }
 

@@ -251,7 +251,7 @@ struct Scenario {
   std::vector<MuscleGroupSettings> groups;
   std::vector<ExcitationSettings> excitations;  // in order: a later one overrides an earlier
   BolusSettings bolus;
-  BitePlateSettings bite_plate;  // an orthodontic bite plate (bite_plate_settings.h)
+  BitePlateSettings bite_plate;          // an orthodontic bite plate (bite_plate_settings.h)
   std::optional<MotionSettings> motion;  // the jaw driven by a motion instead of forces
 };
 

@@ -49,7 +49,7 @@ void readGroups(YamlMap& root, Scenario& s);                              // gro
 void readExcitation(YamlMap& root, Scenario& s, const std::string& dir);  // excitation
 
 // scenario_bolus.cpp: a food bolus between two teeth.
-void readBolus(YamlMap& root, Scenario& s);  // bolus
+void readBolus(YamlMap& root, Scenario& s);      // bolus
 void readBitePlate(YamlMap& root, Scenario& s);  // bite_plate (scenario_bite_plate.cpp)
 
 // scenario_edits.cpp: the changes a derived case makes to its base's geometry.

@@ -66,19 +66,25 @@ SweepStudy loadSweepStudy(const std::string& path) {
   s.name = root.string("name", fs::path(s.file).stem().string());
   s.cases = readCases(root, s.file);
   s.grid = root.choice("mode", {"grid", "zip"}, "grid") == "grid";
+  s.plot_regions = root.stringList("plot_regions");
   if (auto params = root.map("parameters")) {
     for (const auto& kv : params->raw()) {
       const std::string name = kv.first.as<std::string>();
-      std::vector<double> values;
+      std::vector<ParameterValue> values;
       const YAML::Node n = *params->node(name);
       if (n.IsSequence()) {
+        // All numbers, or all words (a choice of a scenario key).
         for (const auto& v : n) {
-          try {
-            values.push_back(v.as<double>());
-          } catch (const YAML::Exception&) {
-            throw params->error(name, "expected numbers");
-          }
+          if (!v.IsScalar()) throw params->error(name, "expected numbers or words");
+          double x = 0;
+          if (YAML::convert<double>::decode(v, x))
+            values.emplace_back(x);
+          else
+            values.emplace_back(v.Scalar());
         }
+        for (const ParameterValue& v : values)
+          if (v.isWord() != values.front().isWord())
+            throw params->error(name, "expected numbers or words, not both");
       } else if (n.IsMap()) {
         YamlMap r(n, s.file, "parameters." + name);
         const double from = r.number("from", 0.0), to = r.number("to", 0.0),

@@ -7,7 +7,9 @@
 //   parameters:
 //     lift_mm: [0, 0.5, 1.0]                        # sweep: a list ...
 //     mu: {from: 0, to: 0.1, step: 0.05}            # ... or a range
+//     orientation: [vertical, incisor_axis]         # ... or words, substituted as written
 //   mode: grid                                      # grid (every combination) or zip (in step)
+//   plot_regions: [T31, T32]                        # the regions the plots draw (default: main)
 //   changes:                                        # derived-scenario keys, ${parameter}
 //   placeholders
 //     edits: [{move: {jaw: lower, region: RDA, translate_mm: [0, "${lift_mm}", 0]}}]
@@ -26,8 +28,9 @@ struct SweepStudy {
   std::string name;
   CaseTemplate cases;
   std::vector<std::string> parameter_names;
-  std::vector<std::vector<double>> parameter_values;  // per parameter
+  std::vector<std::vector<ParameterValue>> parameter_values;  // per parameter
   bool grid = true;
+  std::vector<std::string> plot_regions;  // the regions the sweep's plots draw (empty: the main)
   // The cases in order: grid varies the last parameter fastest.
   std::vector<ParameterValues> combinations() const;
 };

@@ -31,6 +31,26 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// A case's parameters in sweep.json: numbers as numbers, words as strings.
+nlohmann::json parametersJson(const io::ParameterValues& values) {
+  nlohmann::json out = nlohmann::json::object();
+  for (const auto& [name, v] : values) {
+    if (v.isWord())
+      out[name] = v.word;
+    else
+      out[name] = v.number;
+  }
+  return out;
+}
+
+// A parameter's value as sweep.json holds it, written as the study did.
+std::string valueText(const nlohmann::json& v) {
+  if (v.is_string()) return v.get<std::string>();
+  char text[64];
+  std::snprintf(text, sizeof text, "%g", v.get<double>());
+  return text;
+}
+
 std::string caseId(std::size_t k) {
   char id[32];
   std::snprintf(id, sizeof id, "case_%03zu", k);
@@ -46,10 +66,8 @@ void validate(const io::SweepStudy& study, const std::vector<io::ParameterValues
   auto fail = [&](std::size_t k, const std::string& what) {
     std::string values;
     for (const auto& [name, value] : cases[k]) {
-      char text[96];
-      std::snprintf(text, sizeof text, "%s%s = %g", values.empty() ? "" : ", ", name.c_str(),
-                    value);
-      values += text;
+      values += (values.empty() ? "" : ", ") + name + " = " +
+                valueText(parametersJson({{name, value}})[name]);
     }
     return InputError(what + " (in " + caseId(k) + (values.empty() ? "" : ": " + values) +
                       "; no case was run)");
@@ -88,13 +106,15 @@ nlohmann::json prepare(const io::SweepStudy& study, const fs::path& out) {
   const auto cases = study.combinations();
   validate(study, cases);
   // The results of an earlier sweep into this folder must not pass for this one's.
-  for (const char* stale : {"sweep.csv", "sweep_shares.png", "sweep_forces.png"})
+  for (const char* stale :
+       {"sweep.csv", "sweep_shares.png", "sweep_forces.png", "sweep_newtons.png"})
     fs::remove(out / stale);
   fs::create_directories(out / "cases");
   nlohmann::json index;
   index["name"] = study.name;
   index["study"] = study.file;
   index["parameters"] = study.parameter_names;
+  if (!study.plot_regions.empty()) index["plot_regions"] = study.plot_regions;
   for (std::size_t k = 0; k < cases.size(); ++k) {
     const fs::path dir = out / "cases" / caseId(k);
     fs::create_directories(dir);
@@ -102,8 +122,9 @@ nlohmann::json prepare(const io::SweepStudy& study, const fs::path& out) {
                             io::caseYaml(study.cases, cases[k], study.name + "_" + caseId(k)));
     // Parse it now: the file the case runs from must read as the study's case did.
     io::loadScenario((dir / "scenario.yaml").string());
-    index["cases"].push_back(
-        {{"id", caseId(k)}, {"dir", fs::absolute(dir).string()}, {"parameters", cases[k]}});
+    index["cases"].push_back({{"id", caseId(k)},
+                              {"dir", fs::absolute(dir).string()},
+                              {"parameters", parametersJson(cases[k])}});
   }
   io::writeFileAtomically((out / "sweep.json").string(), index.dump(2) + "\n");
   return index;
@@ -117,7 +138,7 @@ int collect(const fs::path& out) {
   std::vector<std::string> columns{"case"};
   for (const auto& p : index["parameters"]) columns.push_back(p.get<std::string>());
   for (const char* c : {"phase", "region", "vertical_share_pct", "F_over_clench", "Fx_N", "Fy_N",
-                        "Fz_N", "ax_mm", "ay_mm", "az_mm", "contact_nodes", "completed"})
+                        "Fz_N", "F_N", "ax_mm", "ay_mm", "az_mm", "contact_nodes", "completed"})
     columns.push_back(c);
   io::CsvWriter csv((out / "sweep.csv").string(), columns, io::CsvMode::kWholeFile);
   int missing = 0, incomplete = 0;
@@ -142,10 +163,7 @@ int collect(const fs::path& out) {
     }
     std::string line = id;
     for (const auto& p : index["parameters"]) {
-      char value[64];
-      std::snprintf(value, sizeof value, "  %s %g", p.get<std::string>().c_str(),
-                    c["parameters"][p.get<std::string>()].get<double>());
-      line += value;
+      line += "  " + p.get<std::string>() + " " + valueText(c["parameters"][p.get<std::string>()]);
     }
     lines.push_back(line);
     for (const io::PhaseResult& phase : run.phases)
@@ -157,10 +175,16 @@ int collect(const fs::path& out) {
         force[{phase.name, line}][region] =
             std::sqrt(r.F_N[0] * r.F_N[0] + r.F_N[1] * r.F_N[1] + r.F_N[2] * r.F_N[2]);
         csv.add(id);
-        for (const auto& p : index["parameters"])
-          csv.add(c["parameters"][p.get<std::string>()].get<double>());
+        for (const auto& p : index["parameters"]) {
+          const nlohmann::json& v = c["parameters"][p.get<std::string>()];
+          if (v.is_string())
+            csv.add(v.get<std::string>());
+          else
+            csv.add(v.get<double>());
+        }
         csv.add(phase.name).add(region).add(r.vertical_share_pct).add(r.F_over_clench);
         for (int k = 0; k < 3; ++k) csv.add(r.F_N[k]);
+        csv.add(force[{phase.name, line}][region]);
         for (int k = 0; k < 3; ++k)
           csv.add(r.action_point_mm ? std::optional<double>((*r.action_point_mm)[k])
                                     : std::nullopt);

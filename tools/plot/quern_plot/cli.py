@@ -37,7 +37,7 @@ def parser():
                         "OUT_DIR/compare_*.png; needs --out")
     p.add_argument("--sweep", metavar="SWEEP_DIR",
                    help="plot a sweep folder (sweep.json, sweep.csv) into "
-                        "SWEEP_DIR/sweep_shares.png and sweep_forces.png")
+                        "SWEEP_DIR/sweep_shares.png, sweep_forces.png and sweep_newtons.png")
     p.add_argument("--report", metavar="DIR",
                    help="write one self-contained DIR/report.html (or OUT_DIR/report.html) for a "
                         "run, compare or sweep folder, figures embedded")

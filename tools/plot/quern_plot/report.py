@@ -25,6 +25,7 @@ FIGURE_CAPTIONS = {
     "compare_shares_by_phase.png": "Each region's share at each phase end, per case",
     "sweep_shares.png": "Vertical shares at each phase end against the swept parameter",
     "sweep_forces.png": "|F| / clench force at each phase end against the swept parameter",
+    "sweep_newtons.png": "|F| in N at each phase end against the swept parameter",
 }
 
 

@@ -30,8 +30,14 @@ def read_sweep(sweep_dir):
     if not isinstance(cases, list):
         raise RunFolderError(f"{json_path}: 'cases' should be a list")
     csv_path = os.path.join(sweep_dir, "sweep.csv")
-    cols = read_csv_columns(csv_path, ["case"] + params + SWEEP_REQUIRED[1:], SWEEP_TEXT_COLUMNS)
+    # A parameter of words (orientation: vertical, incisor_axis) is a text column.
+    words = {p for p in params for c in cases
+             if isinstance(c, dict) and isinstance(c.get("parameters", {}).get(p), str)}
+    cols = read_csv_columns(csv_path, ["case"] + params + SWEEP_REQUIRED[1:],
+                            SWEEP_TEXT_COLUMNS | words)
     for p in params:
+        if p in words:
+            continue
         bad = np.flatnonzero(~np.isfinite(cols[p]))
         if bad.size:
             raise RunFolderError(f"{csv_path}: column '{p}', line {bad[0] + 2}: empty")
@@ -39,7 +45,13 @@ def read_sweep(sweep_dir):
     present = set(cols["case"])
     return {"name": str(index.get("name") or os.path.basename(os.path.normpath(sweep_dir))),
             "parameters": params, "cols": cols, "path": csv_path,
+            "plot_regions": [str(r) for r in index.get("plot_regions", [])],
             "cases": len(ids) or len(present), "missing": [i for i in ids if i not in present]}
+
+
+def _text(v):
+    """A parameter's value as a label: numbers short, words as written."""
+    return v if isinstance(v, str) else f"{v:g}"
 
 
 def sweep_figure(sweep, plt, metric, what, ylabel, out_path, percent):
@@ -52,7 +64,9 @@ def sweep_figure(sweep, plt, metric, what, ylabel, out_path, percent):
     names = ordered_unique(cols["region"])
     order = [r for r in MAIN_REGIONS if r in names] + [r for r in names if r not in MAIN_REGIONS]
     regions = order
-    if len(order) > MAX_PLOTTED_REGIONS:
+    if sweep.get("plot_regions"):  # the study names the regions to draw
+        regions = [r for r in sweep["plot_regions"] if r in names]
+    elif len(order) > MAX_PLOTTED_REGIONS:
         regions = [r for r in MAIN_REGIONS if r in names] or order[:MAX_PLOTTED_REGIONS]
     colours = region_colours(order)
     # Lines: one per region and per combination of the other parameters' values.
@@ -68,7 +82,7 @@ def sweep_figure(sweep, plt, metric, what, ylabel, out_path, percent):
             zipped.setdefault(x, set()).add(key)
     tick_extra = {}
     if rest and len(groups) > 1 and all(len(v) == 1 for v in zipped.values()):
-        tick_extra = {x: "\n".join(f"{v:g}" for v in next(iter(k))) for x, k in zipped.items()}
+        tick_extra = {x: "\n".join(_text(v) for v in next(iter(k))) for x, k in zipped.items()}
         first_label = first + " (" + ", ".join(rest) + ")"
         rest, keys, groups = [], None, [()]
     else:
@@ -82,7 +96,7 @@ def sweep_figure(sweep, plt, metric, what, ylabel, out_path, percent):
     if rest:
         handles = [Line2D([], [], color="k", lw=1.6, ls=case_style(g), marker=MARKERS[g % len(MARKERS)],
                           ms=5.5, mec="white" if g == 0 else "k",
-                          label=", ".join(f"{p} = {v:g}" for p, v in zip(rest, key)))
+                          label=", ".join(f"{p} = {_text(v)}" for p, v in zip(rest, key)))
                    for g, key in enumerate(groups)]
         legends.append((", ".join(rest) + " (line style)", handles, min(3, len(handles))))
     width = max(9.0, 5.4 * ncols + 1.0)
@@ -141,7 +155,11 @@ def plot_sweep(sweep_dir, out_dir):
             ("sweep_shares.png", "vertical_share_pct", "each region's vertical share",
              "vertical share of the resultant contact force  [%]", True),
             ("sweep_forces.png", "F_over_clench", "each region's resultant contact force",
-             "|F| / clench force  [-]", False)):
+             "|F| / clench force  [-]", False),
+            ("sweep_newtons.png", "F_N", "each region's resultant contact force",
+             "|F|  [N]", False)):
+        if metric not in sweep["cols"]:  # a sweep collected before sweep.csv had F_N
+            continue
         path = os.path.join(out_dir, name)
         sweep_figure(sweep, plt, metric, what, ylabel, path, percent)
         written.append(path)
