@@ -156,7 +156,7 @@ def plot_sweep(sweep_dir, out_dir):
              "vertical share of the resultant contact force  [%]", True),
             ("sweep_forces.png", "F_over_clench", "each region's resultant contact force",
              "|F| / clench force  [-]", False),
-            ("sweep_newtons.png", "F_N", "each region's resultant contact force",
+            ("sweep_newtons.png", "F_N", "|F| in N",
              "|F|  [N]", False)):
         if metric not in sweep["cols"]:  # a sweep collected before sweep.csv had F_N
             continue
