@@ -115,8 +115,7 @@ void addMuscles(const Scenario& s, BuiltModel& out) {
   auto mus = std::make_shared<Musculature>();
   for (const AttachedMuscle& m : keptMuscles(ms, out)) {
     Muscle mu{m.row.tag, straightPath(m, X_WL_rest.inverse()), {}, ms.activation, {}};
-    const double l0 =
-        mu.path.evaluate(out.X_WL_closed, Vec3::Zero(), Vec3::Zero(), false).length_m;
+    const double l0 = mu.path.evaluate(out.X_WL_closed, Vec3::Zero(), Vec3::Zero(), false).length_m;
     mu.law = lawOf(ms, m.row, l0);
     mus->muscles.push_back(std::move(mu));
   }
