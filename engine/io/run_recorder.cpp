@@ -13,6 +13,7 @@
 #include "engine/core/units.h"
 #include "engine/dynamics/stop_times.h"
 #include "engine/io/atomic_file.h"
+#include "engine/io/bite_plate_csv.h"
 #include "engine/io/findings_json.h"
 #include "engine/io/guidance_csv.h"
 #include "engine/io/muscle_vtk.h"
@@ -166,6 +167,8 @@ RunRecorder::RunRecorder(const BuiltModel& built, const Scenario& scenario,
     return dir_.empty() ? std::string() : (fs::path(dir_) / name).string();
   };
   const Model& model = built.model;
+  if (!dir_.empty() && scenario.bite_plate.present)
+    writeBitePlateCsv(built, scenario.bite_plate, in_dir("bite_plate.csv"));
   resultants_ = std::make_unique<CsvWriter>(
       in_dir("resultants.csv"), std::vector<std::string>{"time_s",        "t_dimless",
                                                          "region",        "resultant",

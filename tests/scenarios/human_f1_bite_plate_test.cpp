@@ -136,8 +136,9 @@ TEST_F(BitePlateStudy, ForceAlongLongAxisOnIncisorAxisPlate) {
 }
 
 // The same on the vertical plate: not reached (README). A frictional contact on a flat plate
-// pushes along the plate's normal (within 5.7 degrees), and F1's lower incisors lean 20-22
-// degrees from the vertical at these openings; the seed's bonded plate also carries shear.
+// pushes within the friction cone of the plate's normal (5.7 degrees; the incisors slide, so at its
+// edge), and F1's central incisors lean 25-28 degrees from the vertical at these openings
+// (bite_plate.csv); the seed's bonded plate also carries shear.
 TEST_F(BitePlateStudy, DISABLED_ForceAlongLongAxisOnVerticalPlate) {
   for (const double t_mm : kThicknesses_mm) {
     const PlateCase& c = find(t_mm, "vertical");
