@@ -92,18 +92,19 @@ class MassDampingElement : public ForceElement {
   double m_, alpha_;
 };
 
-// The muscles at the activations of the step's start (the Simulation advances them after it).
+// The muscles at the activations of the trial state's time: a stage ending at t sees the
+// activations the explicit reference has at t.
 class MuscleElement : public ForceElement {
  public:
-  MuscleElement(const Musculature& m, const std::vector<double>& activations)
+  MuscleElement(const Musculature& m, ActivationTrack& activations)
       : m_(m), activations_(activations) {}
   Wrench evaluate(const JawState& s, WrenchJacobian* J) override {
-    return musclesWrench(m_, activations_, s.X_WL, s.v_com_W, s.w_W, J);
+    return musclesWrench(m_, activations_.at(s.t_s), s.X_WL, s.v_com_W, s.w_W, J);
   }
 
  private:
   const Musculature& m_;
-  const std::vector<double>& activations_;
+  ActivationTrack& activations_;
 };
 
 // Guided mode: the spring-damper toward the motion's pose at the trial state's time.
@@ -124,7 +125,7 @@ class GuideElement : public ForceElement {
 }  // namespace
 
 ForceSum modelForces(const Model& model, ContactKernel& kernel, double clench_ramp_end_s,
-                     const std::vector<double>* activations) {
+                     ActivationTrack* activations) {
   ForceSum sum;
   sum.add(std::make_unique<ContactElement>(kernel));
   for (const ClenchSpring& s : model.springs)

@@ -7,7 +7,8 @@
 //   point load     f = f(t)                   df/dp = 0 (its torque still turns with the lever arm)
 //   gravity        m g at the centre of mass  none
 //   guide          motion/motion_guide.h (guided mode; its target moves with the trial time)
-//   muscles        musculature.h (each muscle's force along its path at the insertion)
+//   muscles        musculature.h (each muscle's force along its path at the insertion), at the
+//                  activations of the trial state's time (activation_track.h)
 //   damping        F = -alpha m v, T = -alpha I_W w:
 //                  dF/dv = -alpha m I, dT/dw = -alpha I_W,
 //                  dT/dtheta = alpha ([I_W w]x - I_W [w]x)   (I_W turns with the body)
@@ -15,6 +16,7 @@
 
 #include <memory>
 
+#include "engine/dynamics/activation_track.h"
 #include "engine/dynamics/force_element.h"
 #include "engine/model/model.h"
 
@@ -39,9 +41,9 @@ class ContactElement : public ForceElement {
 // quasi-static run ramps the clench over its first phase (ramp_end_s > 0).
 double clenchScale(double ramp_end_s, double t_s);
 
-// Every force element of the model; clench_ramp_end_s as for clenchScale; the muscles at
-// `activations` (the Simulation's, held through each step), when the model has muscles.
+// Every force element of the model; clench_ramp_end_s as for clenchScale; the muscles at the
+// activations of `activations` at each trial state's time, when the model has muscles.
 ForceSum modelForces(const Model& model, ContactKernel& kernel, double clench_ramp_end_s,
-                     const std::vector<double>* activations = nullptr);
+                     ActivationTrack* activations = nullptr);
 
 }  // namespace quern

@@ -23,8 +23,9 @@ Simulation::Simulation(const Model& model, StepObserver* observer)
   if (model.musculature) {
     // Activations start at the excitation's value at t = 0: a muscle excited from the start is
     // in its steady state, one ramped up starts relaxed.
-    for (const Muscle& m : model.musculature->muscles)
-      activation_.push_back(excitationAt(m.excitation, 0.0));
+    activation_track_ =
+        std::make_unique<ActivationTrack>(*model.musculature, model.integrator.dt_s);
+    activation_ = activation_track_->atStep(0);
   }
   bolus_.resize(model.boluses.size());
   for (const SurfaceModel& s : model_.surfaces)
@@ -50,7 +51,7 @@ Simulation::Simulation(const Model& model, StepObserver* observer)
     if (in.quasi_static.ramp_clench)
       clench_ramp_end_s_ = model.phases.empty() ? in.duration_s : model.phases.front().end_s;
   }
-  elements_ = modelForces(model, contact_, clench_ramp_end_s_, &activation_);
+  elements_ = modelForces(model, contact_, clench_ramp_end_s_, activation_track_.get());
   stops_ = quern::stopTimes(model);
 }
 
@@ -146,22 +147,17 @@ void Simulation::updateBoluses() {
 
 void Simulation::applyMuscles() {
   if (!model_.musculature) return;
-  forces_.muscles =
-      musclesWrench(*model_.musculature, activation_, body_.pose(), body_.linearVelocity(),
-                    body_.angularVelocity(), nullptr, &muscle_out_);
+  // The jaw's state of the integrator in use (Bullet's body stays at the start pose unless
+  // the run is explicit).
+  forces_.muscles = musclesWrench(*model_.musculature, activation_, X_WL(), linearVelocity_W(),
+                                  angularVelocity_W(), nullptr, &muscle_out_);
 }
 
 void Simulation::advanceActivations() {
   if (!model_.musculature) return;
-  // The implicit integrators' steps vary: from the time the activations were last advanced to.
   const double t = time_s();
-  const double dt = explicit_ ? model_.integrator.dt_s : t - activation_t_s_;
-  activation_t_s_ = t;
-  for (std::size_t i = 0; i < activation_.size(); ++i) {
-    const Muscle& m = model_.musculature->muscles[i];
-    activation_[i] =
-        advanceActivation(m.activation, activation_[i], excitationAt(m.excitation, t), dt);
-  }
+  activation_ = explicit_ ? activation_track_->atStep(step_) : activation_track_->at(t);
+  activation_track_->release(t);
 }
 
 double Simulation::excitation(std::size_t muscle) const {

@@ -17,8 +17,8 @@
 //                           mode only advances the time, by dt
 //   advanceActivations()    each muscle's activation follows its excitation to t_n+1
 // The implicit integrators evaluate the force elements (model_forces.h) at trial states inside
-// integrate(); the stages above give the accepted state's forces to the observer. Within a step
-// they hold the muscles' activations at t_n.
+// integrate(); the stages above give the accepted state's forces to the observer. Activations
+// are a function of time alone (activation_track.h): trial states see those of their own time.
 #pragma once
 
 #include <memory>
@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "engine/contact/contact_kernel.h"
+#include "engine/dynamics/activation_track.h"
 #include "engine/dynamics/implicit_integrator.h"
 #include "engine/dynamics/musculature.h"
 #include "engine/dynamics/quasi_static_solver.h"
@@ -135,8 +136,8 @@ class Simulation {
   StepObserver* observer_;
   ContactKernel contact_;
   AppliedForces forces_;
-  std::vector<double> activation_;
-  double activation_t_s_ = 0;  // the time activation_ belongs to
+  std::unique_ptr<ActivationTrack> activation_track_;
+  std::vector<double> activation_;  // at time_s()
   std::vector<MuscleOutput> muscle_out_;
   std::vector<BolusState> bolus_;
   long step_ = 0;
