@@ -30,6 +30,11 @@ time:
   duration_s: 0.75
   dt: auto                  # half the critical step (the clench base's 20 us is 5x finer)
   mass_damping_per_s: 200
+  # Explicit (the reference, Bullet at dt_s): the implicit integrator agrees within the bounds of
+  # tests/scenarios/integrator_cross_check_test (0.01 pp, 0.12 %) but is not faster at this
+  # step (1.07 s against 1.01 s of integration on 2 loaded cores, summary.json run.wall_s); a
+  # cycle that opens the jaw is no static problem.
+  integrator: explicit
 
 phases:
   - {name: opening, end_s: 0.22}

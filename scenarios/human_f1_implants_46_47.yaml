@@ -10,3 +10,10 @@ edits:
   - remove: {jaw: lower, region: "T4[67]"}
   - implant: {jaw: lower, tooth: T46, shape: mirror}
   - implant: {jaw: lower, tooth: T47, shape: mirror}
+
+time:
+  # Implicit (TR-BDF2): the fastest integrator that agrees with the explicit reference within
+  # 0.5 percentage points and 1 % on every region at the phase ends (integrator_cross_check_test
+  # in tests/scenarios); 0.31 s against 0.59 s of integration on 2 loaded
+  # cores (summary.json run.wall_s). Quasi-static stepping follows another path under friction.
+  integrator: implicit

@@ -48,6 +48,15 @@ report_regions:
 
 time:
   duration_s: 0.3
+  # Explicit (the reference, Bullet at dt_s): the implicit integrator agrees within the bounds of
+  # tests/scenarios/integrator_cross_check_test (0.09 pp, 0.01 %) but is not faster here (0.60 s
+  # against 0.58 s of integration on 2 loaded cores, summary.json run.wall_s); quasi-static
+  # stepping lands the jaw under friction on another path (the joints 5.6 % off).
+  integrator: explicit
+  # When the bite settles on the almond, friction there turns from slip to stick and Newton's
+  # residual stalls at 0.5-0.7 N of a 470 N force scale, above the default stall tolerance
+  # (1e-3: 0.47 N) and within Abaqus's 0.5 %; this and the cases based on it accept 0.3 %.
+  newton: {stall_tolerance: 3.0e-3}
 
 phases:
   - {name: close, end_s: 0.05}

@@ -32,3 +32,11 @@ excitation:                   # the seed's scaling factors, reached over the fir
   - {muscles: medial_pterygoid, law: ramp, to: 0.76, t0_s: 0, t1_s: 0.05}
   - {muscles: superior_lateral_pterygoid, law: ramp, to: 0.59, t0_s: 0, t1_s: 0.05}
   - {muscles: inferior_lateral_pterygoid, law: ramp, to: 0.27, t0_s: 0, t1_s: 0.05}
+
+time:
+  # Implicit (TR-BDF2): the fastest integrator that agrees with the explicit reference within
+  # 0.5 percentage points and 1 % on every region at the phase end (integrator_cross_check_test
+  # in tests/scenarios: 0.01 pp, 0.05 %); 0.38 s against 0.86 s of integration on 2 loaded cores
+  # (summary.json run.wall_s). Quasi-static stepping lands the teeth under friction on another
+  # path (the incisors 11 % off).
+  integrator: implicit

@@ -11,3 +11,10 @@ edits:
 
 bolus:
   between: [15, 45]
+
+time:
+  # Implicit (TR-BDF2): the fastest integrator that agrees with the explicit reference within
+  # 0.5 percentage points and 1 % on every region at the phase ends (integrator_cross_check_test
+  # in tests/scenarios); 0.34 s against 0.65 s of integration on 2 loaded
+  # cores (summary.json run.wall_s). Quasi-static stepping follows another path under friction.
+  integrator: implicit

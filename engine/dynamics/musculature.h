@@ -5,7 +5,7 @@
 // state, so the explicit step applies its wrench and an implicit integrator can wrap it as a force
 // element with its 6x6 Jacobian (core/wrench.h):
 //   w = sum_m w_m(a_m, q, u),   dw/dq = sum_m dw_m/dq,   dw/du = sum_m dw_m/du
-// (muscle_path.h gives each muscle's terms; activations are held over a step).
+// (muscle_path.h gives each muscle's terms; the activations are given, activation_track.h).
 #pragma once
 
 #include <vector>

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -9,6 +10,17 @@
 #include "engine/dynamics/stop_times.h"
 
 namespace quern {
+
+namespace {
+
+// Six significant digits, in any magnitude (std::to_string prints 1e-7 as 0.000000).
+std::string number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+}  // namespace
 
 Simulation::Simulation(const Model& model, StepObserver* observer)
     : model_(model),
@@ -244,10 +256,12 @@ void Simulation::integrateImplicit() {
   const StepRecord r =
       implicit_->advance(state_, {forces_.total_F_W, forces_.total_T_W}, t_stop, elements_);
   if (!r.converged)
-    throw InstabilityError(
-        "the implicit step did not converge at t = " + std::to_string(state_.t_s) +
-        " s even at the smallest step (" + std::to_string(model_.integrator.implicit.dt_min_s) +
-        " s): the residual stayed at " + std::to_string(r.residual_N) + " N");
+    throw InstabilityError("the implicit step did not converge at t = " + number(state_.t_s) +
+                           " s even at the smallest step (" +
+                           number(model_.integrator.implicit.dt_min_s) +
+                           " s): the residual stayed at " + number(r.residual_N) +
+                           " N (a residual that stalls where friction turns from slip to stick "
+                           "may be accepted with time.newton.stall_tolerance)");
   if (state_.t_s == t_stop) ++next_stop_;
   contact_current_ = true;
   if (observer_) observer_->stepTaken(*this, r);
@@ -256,12 +270,24 @@ void Simulation::integrateImplicit() {
 void Simulation::integrateQuasiStatic() {
   const double t_stop = stops_[next_stop_];
   const StepRecord r = quasi_static_->advance(state_, t_stop, elements_);
-  if (!r.converged)
+  if (!r.converged) {
+    // Where equilibrium is lost (friction starts to slip, the jaw snaps over a cusp) the solver
+    // follows an overdamped motion whose force alpha M dq/dt weakens as a run is stretched in
+    // time: the goat's stroke at 2 s instead of 0.4 s fails here with alpha unchanged and runs,
+    // to within 0.01 pp of the 0.4 s shares, with alpha five times as large.
+    const QuasiStaticSettings& qs = model_.integrator.quasi_static;
+    const double alpha =
+        qs.stabilization_per_s > 0 ? qs.stabilization_per_s : model_.integrator.mass_damping_per_s;
     throw InstabilityError(
-        "no static equilibrium found at t = " + std::to_string(t_stop) + " s (load step from " +
-        std::to_string(state_.t_s) + " s, residual " + std::to_string(r.residual_N) +
-        " N): the loads may exceed what contact, friction and springs can hold, or the load "
-        "step is too large (time.quasi_static.load_steps)");
+        "no static equilibrium found at t = " + number(t_stop) + " s (load step from " +
+        number(state_.t_s) + " s, residual " + number(r.residual_N) +
+        " N): the loads may exceed what contact, friction and springs can hold, the load step "
+        "may be too large (time.quasi_static.load_steps), or the stabilising force that carries "
+        "the jaw where equilibrium is lost too weak for the run's pace (alpha = " +
+        number(alpha) +
+        " /s, time.quasi_static.stabilization_per_s; it acts on dq/dt, so a run stretched in "
+        "time needs alpha scaled with it)");
+  }
   state_.t_s = t_stop;  // exactly, whatever the bisections' sums
   ++next_stop_;
   contact_current_ = true;

@@ -15,7 +15,7 @@
 //                           (explicit), one error-controlled TR-BDF2 step (implicit), or to the
 //                           equilibrium of the next load step (quasi_static); the kinematic
 //                           mode only advances the time, by dt
-//   advanceActivations()    each muscle's activation follows its excitation to t_n+1
+//   advanceActivations()    each muscle's activation at t_n+1 (activation_track.h)
 // The implicit integrators evaluate the force elements (model_forces.h) at trial states inside
 // integrate(); the stages above give the accepted state's forces to the observer. Activations
 // are a function of time alone (activation_track.h): trial states see those of their own time.

@@ -76,7 +76,9 @@ TEST(ActivationTrack, ATrialTimeFollowsARampWithoutTheStepsLag) {
   ActivationTrack track(m, kDt_s);
   const double a_start = track.at(0.002)[0];
   const double a_end = track.at(0.004)[0];
-  EXPECT_GT(a_end - a_start, 0.1);
+  // The ramp raises u by 0.53 over these 2 ms; with tau_act = 10 ms a follows by ~0.1 (0.096),
+  // what holding a over the step would miss.
+  EXPECT_GT(a_end - a_start, 0.05);
   EXPECT_DOUBLE_EQ(a_end, track.atStep(400)[0]);
 }
 

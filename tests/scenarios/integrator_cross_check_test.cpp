@@ -15,6 +15,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "engine/model/integrator_settings.h"
 #include "tests/support/run_scenario.h"
 #include "tests/support/temp_dir.h"
 
@@ -27,29 +28,19 @@ using testing::sourcePath;
 constexpr double kShareBound_pp = 0.5;  // the issue's bounds
 constexpr double kForceBound = 0.01;
 
-// The muscle-driven F1 cases do not yet meet the bounds, so they keep the explicit integrator
-// (checked below) and stay out of the cross-check until they do (README, "Implicit and
-// quasi-static integrators"): measured, the clench's incisor contacts (5-7 N of a 622 N bite)
-// end 3 % apart in |F| (shares within 0.1 pp), and in the chewing cycle the implicit run has no
-// contact at the ends of the opening and closing phases where the explicit one has.
-const std::vector<std::string> kNotYetCrossChecked = {
-    "human_f1_chewing", "human_f1_implants_46_47", "human_f1_molar_bite", "human_f1_muscle_clench",
-    "human_f1_premolar_bite_no_46_47"};
+// A region carrying less than the Newton solver's absolute force tolerance (NewtonSettings'
+// force_tolerance_N, 1 mN) carries nothing the implicit solvers resolve. Before the muscles of
+// the F1 bites switch on, the explicit reference rests one joint node on its fossa at 5e-15 mm
+// (a force of ~1e-16 N) where the implicit run has none: the reference's vertical share of that
+// region is 100 % of a total that is itself ~1e-16 N. Such regions are compared by neither share
+// nor |F|; every region that carries a load is.
+constexpr double kUnresolved_N = NewtonSettings{}.force_tolerance_N;
 
 std::vector<std::string> scenarioNames() {
   std::vector<std::string> names;
   for (const auto& e : std::filesystem::directory_iterator(sourcePath("scenarios")))
     if (e.path().extension() == ".yaml") names.push_back(e.path().stem().string());
   std::sort(names.begin(), names.end());
-  return names;
-}
-
-std::vector<std::string> shippedScenarios() {
-  std::vector<std::string> names;
-  for (const std::string& n : scenarioNames())
-    if (std::find(kNotYetCrossChecked.begin(), kNotYetCrossChecked.end(), n) ==
-        kNotYetCrossChecked.end())
-      names.push_back(n);
   return names;
 }
 
@@ -79,6 +70,7 @@ double expectAgreement(const RunResult& ref, const RunResult& other, const std::
     for (std::size_t r = 0; r < a.regions.size(); ++r) {
       const RegionResult& x = a.regions[r];
       const RegionResult& y = b.regions[r];
+      if (x.axis.F.norm() < kUnresolved_N && y.axis.F.norm() < kUnresolved_N) continue;
       const double d_pp = std::abs(x.vertical_share_pct - y.vertical_share_pct);
       worst_pp = std::max(worst_pp, d_pp);
       EXPECT_LE(d_pp, kShareBound_pp) << what << ": " << a.name << " " << x.region << " share "
@@ -108,20 +100,15 @@ TEST_P(CrossCheck, ImplicitIntegratorsAgreeWithTheExplicitReference) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Shipped, CrossCheck, ::testing::ValuesIn(shippedScenarios()));
+INSTANTIATE_TEST_SUITE_P(Shipped, CrossCheck, ::testing::ValuesIn(scenarioNames()));
 
 TEST(CrossCheck, EveryShippedScenarioIsChecked) {
-  EXPECT_GE(shippedScenarios().size(), 5u);
-}
-
-TEST(CrossCheck, TheScenariosLeftOutRunOnTheExplicitReference) {
-  for (const std::string& name : kNotYetCrossChecked) {
-    const std::vector<std::string> all = scenarioNames();
-    ASSERT_NE(std::find(all.begin(), all.end(), name), all.end()) << name << " is not shipped";
-    EXPECT_EQ(io::loadScenario(sourcePath("scenarios/" + name + ".yaml")).time.integrator,
-              IntegratorKind::kExplicit)
-        << name;
-  }
+  // Every scenarios/*.yaml is an instance above; the muscle-driven F1 cases among them.
+  const std::vector<std::string> all = scenarioNames();
+  EXPECT_GE(all.size(), 10u);
+  for (const char* name : {"human_f1_chewing", "human_f1_implants_46_47", "human_f1_molar_bite",
+                           "human_f1_muscle_clench", "human_f1_premolar_bite_no_46_47"})
+    EXPECT_NE(std::find(all.begin(), all.end(), name), all.end()) << name;
 }
 
 TEST(CrossCheck, RunsAreBitwiseIdenticalOnOneAndTwoThreadsForEveryIntegrator) {
