@@ -480,9 +480,8 @@ void BM_SeedSizeGoat_Explicit(benchmark::State& state) {
 
 void seedSizeGoat(benchmark::State& state, IntegratorKind kind) {
   GoatCase& g = goatCase(true);
-  state.PauseTiming();
+  // Before the loop, so untimed (PauseTiming is only valid inside it: Google Benchmark aborts).
   const std::vector<io::PhaseSnapshot>& reference = seedReference();
-  state.ResumeTiming();
   GoatRun run;
   for (auto _ : state)
     run = runGoat(g.built, g.scenario, kind, g.scenario.time.duration_s,
