@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -9,6 +10,17 @@
 #include "engine/dynamics/stop_times.h"
 
 namespace quern {
+
+namespace {
+
+// Six significant digits, in any magnitude (std::to_string prints 1e-7 as 0.000000).
+std::string number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+}  // namespace
 
 Simulation::Simulation(const Model& model, StepObserver* observer)
     : model_(model),
@@ -23,8 +35,9 @@ Simulation::Simulation(const Model& model, StepObserver* observer)
   if (model.musculature) {
     // Activations start at the excitation's value at t = 0: a muscle excited from the start is
     // in its steady state, one ramped up starts relaxed.
-    for (const Muscle& m : model.musculature->muscles)
-      activation_.push_back(excitationAt(m.excitation, 0.0));
+    activation_track_ =
+        std::make_unique<ActivationTrack>(*model.musculature, model.integrator.dt_s);
+    activation_ = activation_track_->atStep(0);
   }
   bolus_.resize(model.boluses.size());
   for (const SurfaceModel& s : model_.surfaces)
@@ -50,7 +63,7 @@ Simulation::Simulation(const Model& model, StepObserver* observer)
     if (in.quasi_static.ramp_clench)
       clench_ramp_end_s_ = model.phases.empty() ? in.duration_s : model.phases.front().end_s;
   }
-  elements_ = modelForces(model, contact_, clench_ramp_end_s_, &activation_);
+  elements_ = modelForces(model, contact_, clench_ramp_end_s_, activation_track_.get());
   stops_ = quern::stopTimes(model);
 }
 
@@ -146,22 +159,17 @@ void Simulation::updateBoluses() {
 
 void Simulation::applyMuscles() {
   if (!model_.musculature) return;
-  forces_.muscles =
-      musclesWrench(*model_.musculature, activation_, body_.pose(), body_.linearVelocity(),
-                    body_.angularVelocity(), nullptr, &muscle_out_);
+  // The jaw's state of the integrator in use (Bullet's body stays at the start pose unless
+  // the run is explicit).
+  forces_.muscles = musclesWrench(*model_.musculature, activation_, X_WL(), linearVelocity_W(),
+                                  angularVelocity_W(), nullptr, &muscle_out_);
 }
 
 void Simulation::advanceActivations() {
   if (!model_.musculature) return;
-  // The implicit integrators' steps vary: from the time the activations were last advanced to.
   const double t = time_s();
-  const double dt = explicit_ ? model_.integrator.dt_s : t - activation_t_s_;
-  activation_t_s_ = t;
-  for (std::size_t i = 0; i < activation_.size(); ++i) {
-    const Muscle& m = model_.musculature->muscles[i];
-    activation_[i] =
-        advanceActivation(m.activation, activation_[i], excitationAt(m.excitation, t), dt);
-  }
+  activation_ = explicit_ ? activation_track_->atStep(step_) : activation_track_->at(t);
+  activation_track_->release(t);
 }
 
 double Simulation::excitation(std::size_t muscle) const {
@@ -248,10 +256,12 @@ void Simulation::integrateImplicit() {
   const StepRecord r =
       implicit_->advance(state_, {forces_.total_F_W, forces_.total_T_W}, t_stop, elements_);
   if (!r.converged)
-    throw InstabilityError(
-        "the implicit step did not converge at t = " + std::to_string(state_.t_s) +
-        " s even at the smallest step (" + std::to_string(model_.integrator.implicit.dt_min_s) +
-        " s): the residual stayed at " + std::to_string(r.residual_N) + " N");
+    throw InstabilityError("the implicit step did not converge at t = " + number(state_.t_s) +
+                           " s even at the smallest step (" +
+                           number(model_.integrator.implicit.dt_min_s) +
+                           " s): the residual stayed at " + number(r.residual_N) +
+                           " N (a residual that stalls where friction turns from slip to stick "
+                           "may be accepted with time.newton.stall_tolerance)");
   if (state_.t_s == t_stop) ++next_stop_;
   contact_current_ = true;
   if (observer_) observer_->stepTaken(*this, r);
@@ -260,12 +270,24 @@ void Simulation::integrateImplicit() {
 void Simulation::integrateQuasiStatic() {
   const double t_stop = stops_[next_stop_];
   const StepRecord r = quasi_static_->advance(state_, t_stop, elements_);
-  if (!r.converged)
+  if (!r.converged) {
+    // Where equilibrium is lost (friction starts to slip, the jaw snaps over a cusp) the solver
+    // follows an overdamped motion whose force alpha M dq/dt weakens as a run is stretched in
+    // time: the goat's stroke at 2 s instead of 0.4 s fails here with alpha unchanged and runs,
+    // to within 0.01 pp of the 0.4 s shares, with alpha five times as large.
+    const QuasiStaticSettings& qs = model_.integrator.quasi_static;
+    const double alpha =
+        qs.stabilization_per_s > 0 ? qs.stabilization_per_s : model_.integrator.mass_damping_per_s;
     throw InstabilityError(
-        "no static equilibrium found at t = " + std::to_string(t_stop) + " s (load step from " +
-        std::to_string(state_.t_s) + " s, residual " + std::to_string(r.residual_N) +
-        " N): the loads may exceed what contact, friction and springs can hold, or the load "
-        "step is too large (time.quasi_static.load_steps)");
+        "no static equilibrium found at t = " + number(t_stop) + " s (load step from " +
+        number(state_.t_s) + " s, residual " + number(r.residual_N) +
+        " N): the loads may exceed what contact, friction and springs can hold, the load step "
+        "may be too large (time.quasi_static.load_steps), or the stabilising force that carries "
+        "the jaw where equilibrium is lost too weak for the run's pace (alpha = " +
+        number(alpha) +
+        " /s, time.quasi_static.stabilization_per_s; it acts on dq/dt, so a run stretched in "
+        "time needs alpha scaled with it)");
+  }
   state_.t_s = t_stop;  // exactly, whatever the bisections' sums
   ++next_stop_;
   contact_current_ = true;
