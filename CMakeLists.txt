@@ -28,7 +28,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(NLopt REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Threads REQUIRED)
-find_package(ZLIB REQUIRED)
+find_package(LibLZMA REQUIRED)
 
 # Debian's python3 (not a pyenv shim) carries python3-matplotlib and python3-vtk9.
 find_program(QUERN_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)

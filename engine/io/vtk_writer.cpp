@@ -113,7 +113,7 @@ void writeVtp(const std::string& path, const std::vector<VtkPiece>& pieces, doub
   Appended data(xml);
   xml << "<?xml version=\"1.0\"?>\n"
       << "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" "
-         "header_type=\"UInt64\" compressor=\"vtkZLibDataCompressor\">\n"
+         "header_type=\"UInt64\" compressor=\"vtkLZMADataCompressor\">\n"
       << "  <PolyData>\n    <FieldData>\n";
   data.array("      ", "TimeValue", 1, std::vector<double>{info.time_s});
   data.strings("      ", "region_names", info.region_names);

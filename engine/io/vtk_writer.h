@@ -1,9 +1,11 @@
 // VTK XML PolyData (.vtp) frames with a ParaView collection (.pvd) index. Each frame holds one
 // piece per contact surface, in world coordinates, with per-node contact pressure, force and
 // region id, and as field data the time (TimeValue, s) and the region names that region_id
-// indexes (region_names). Binary data are appended raw and zlib-compressed in VTK's block layout
-// (io/vtk_compression.h), UInt64 headers; coordinates, pressures and forces are Float32 (seven
-// significant digits: 10 nm at 100 mm), which is what ParaView draws with anyway.
+// indexes (region_names). Binary data are appended raw and LZMA-compressed in VTK's block layout
+// (io/vtk_compression.h), UInt64 headers. Coordinates, pressures and forces are Float32: seven
+// significant digits, 8 nm at 100 mm, far below the 1 um within which mesh nodes are welded
+// (tol::kWeld_m), and what ParaView draws with anyway; connectivity, offsets and region ids
+// are Int32, the jaw UInt8.
 // Both are written whole and renamed into place (engine/io/atomic_file.h): a reader never sees
 // half a frame.
 #pragma once

@@ -31,7 +31,7 @@ PY
 "$cxx" -std=c++20 -fsyntax-only -I "$prefix/include" "$source/examples/print_shares.cpp"
 "$cxx" -std=c++20 -O2 -fopenmp -I "$prefix/include" "$source/examples/print_shares.cpp" \
   -L "$prefix/lib" -lquern_api -lquern_generators -lquern_engine \
-  $(pkg-config --libs bullet-float64) -lassimp -lyaml-cpp -lz -o "$prefix/print_shares"
+  $(pkg-config --libs bullet-float64) -lassimp -lyaml-cpp -llzma -o "$prefix/print_shares"
 "$prefix/print_shares" "$source/scenarios/goat_grinding.yaml" \
   "geometry={generator: goat_jaw, recipe: ../assets/goat/goat_jaw.yaml, recipe_overrides: {edge_mm: 1.0}}" time.duration_s=0.04 | tee "$prefix/out.txt"
 grep -q "^static_clench" "$prefix/out.txt"

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
+#include <map>
 #include <memory>
 
 #include "engine/core/units.h"
@@ -71,10 +72,11 @@ print(json.dumps({"type": root.get("type"),
                   "sets": [{"t": float(d.get("timestep")), "file": d.get("file")} for d in root.iter("DataSet")]}))
 )";
 
-// Decodes every appended block with Python's zlib alone, from the header of block sizes
-// (vtkZLibDataCompressor's layout, UInt64 words): checks the layout independently of VTK.
+// Decodes every appended block with Python's lzma alone, from the header of block sizes
+// (vtkLZMADataCompressor's layout, UInt64 words, each block one .xz stream): checks the layout
+// and each array's declared type independently of VTK.
 constexpr const char* kDecodeBlocks = R"py(
-import json, re, struct, sys, zlib
+import json, lzma, re, struct, sys
 raw = open(sys.argv[1], "rb").read()
 head = raw[:raw.index(b"<AppendedData")].decode()
 start = raw.index(b"_", raw.index(b"<AppendedData")) + 1
@@ -86,12 +88,13 @@ for tag in re.findall(r"<(?:DataArray|Array)\b[^>]*>", head):
     sizes = struct.unpack_from(f"<{blocks}Q", raw, pos + 24)
     at, total, full = pos + 24 + 8 * blocks, 0, True
     for k, n in enumerate(sizes):
-        size = len(zlib.decompress(raw[at:at + n]))
+        size = len(lzma.decompress(raw[at:at + n], format=lzma.FORMAT_XZ))
         want = last if (k == blocks - 1 and last) else block_size
         full = full and size == want
         total += size
         at += n
     out["arrays"].append({"name": re.search(r'Name="([^"]*)"', tag).group(1), "blocks": blocks,
+                          "type": re.search(r'type="([^"]*)"', tag).group(1),
                           "block_size": block_size, "bytes": total, "sizes_match": full,
                           "packed": at - pos})
 print(json.dumps(out))
@@ -174,8 +177,8 @@ TEST(VtkWriter, TwoPieceFileReadsBackWithVtk) {
   }
 }
 
-TEST(VtkWriter, BlocksAreZlibWithVtksHeaderAndShrinkALargeMesh) {
-  // A mesh of ~10k nodes: its arrays span several 32 KiB blocks with a partial last one.
+TEST(VtkWriter, BlocksAreLzmaWithVtksHeaderAndShrinkALargeMesh) {
+  // A mesh of ~10k nodes: its connectivity spans two 128 KiB blocks, the last one partial.
   TempDir dir;
   const TriMesh mesh = makeIcosphere(Vec3::Zero(), 0.01, 5);
   VtkPiece piece;
@@ -186,7 +189,20 @@ TEST(VtkWriter, BlocksAreZlibWithVtksHeaderAndShrinkALargeMesh) {
   writeVtp(path, {piece}, units::kMillimetre, {0.5, {"LJ"}});
   const nlohmann::json j = readBack(dir, kDecodeBlocks, path);
   ASSERT_FALSE(j.is_null());
-  EXPECT_EQ(j["compressor"], "vtkZLibDataCompressor");
+  EXPECT_EQ(j["compressor"], "vtkLZMADataCompressor");
+  // The narrowest types that hold the values: the sizes below count on them.
+  const std::map<std::string, std::string> types{{"TimeValue", "Float64"},
+                                                 {"region_names", "String"},
+                                                 {"pressure_MPa", "Float32"},
+                                                 {"own_pressure_MPa", "Float32"},
+                                                 {"force_N", "Float32"},
+                                                 {"region_id", "Int32"},
+                                                 {"jaw", "UInt8"},
+                                                 {"Points", "Float32"},
+                                                 {"connectivity", "Int32"},
+                                                 {"offsets", "Int32"}};
+  for (const auto& a : j["arrays"])
+    EXPECT_EQ(a["type"].get<std::string>(), types.at(a["name"].get<std::string>())) << a["name"];
   std::size_t packed = 0, plain = 0;
   bool multi_block = false;
   for (const auto& a : j["arrays"]) {

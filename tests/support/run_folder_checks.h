@@ -33,7 +33,7 @@ inline long wholeCsvRows(const std::string& path) {
 
 // A .vtp frame as vtk_writer writes it: the XML head, the appended blocks, one per DataArray,
 // then the closing tags, nothing missing or extra. A block is a UInt64 byte count and its bytes,
-// or, in a zlib-compressed file (vtk_compression.h), the UInt64 header [blocks, block size, last
+// or, in a compressed file (vtk_compression.h), the UInt64 header [blocks, block size, last
 // block's size, each block's compressed size] and the compressed blocks.
 inline bool wholeVtp(const std::string& path) {
   const std::string text = readFile(path);
@@ -41,7 +41,7 @@ inline bool wholeVtp(const std::string& path) {
   const std::string end = "\n  </AppendedData>\n</VTKFile>\n";
   const std::size_t at = text.find(start);
   if (at == std::string::npos) return false;
-  const bool compressed = text.find("compressor=\"vtkZLibDataCompressor\"") < at;
+  const bool compressed = text.find(" compressor=\"") < at;
   std::size_t arrays = 0;
   // Field data (the time, the region names) is inline; the arrays' data is appended.
   const std::string appended = "format=\"appended\"";

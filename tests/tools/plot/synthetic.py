@@ -13,6 +13,7 @@ left teeth drop out while the right canine takes over.
 
 import csv
 import json
+import lzma
 import math
 import os
 import struct
@@ -337,10 +338,11 @@ def write_guidance_csv(path, t, rows):
             w.writerow(cells)
 
 
-def write_vtp_frame(path, pieces, jaws=None, compress=False):
+def write_vtp_frame(path, pieces, jaws=None, compress=None):
     """A contacts/ frame as `quern run` writes it (appended raw VTK XML PolyData, UInt64 headers),
     with only what the plot reads: Points and the point data region_id (and jaw, one value per
-    piece, when given). compress: zlib blocks, as vtkZLibDataCompressor writes them."""
+    piece, when given). compress: "zlib" or "lzma" blocks, as vtkZLibDataCompressor and
+    vtkLZMADataCompressor (`quern run`) write them; None: plain."""
     blocks, offset, xml = [], 0, []
     for k, (points, region) in enumerate(pieces):
         arrays = [("region_id", "Int32", 1, np.asarray(region, dtype="<i4"))]
@@ -351,7 +353,8 @@ def write_vtp_frame(path, pieces, jaws=None, compress=False):
         for name, vtk_type, components, values in arrays:
             data = values.tobytes()
             if compress:   # one block: [blocks, block size, last block size, compressed sizes]
-                packed = zlib.compress(data)
+                packed = zlib.compress(data) if compress == "zlib" else \
+                    lzma.compress(data, format=lzma.FORMAT_XZ, check=lzma.CHECK_CRC32)
                 block = struct.pack("<4Q", 1, len(data), len(data), len(packed)) + packed
             else:
                 block = struct.pack("<Q", len(data)) + data
@@ -362,7 +365,8 @@ def write_vtp_frame(path, pieces, jaws=None, compress=False):
         xml.append(f'    <Piece NumberOfPoints="{len(points)}" NumberOfPolys="0">\n'
                    f'      <PointData Scalars="region_id">\n{"".join(tags[:-1])}      </PointData>\n'
                    f'      <Points>\n{tags[-1]}      </Points>\n    </Piece>\n')
-    compressor = ' compressor="vtkZLibDataCompressor"' if compress else ""
+    compressor = {None: "", "zlib": ' compressor="vtkZLibDataCompressor"',
+                  "lzma": ' compressor="vtkLZMADataCompressor"'}[compress]
     head = (f'<?xml version="1.0"?>\n<VTKFile type="PolyData" version="1.0" byte_order="LittleEndian" '
             f'header_type="UInt64"{compressor}>\n  <PolyData>\n' + "".join(xml) +
             '  </PolyData>\n  <AppendedData encoding="raw">\n   _')

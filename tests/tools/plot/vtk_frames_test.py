@@ -1,5 +1,6 @@
 """quern_plot.vtk_frames: the contacts/ frames by time, and their nodes with point data, whether
-the appended data is plain or zlib-compressed (what ParaView-friendly writers produce)."""
+the appended data is plain, zlib-compressed (what ParaView writes by default) or LZMA-compressed
+(what `quern run` writes)."""
 
 import os
 
@@ -10,7 +11,7 @@ import synthetic
 from quern_plot.vtk_frames import frames, read_pieces, read_pieces_raw
 
 
-@pytest.mark.parametrize("compress", [False, True])
+@pytest.mark.parametrize("compress", [None, "zlib", "lzma"])
 def test_pieces_are_read_back_plain_or_compressed(tmp_path, compress):
     upper = np.array([[1.0, 2, 3], [4, 5, 6], [7, 8, 9]])
     lower = np.array([[-1.0, -2, -3.5]])

@@ -1,9 +1,10 @@
 """Reads a run's contacts/ folder back with VTK's own reader (Debian python3-vtk9); the .pvd
 index is plain XML (ParaView's format), parsed as such.
 
-Usage: vtk_readback.py RUN_DIR. Exit 0 when the .pvd lists readable .vtp frames, zlib-compressed
-(vtkZLibDataCompressor), whose pieces carry the documented point data with sensible values and
-whose field data hold the frame's time (the .pvd's timestep) and the region names (summary.json
+Usage: vtk_readback.py RUN_DIR. Exit 0 when the .pvd lists readable .vtp frames, LZMA-compressed
+(vtkLZMADataCompressor), with the documented array types (Float32 points and fields, Int32
+connectivity, offsets and region ids, UInt8 jaw), whose pieces carry the documented point data
+with sensible values and whose field data hold the frame's time (the .pvd's timestep) and the region names (summary.json
 model.labels); prints one line per failure otherwise.
 """
 import json
@@ -14,6 +15,11 @@ from pathlib import Path
 
 import vtk
 from vtk.util.numpy_support import vtk_to_numpy
+
+# The type of each array in the frames' XML (docs/outputs.md, "contacts/").
+TYPES = {"TimeValue": "Float64", "pressure_MPa": "Float32", "own_pressure_MPa": "Float32",
+         "force_N": "Float32", "region_id": "Int32", "jaw": "UInt8", "Points": "Float32",
+         "connectivity": "Int32", "offsets": "Int32"}
 
 
 def main(run_dir: Path) -> int:
@@ -27,9 +33,16 @@ def main(run_dir: Path) -> int:
     for ds in datasets:
         vtp = pvd.parent / ds.get("file")
         with open(vtp, "rb") as f:
-            root = re.search(rb"<VTKFile\b[^>]*>", f.read(4096))
-        if root is None or b'compressor="vtkZLibDataCompressor"' not in root.group(0):
-            failures.append(f"{vtp}: not zlib-compressed")
+            raw = f.read()
+        head = raw[:raw.find(b"<AppendedData")].decode("latin-1")
+        root = re.search(r"<VTKFile\b[^>]*>", head)
+        if root is None or 'compressor="vtkLZMADataCompressor"' not in root.group(0):
+            failures.append(f"{vtp}: not LZMA-compressed")
+        for tag in re.findall(r"<DataArray\b[^>]*>", head):
+            name = re.search(r'Name="(\w+)"', tag).group(1)
+            kind = re.search(r'type="(\w+)"', tag).group(1)
+            if name in TYPES and kind != TYPES[name]:
+                failures.append(f"{vtp}: {name} is {kind}, expected {TYPES[name]}")
         r = vtk.vtkXMLPolyDataReader()
         r.SetFileName(str(vtp))
         r.Update()

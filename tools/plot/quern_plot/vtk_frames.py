@@ -1,8 +1,9 @@
 """The contacts/ frames of a run (VTK XML PolyData indexed by contacts.pvd): their times, and the
-surfaces' nodes in them with their point data. Raw appended data, plain or zlib-compressed, is
-read here; anything else through VTK's own reader when python3-vtk9 is there."""
+surfaces' nodes in them with their point data. Raw appended data, plain or compressed with zlib
+or LZMA (what Quern writes), is read here; anything else through VTK's own reader when python3-vtk9 is there."""
 
 import os
+import lzma
 import re
 import zlib
 
@@ -12,6 +13,8 @@ from .tables import as_float
 
 TYPES = {"Float64": "<f8", "Float32": "<f4", "Int32": "<i4", "Int64": "<i8", "UInt32": "<u4",
          "UInt64": "<u8", "Int8": "<i1", "UInt8": "<u1", "Int16": "<i2", "UInt16": "<u2"}
+DECOMPRESSORS = {"vtkZLibDataCompressor": zlib.decompress,
+                 "vtkLZMADataCompressor": lambda b: lzma.decompress(b, format=lzma.FORMAT_XZ)}
 
 
 def attributes(tag):
@@ -41,15 +44,16 @@ def frames(contacts_dir):
 
 
 class Appended:
-    """The raw appended data block of a VTK XML file: arrays by their offset, plain or zlib."""
+    """The raw appended data block of a VTK XML file: arrays by their offset, plain or compressed
+    (VTK's block layout, each block a zlib stream or a whole .xz stream)."""
 
     def __init__(self, raw, head):
         root = re.search(r"<VTKFile\b[^>]*>", head)
         a = attributes(root.group(0) if root else "")
         if a.get("byte_order", "LittleEndian") != "LittleEndian":
             raise ValueError("big-endian data")
-        self.zlib = a.get("compressor") == "vtkZLibDataCompressor"
-        if "compressor" in a and not self.zlib:
+        self.decompress = DECOMPRESSORS.get(a.get("compressor"))
+        if "compressor" in a and self.decompress is None:
             raise ValueError(f"compressor {a['compressor']}")
         self.header = np.dtype({"UInt64": "<u8", "UInt32": "<u4"}[a.get("header_type", "UInt32")])
         at = raw.find(b"<AppendedData")
@@ -61,14 +65,14 @@ class Appended:
 
     def bytes_at(self, offset):
         h, pos = self.header.itemsize, self.start + offset
-        if not self.zlib:
+        if self.decompress is None:
             n = int(np.frombuffer(self.raw, self.header, 1, pos)[0])
             return self.raw[pos + h:pos + h + n]
         blocks = int(np.frombuffer(self.raw, self.header, 1, pos)[0])
         sizes = np.frombuffer(self.raw, self.header, 3 + blocks, pos)[3:].astype(int)
         data, at = [], pos + (3 + blocks) * h
         for n in sizes:
-            data.append(zlib.decompress(self.raw[at:at + n]))
+            data.append(self.decompress(self.raw[at:at + n]))
             at += n
         return b"".join(data)
 
@@ -132,7 +136,7 @@ def read_pieces(path, names=("region_id",)):
     """The frame's pieces (read_pieces_raw; else VTK's reader); ValueError if neither can."""
     try:
         return read_pieces_raw(path, names)
-    except (ValueError, KeyError, IndexError, TypeError, zlib.error) as raw_error:
+    except (ValueError, KeyError, IndexError, TypeError, zlib.error, lzma.LZMAError) as raw_error:
         try:
             return read_pieces_vtk(path, names)
         except ImportError:
