@@ -213,7 +213,11 @@ TEST(QuernCli, EveryUsageErrorExitsWithTwoAndOneLineSaysWhy) {
       {"compare " + goat + " " + goat + " --threads x", "--threads"},
       {"info " + run_dir, "a run folder: quern info wants a scenario file"},
       {"report /nonexistent/folder", "not a folder"},
+      {"report " + run_dir + "/contacts", run_dir +
+                                              "/contacts: no summary.json (a run folder), "
+                                              "compare.json (a compare folder) or sweep.json"},
   };
+  std::filesystem::create_directories(dir.path() / "contacts");
   for (const auto& c : cases) {
     const Result r = run(c.args, dir);
     EXPECT_EQ(r.exit_code, 2) << "quern " << c.args << "\n" << r.out;

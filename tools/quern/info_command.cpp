@@ -34,7 +34,8 @@ void printMuscles(const io::BuiltModel& built) {
         m.path.evaluate(model.lower_body.X_WB0, Vec3::Zero(), Vec3::Zero(), false).length_m;
     std::printf("  %-6s %-7s %-6s %-5s length %.1f mm, %.1f N at full activation\n",
                 m.tag.name.c_str(), bodySideName(m.tag.side), muscleRoleName(m.tag.role),
-                muscleLawName(m.law.kind), l0 * 1e3, muscleTension(m.law, 1.0, l0, 0.0).force_N);
+                muscleLawName(m.law.kind), l0 * kMmPerM,
+                muscleTension(m.law, 1.0, l0, 0.0).force_N);
   }
   for (const std::string& note : built.muscle_notes) std::printf("  note: %s\n", note.c_str());
 }
@@ -105,23 +106,8 @@ void printIntegrator(const io::BuiltModel& built) {
         in.newton.max_iterations, in.newton.max_step_m * kMmPerM);
 }
 
-}  // namespace
-
-int infoCommand(const InfoOptions& options) {
-  const std::string& path = options.scenario;
-  if (std::filesystem::is_directory(path))
-    throw InputError(path, "", -1,
-                     std::filesystem::exists(std::filesystem::path(path) / "summary.json")
-                         ? "a run folder: quern info wants a scenario file (.yaml); the run's "
-                           "resolved scenario is summary.json's \"scenario\""
-                         : "a folder: quern info wants a scenario file (.yaml)");
-  const io::Scenario scenario = io::loadScenario(path);
-  if (options.json) {
-    std::printf("%s\n", io::toJson(scenario).dump(2).c_str());
-    return 0;
-  }
-  const io::BuiltModel built = io::buildModel(scenario);
-  const Model& model = built.model;
+// The scenario, what it derives from and what it changes.
+void printScenario(const io::Scenario& scenario) {
   std::printf("Scenario %s (%s)\n", scenario.name.c_str(), scenario.file.c_str());
   for (const std::string& b : scenario.bases) std::printf("  derived from %s\n", b.c_str());
   const nlohmann::json effective = io::toJson(scenario);
@@ -131,7 +117,9 @@ int infoCommand(const InfoOptions& options) {
     std::printf("  changes, in order:\n");
     for (const nlohmann::json& e : effective["edits"]) std::printf("    %s\n", e.dump().c_str());
   }
+}
 
+void printParts(const io::BuiltModel& built) {
   std::printf("\nParts\n  %-14s %-6s %-8s %9s %10s %8s %12s\n", "name", "jaw", "region", "nodes",
               "triangles", "closed", "volume_mm3");
   std::size_t nodes = 0, triangles = 0;
@@ -144,7 +132,9 @@ int infoCommand(const InfoOptions& options) {
     triangles += p.mesh_W.triangleCount();
   }
   std::printf("  total: %zu nodes, %zu triangles\n", nodes, triangles);
+}
 
+void printPairs(const Model& model) {
   std::printf("\nContact pairs\n");
   for (const ContactPairModel& pair : model.pairs) {
     const ContactSurface& up = model.surfaces[pair.upper_surface].surface;
@@ -156,16 +146,17 @@ int infoCommand(const InfoOptions& options) {
         lo.maxOffset() * kMmPerM, pair.passes.size() == 2 ? "two-way" : "one-way",
         pair.law.penalty.stiffness_N_per_m, pair.law.friction.mu);
   }
+}
 
+// The lower jaw's mass properties, its auxiliary nodes and the clench springs on them.
+void printLowerJaw(const Model& model) {
+  const Vec3 p_com_mm = model.lower_body.X_WB0.translation() * kMmPerM;
+  const Vec3 inertia_kg_mm2 = model.lower_body.principal_inertia_kg_m2 * kMm2PerM2;
   std::printf(
       "\nLower jaw\n  mass %.4f kg  centre of mass (%.2f, %.2f, %.2f) mm  principal inertia (%.2f, "
       "%.2f, %.2f) kg mm^2\n",
-      model.lower_body.mass_kg, model.lower_body.X_WB0.translation().x() * kMmPerM,
-      model.lower_body.X_WB0.translation().y() * kMmPerM,
-      model.lower_body.X_WB0.translation().z() * kMmPerM,
-      model.lower_body.principal_inertia_kg_m2.x() * kMm2PerM2,
-      model.lower_body.principal_inertia_kg_m2.y() * kMm2PerM2,
-      model.lower_body.principal_inertia_kg_m2.z() * kMm2PerM2);
+      model.lower_body.mass_kg, p_com_mm.x(), p_com_mm.y(), p_com_mm.z(), inertia_kg_mm2.x(),
+      inertia_kg_mm2.y(), inertia_kg_mm2.z());
   std::printf("\nAuxiliary nodes (world, at the start)\n");
   for (const NamedNode& n : model.nodes) {
     const Vec3 p = model.lower_body.X_WB0 * n.p_LN * kMmPerM;
@@ -176,17 +167,16 @@ int infoCommand(const InfoOptions& options) {
     std::printf("  %-6s k %.0f N/m  pre-strain %.2f mm  force %.1f N\n", s.name.c_str(),
                 s.stiffness_N_per_m, s.prestrain_m * kMmPerM, s.initialForce_N());
   std::printf("  total clench force %.1f N\n", model.initialClenchForce_N());
+}
 
-  printIntegrator(built);
-
+void printRegions(const Model& model) {
   std::printf("\nReported regions\n ");
   for (const RegionModel& r : model.regions) std::printf(" %s", r.name.c_str());
   std::printf("\n");
+}
 
-  std::printf("\n");
-  printInitialPenetration(built, scenario.initial_penetration.tolerance_m, true);
-  printMotion(model);
-
+// Spheres through each pair's functional surfaces, then the named ones of the model's regions.
+void printSphereFits(const Model& model) {
   std::printf(
       "\nSphere fits through the functional surfaces (nodes within %.1f mm of the antagonist)\n",
       kFunctionalBand_m * kMmPerM);
@@ -217,7 +207,41 @@ int infoCommand(const InfoOptions& options) {
   for (const NamedFit& f : named_fits)
     if (std::all_of(f.regions.begin(), f.regions.end(), present))
       printSphere(f.label, fitFunctionalSphere(model, f.jaw, f.regions, kFunctionalBand_m));
+}
 
+// A folder is not a scenario: say which kind it is and where its scenario is.
+void rejectFolder(const std::string& path) {
+  if (!std::filesystem::is_directory(path)) return;
+  throw InputError(path, "", -1,
+                   std::filesystem::exists(std::filesystem::path(path) / "summary.json")
+                       ? "a run folder: quern info wants a scenario file (.yaml); the run's "
+                         "resolved scenario is summary.json's \"scenario\""
+                       : "a folder: quern info wants a scenario file (.yaml)");
+}
+
+}  // namespace
+
+// The stages in the order a reader checks a model: what was asked for, what was built from it,
+// how it will be integrated, what touches at the start, what the surfaces look like.
+int infoCommand(const InfoOptions& options) {
+  const std::string& path = options.scenario;
+  rejectFolder(path);
+  const io::Scenario scenario = io::loadScenario(path);
+  if (options.json) {
+    std::printf("%s\n", io::toJson(scenario).dump(2).c_str());
+    return 0;
+  }
+  const io::BuiltModel built = io::buildModel(scenario);
+  printScenario(scenario);
+  printParts(built);
+  printPairs(built.model);
+  printLowerJaw(built.model);
+  printIntegrator(built);
+  printRegions(built.model);
+  std::printf("\n");
+  printInitialPenetration(built, scenario.initial_penetration.tolerance_m, true);
+  printMotion(built.model);
+  printSphereFits(built.model);
   printMuscles(built);
   std::printf("\nThe effective scenario (every default resolved): quern info --json %s\n",
               path.c_str());

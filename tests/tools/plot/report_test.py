@@ -116,3 +116,27 @@ def test_a_folder_that_is_neither_is_one_error_line(tmp_path):
     proc = run_plot("--report", str(tmp_path))
     assert proc.returncode == 1
     assert proc.stderr.count("\n") == 1 and "not a run, compare or sweep folder" in proc.stderr
+
+
+@pytest.mark.parametrize("status, says", [
+    ("running", "Incomplete run (status running): did not finish at t = 0.2 s (killed, or still running)"),
+    ("stopped", "Incomplete run (status stopped): stopped by SIGINT at t = 0.2 s"),
+])
+def test_an_interrupted_run_folder_is_reported_as_incomplete(tmp_path, status, says):
+    """summary.json as the engine leaves it when a run is killed (written at the start, status
+    running) or stopped by a signal: the report renders and says so at the top."""
+    folder = synthetic.write_run(str(tmp_path / status))
+    path = os.path.join(folder, "summary.json")
+    with open(path) as f:
+        s = json.load(f)
+    s.update(status=status, completed=False)
+    s.setdefault("run", {})["last_output_s"] = 0.2
+    if status == "stopped":
+        s["stopped_by"] = "SIGINT"
+    with open(path, "w") as f:
+        json.dump(s, f)
+    proc = run_plot("--report", folder)
+    assert proc.returncode == 0, proc.stderr
+    with open(os.path.join(folder, "report.html"), encoding="utf-8") as f:
+        text = f.read()
+    assert says in text

@@ -91,8 +91,7 @@ def run_report(folder, tmp):
     parts = [h.paragraph(f"Run folder {os.path.abspath(folder)}. Scenario {name}."),
              h.paragraph(run_headline(s, phases, regions), "headline")]
     if s.get("completed") is False:
-        parts.append(h.paragraph(f"The run stopped early: {s.get('failure', 'no reason given')}",
-                                 "warning"))
+        parts.append(h.paragraph(incomplete_text(s), "warning"))
     if s.get("warnings"):
         parts += [h.heading("Warnings"), h.bullets([str(w) for w in s["warnings"]], "warning")]
     loaded = [r for r in regions if ever_loaded(phases, r)]
@@ -116,6 +115,19 @@ def run_report(folder, tmp):
     plotted = plot_run(folder, tmp, "pierce", [])
     parts += [h.heading("Figures")] + figures(plotted)
     return f"Quern run: {name}", parts
+
+
+def incomplete_text(s):
+    """An interrupted run folder in summary.json's words (status, stopped_by, failure): its
+    results end at the last output time, and a phase it did not reach has none."""
+    status = s.get("status", "running")
+    reached = dig(s, "run", "last_output_s")
+    at = f" at t = {reached:.4g} s" if isinstance(reached, (int, float)) else ""
+    why = {"stopped": f"stopped by {s.get('stopped_by', 'a signal')}{at}",
+           "failed": f"failed{at}: {s.get('failure', 'no reason given')}"}.get(
+        status, f"did not finish{at} (killed, or still running)")
+    return (f"Incomplete run (status {status}): {why}. The results end at the last output time; "
+            "a phase the run did not reach has no results.")
 
 
 def ever_loaded(phases, region):
