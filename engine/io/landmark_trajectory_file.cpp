@@ -9,6 +9,7 @@
 
 #include "engine/core/error.h"
 #include "engine/core/units.h"
+#include "engine/io/yaml_fields.h"
 
 namespace quern::io {
 
@@ -31,15 +32,20 @@ std::vector<std::string> splitFields(const std::string& line, bool csv) {
   return fields;
 }
 
-// The factor into SI of a column's unit suffix, or 0 when it has none that fits.
-double unitFactor(const std::string& column, bool time) {
+// The factor into SI of a column's unit suffix, from the scenario keys' table (unitsOf), or 0
+// when it has none of the dimension's.
+double unitFactor(const std::string& column, Dimension d) {
   const auto cut = column.rfind('_');
   const std::string unit = cut == std::string::npos ? "" : column.substr(cut + 1);
-  if (time) return unit == "s" ? 1.0 : unit == "ms" ? units::kMillisecond : 0.0;
-  return unit == "m"    ? units::kMetre
-         : unit == "mm" ? units::kMillimetre
-         : unit == "um" ? units::kMicrometre
-                        : 0.0;
+  for (const auto& [suffix, factor] : unitsOf(d))
+    if (suffix == unit) return factor;
+  return 0.0;
+}
+
+std::string unitList(Dimension d) {
+  std::string s;
+  for (const auto& [suffix, factor] : unitsOf(d)) s += (s.empty() ? "" : ", ") + suffix;
+  return s;
 }
 
 struct Columns {
@@ -54,9 +60,11 @@ Columns readHeader(const std::string& file, const std::string& line, int line_no
   c.csv = line.find(',') != std::string::npos;
   c.names = splitFields(line, c.csv);
   const std::string& t = c.names.front();
-  if ((t.rfind("t_", 0) != 0 && t.rfind("time_", 0) != 0) || unitFactor(t, true) == 0)
-    throw InputError(file, t, line_no, "the first column is the time, named t_s or t_ms");
-  c.factor.push_back(unitFactor(t, true));
+  if ((t.rfind("t_", 0) != 0 && t.rfind("time_", 0) != 0) || unitFactor(t, Dimension::kTime) == 0)
+    throw InputError(
+        file, t, line_no,
+        "the first column is the time, named t_<unit> (" + unitList(Dimension::kTime) + ")");
+  c.factor.push_back(unitFactor(t, Dimension::kTime));
   if (c.names.size() < 10 || (c.names.size() - 1) % 3 != 0)
     throw InputError(file, "header", line_no,
                      "expected the time and three columns (x, y, z) per landmark, three landmarks "
@@ -73,8 +81,10 @@ Columns readHeader(const std::string& file, const std::string& line, int line_no
         throw InputError(file, name, line_no,
                          "expected the column " + (landmark.empty() ? "<landmark>" : landmark) +
                              "_" + "xyz"[a] + "_<unit> (x, y, z of one landmark in a row)");
-      const double f = unitFactor(name, false);
-      if (f == 0) throw InputError(file, name, line_no, "the unit must be m, mm or um");
+      const double f = unitFactor(name, Dimension::kLength);
+      if (f == 0)
+        throw InputError(file, name, line_no,
+                         "the unit must be one of " + unitList(Dimension::kLength));
       c.factor.push_back(f);
     }
     out.names.push_back(landmark);

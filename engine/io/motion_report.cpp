@@ -13,14 +13,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr double kMm = units::kMmPerM;
+using units::kMmPerM;
 
 nlohmann::json dofValuesJson(const TmjJoint& joint, const std::vector<double>& q) {
   nlohmann::json j;
   for (std::size_t i = 0; i < joint.dofs.size() && i < q.size(); ++i) {
     const bool rotation = joint.dofs[i].kind == DofKind::kRotation;
     j[joint.dofs[i].name + (rotation ? "_deg" : "_mm")] =
-        q[i] * (rotation ? units::degrees(1.0) : kMm);
+        q[i] * (rotation ? units::degrees(1.0) : kMmPerM);
   }
   return j;
 }
@@ -29,7 +29,7 @@ nlohmann::json limitsJson(const TmjJoint& joint) {
   nlohmann::json j;
   for (const Dof& d : joint.dofs) {
     const bool rotation = d.kind == DofKind::kRotation;
-    const double f = rotation ? units::degrees(1.0) : kMm;
+    const double f = rotation ? units::degrees(1.0) : kMmPerM;
     const std::string u = rotation ? "_deg" : "_mm";
     const DofLimits& l = d.limits;
     j[d.name] = {{"rest" + u, l.rest * f},
@@ -50,10 +50,10 @@ nlohmann::json endPointJson(const TmjJoint& joint, const OcclusalEndPoint& e) {
 }
 
 nlohmann::json pathJson(const PointPath& p) {
-  return {{"width_mm", p.width_m * kMm},
-          {"height_mm", p.height_m * kMm},
-          {"depth_mm", p.depth_m * kMm},
-          {"length_mm", p.length_m * kMm}};
+  return {{"width_mm", p.width_m * kMmPerM},
+          {"height_mm", p.height_m * kMmPerM},
+          {"depth_mm", p.depth_m * kMmPerM},
+          {"length_mm", p.length_m * kMmPerM}};
 }
 
 }  // namespace
@@ -94,7 +94,7 @@ nlohmann::json motionModelJson(const MotionModel& m) {
     double worst = 0;
     for (const RecordedPose& p : m.recorded.samples)
       if (p.accepted) worst = std::max(worst, p.max_residual_m);
-    j["recorded"]["max_residual_mm"] = worst * kMm;
+    j["recorded"]["max_residual_mm"] = worst * kMmPerM;
   }
   return j;
 }
@@ -151,8 +151,8 @@ void MotionReport::observeInterference(const Simulation& sim) {
     interference_->add(sim.time_s())
         .add(static_cast<long>(*toothNumber(sim.model().labels[labelOfAtom(a)])))
         .add(std::string(jawName(jawOfAtom(a))))
-        .add(teeth[a].depth_m * kMm)
-        .add(vertical[a] * kMm)
+        .add(teeth[a].depth_m * kMmPerM)
+        .add(vertical[a] * kMmPerM)
         .add(teeth[a].area_m2 * units::kMm2PerM2)
         .add(teeth[a].nodes);
     interference_->endRow();
@@ -167,7 +167,7 @@ void MotionReport::writeGuide(const Simulation& sim) {
   guide_->add(sim.time_s());
   for (int k = 0; k < 3; ++k) guide_->add(f.guide_F_W[k]);
   for (int k = 0; k < 3; ++k) guide_->add(f.guide_T_W[k]);
-  guide_->add((target.X_WL.translation() - X_WL.translation()).norm() * kMm)
+  guide_->add((target.X_WL.translation() - X_WL.translation()).norm() * kMmPerM)
       .add(rotationError(target.X_WL.linear(), X_WL.linear()).norm() * units::degrees(1.0));
   guide_->endRow();
   guide_->flush();
@@ -199,9 +199,9 @@ nlohmann::json MotionReport::json(const Model& model, const Vec3& left_W) const 
             incisor, left_W, model.vertical_W,
             m.has_chewing_side ? std::optional<ChewingSide>(m.chewing_side) : std::nullopt);
         cj["stroke"] = {{"type", strokeTypeName(sc.type)},
-                        {"width_mm", sc.width_m * kMm},
-                        {"height_mm", sc.height_m * kMm},
-                        {"mean_closing_offset_mm", sc.mean_closing_offset_m * kMm}};
+                        {"width_mm", sc.width_m * kMmPerM},
+                        {"height_mm", sc.height_m * kMmPerM},
+                        {"mean_closing_offset_mm", sc.mean_closing_offset_m * kMmPerM}};
         if (!sc.reason.empty()) cj["stroke"]["reason"] = sc.reason;
       }
       j["cycles"].push_back(cj);
@@ -216,11 +216,11 @@ nlohmann::json MotionReport::json(const Model& model, const Vec3& left_W) const 
       if (intervals.empty()) continue;
       nlohmann::json tj = {{"jaw", jawName(jawOfAtom(static_cast<int>(a)))},
                            {"duration_s", history_->duration_s(static_cast<int>(a))},
-                           {"max_depth_mm", history_->max_depth_m(static_cast<int>(a)) * kMm}};
+                           {"max_depth_mm", history_->max_depth_m(static_cast<int>(a)) * kMmPerM}};
       for (const InterferenceInterval& i : intervals)
         tj["intervals"].push_back({{"begin_s", i.begin_s},
                                    {"end_s", i.end_s},
-                                   {"max_depth_mm", i.max_depth_m * kMm},
+                                   {"max_depth_mm", i.max_depth_m * kMmPerM},
                                    {"max_area_mm2", i.max_area_m2 * units::kMm2PerM2},
                                    {"t_max_depth_s", i.t_max_depth_s}});
       const std::string& label = model.labels[labelOfAtom(static_cast<int>(a))];

@@ -3,6 +3,7 @@
 #include <fstream>
 
 #include "engine/core/error.h"
+#include "engine/core/units.h"
 #include "engine/io/csv_writer.h"
 
 namespace quern::io {
@@ -18,8 +19,8 @@ void writeMuscleLines(const std::string& path, const std::vector<MuscleLine>& li
       << "<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
   for (const MuscleLine& l : lines)
     for (const Vec3& p : l.p_W)
-      out << formatNumber(p.x() * 1e3) << ' ' << formatNumber(p.y() * 1e3) << ' '
-          << formatNumber(p.z() * 1e3) << '\n';
+      out << formatNumber(p.x() * units::kMmPerM) << ' ' << formatNumber(p.y() * units::kMmPerM)
+          << ' ' << formatNumber(p.z() * units::kMmPerM) << '\n';
   out << "</DataArray>\n</Points>\n<Lines>\n"
       << "<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
   std::size_t next = 0;

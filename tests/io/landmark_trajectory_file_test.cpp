@@ -78,7 +78,7 @@ TEST(LandmarkTrajectoryFile, EachMistakeNamesFileColumnAndLine) {
       {"t_s,a_x_mm,a_y_mm,a_z_mm,b_x_mm,b_z_mm,b_y_mm,c_x_mm,c_y_mm,c_z_mm\n", "b_z_mm",
        "expected the column b_y_<unit>", 1},
       {"t_s,a_x_mm,a_y_mm,a_z_in,b_x_mm,b_y_mm,b_z_mm,c_x_mm,c_y_mm,c_z_mm\n", "a_z_in",
-       "the unit must be m, mm or um", 1},
+       "the unit must be one of m, mm, um, cm", 1},
       {std::string(kHeader) + "0,1,2,3,4,5,6,7,x8,9\n", "c_y_mm", "not a finite number: 'x8'", 2},
       {std::string(kHeader) + "0,1,2,3,4,5,6,7,nan,9\n", "c_y_mm", "not a finite number", 2},
       {std::string(kHeader) + "0,1,2,3,4,5,6,7,8\n", "c_z_mm", "expected 10 values, found 9", 2},

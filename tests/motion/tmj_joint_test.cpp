@@ -16,7 +16,7 @@ namespace {
 
 using testing::IsNearVec;
 namespace f1 = generators::f1;
-constexpr double kMm = units::kMillimetre;
+using units::kMillimetre;
 
 // An arbitrary imported pose of the jaw's body frame (a centre of mass with principal axes).
 Iso3 someBodyPose() {
@@ -25,13 +25,13 @@ Iso3 someBodyPose() {
 }
 
 TmjJoint f1Joint(const Iso3& X_WL0 = Iso3::Identity(), TmjSettings settings = {}) {
-  return makeTmjJoint(f1::kTmjLeft_mm * kMm, f1::kTmjRight_mm * kMm, f1::kSuperior_W, X_WL0,
-                      settings);
+  return makeTmjJoint(f1::kTmjLeft_mm * kMillimetre, f1::kTmjRight_mm * kMillimetre,
+                      f1::kSuperior_W, X_WL0, settings);
 }
 
 TEST(TmjJoint, FrameSitsBetweenTheCondyles) {
   const TmjJoint j = f1Joint();
-  EXPECT_THAT(Vec3(j.X_WJ.translation()), IsNearVec(Vec3(0, 31.45, 79.64) * kMm, 1e-15));
+  EXPECT_THAT(Vec3(j.X_WJ.translation()), IsNearVec(Vec3(0, 31.45, 79.64) * kMillimetre, 1e-15));
   EXPECT_THAT(Vec3(j.X_WJ.linear().col(0)), IsNearVec(f1::kLeft_W, 1e-15));
   EXPECT_THAT(Vec3(j.X_WJ.linear().col(1)), IsNearVec(f1::kSuperior_W, 1e-15));
   EXPECT_THAT(Vec3(j.X_WJ.linear().col(2)), IsNearVec(Vec3(0, -1, 0), 1e-15));  // anterior
@@ -52,7 +52,7 @@ TEST(TmjJoint, RestValuesGiveTheImportedPose) {
 TEST(TmjJoint, ComposesInTheSeedsOrder) {
   const Iso3 X_WL0 = someBodyPose();
   const TmjJoint j = f1Joint(X_WL0);
-  const double tz = 3 * kMm, ry = 0.07, rx = 0.25;
+  const double tz = 3 * kMillimetre, ry = 0.07, rx = 0.25;
   Iso3 T = Iso3::Identity();
   T.translation() = Vec3(0, 0, tz);
   const Iso3 expected = j.X_WJ * T * Eigen::AngleAxisd(ry, Vec3::UnitY()) *
@@ -66,25 +66,27 @@ TEST(TmjJoint, ComposesInTheSeedsOrder) {
 
 TEST(TmjJoint, DofsOpenTurnAndProtrudeTheJaw) {
   const TmjJoint j = f1Joint();
-  const Vec3 incisor = f1::kIncisor_mm * kMm, midpoint = j.X_WJ.translation();
+  const Vec3 incisor = f1::kIncisor_mm * kMillimetre, midpoint = j.X_WJ.translation();
   const Vec3 opened = j.X_WL({0, 0, 0.2}) * incisor;
-  EXPECT_LT(opened.z(), incisor.z() - 10 * kMm);  // down by about 87 mm x 0.2
+  EXPECT_LT(opened.z(), incisor.z() - 10 * kMillimetre);  // down by about 87 mm x 0.2
   EXPECT_NEAR((opened - midpoint).norm(), (incisor - midpoint).norm(), 1e-15);  // a hinge
   EXPECT_THAT(Vec3(j.X_WL({0, 0, 0.2}) * midpoint), IsNearVec(midpoint, 1e-15));
-  EXPECT_GT((j.X_WL({0, 0.05, 0}) * incisor).x(), incisor.x() + 3 * kMm);  // toward the left
-  const Vec3 protruded = j.X_WL({4 * kMm, 0, 0}) * incisor;
-  EXPECT_THAT(protruded, IsNearVec(Vec3(incisor + Vec3(0, -4 * kMm, 0)), 1e-15));  // anterior
+  EXPECT_GT((j.X_WL({0, 0.05, 0}) * incisor).x(),
+            incisor.x() + 3 * kMillimetre);  // toward the left
+  const Vec3 protruded = j.X_WL({4 * kMillimetre, 0, 0}) * incisor;
+  EXPECT_THAT(protruded,
+              IsNearVec(Vec3(incisor + Vec3(0, -4 * kMillimetre, 0)), 1e-15));  // anterior
 }
 
 TEST(TmjJoint, CondylarInclinationTiltsTheSlideForwardAndDown) {
   TmjSettings s;
   s.condylar_inclination_rad = 40 * units::kDegree;
   const TmjJoint j = f1Joint(Iso3::Identity(), s);
-  const Vec3 p = f1::kTmjLeft_mm * kMm;
-  const Vec3 d = j.X_WL({10 * kMm, 0, 0}) * p - p;
-  EXPECT_NEAR(d.norm(), 10 * kMm, 1e-15);
-  EXPECT_NEAR(-d.z(), 10 * kMm * std::sin(40 * units::kDegree), 1e-15);  // down
-  EXPECT_NEAR(-d.y(), 10 * kMm * std::cos(40 * units::kDegree), 1e-15);  // forward
+  const Vec3 p = f1::kTmjLeft_mm * kMillimetre;
+  const Vec3 d = j.X_WL({10 * kMillimetre, 0, 0}) * p - p;
+  EXPECT_NEAR(d.norm(), 10 * kMillimetre, 1e-15);
+  EXPECT_NEAR(-d.z(), 10 * kMillimetre * std::sin(40 * units::kDegree), 1e-15);  // down
+  EXPECT_NEAR(-d.y(), 10 * kMillimetre * std::cos(40 * units::kDegree), 1e-15);  // forward
 }
 
 TEST(TmjJoint, ValuesPastTheLimitsAreClamped) {

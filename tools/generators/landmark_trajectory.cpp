@@ -12,8 +12,8 @@ namespace quern::generators {
 
 namespace {
 
-constexpr double kMm = units::kMillimetre;
-constexpr double kDeg = units::kDegree;
+using units::kDegree;
+using units::kMillimetre;
 
 // Uniform in [-1, 1) from the engine's 32 bits (std::uniform_real_distribution is not specified
 // bit for bit across standard libraries).
@@ -29,13 +29,13 @@ std::vector<double> strokeValues(const LandmarkMotionRecipe& r, double t) {
   const double b = s * s;
   switch (stroke) {
     case 0:
-      return {r.opening_slide_mm * kMm * b, 0.0, r.opening_deg * kDeg * b};
+      return {r.opening_slide_mm * kMillimetre * b, 0.0, r.opening_deg * kDegree * b};
     case 1:
-      return {r.protrusion_mm * kMm * b, 0.0, r.guidance_deg * kDeg * b};
+      return {r.protrusion_mm * kMillimetre * b, 0.0, r.guidance_deg * kDegree * b};
     case 2:
-      return {0.0, -r.lateral_deg * kDeg * b, r.guidance_deg * kDeg * b};
+      return {0.0, -r.lateral_deg * kDegree * b, r.guidance_deg * kDegree * b};
     default:
-      return {0.0, r.lateral_deg * kDeg * b, r.guidance_deg * kDeg * b};
+      return {0.0, r.lateral_deg * kDegree * b, r.guidance_deg * kDegree * b};
   }
 }
 
@@ -44,7 +44,7 @@ BiteForkRegistration f1Fork(const LandmarkMotionRecipe& r) {
   fork.X_WF.linear().col(0) = -Vec3::UnitY();  // anterior
   fork.X_WF.linear().col(1) = f1::kSuperior_W;
   fork.X_WF.linear().col(2) = -Vec3::UnitY().cross(f1::kSuperior_W);
-  fork.X_WF.translation() = r.fork_origin_mm * kMm;
+  fork.X_WF.translation() = r.fork_origin_mm * kMillimetre;
   return fork;  // superior_F = +y, posterior_F = -x: the defaults
 }
 
@@ -53,15 +53,16 @@ BiteForkRegistration f1Fork(const LandmarkMotionRecipe& r) {
 GeneratedLandmarkMotion generateF1LandmarkMotion(const LandmarkMotionRecipe& r) {
   GeneratedLandmarkMotion out;
   TmjSettings tmj;
-  tmj.condylar_inclination_rad = f1::kCondylarInclination_deg * kDeg;
-  tmj.rx.max = tmj.rx.comfort_max = r.opening_deg * kDeg;  // the recipe's own range, unclamped
-  tmj.ry.min = tmj.ry.comfort_min = -r.lateral_deg * kDeg;
-  tmj.ry.max = tmj.ry.comfort_max = r.lateral_deg * kDeg;
-  tmj.tz.max = tmj.tz.comfort_max = std::max(r.opening_slide_mm, r.protrusion_mm) * kMm;
-  const TmjJoint joint = makeTmjJoint(f1::kTmjLeft_mm * kMm, f1::kTmjRight_mm * kMm,
+  tmj.condylar_inclination_rad = f1::kCondylarInclination_deg * kDegree;
+  tmj.rx.max = tmj.rx.comfort_max = r.opening_deg * kDegree;  // the recipe's own range, unclamped
+  tmj.ry.min = tmj.ry.comfort_min = -r.lateral_deg * kDegree;
+  tmj.ry.max = tmj.ry.comfort_max = r.lateral_deg * kDegree;
+  tmj.tz.max = tmj.tz.comfort_max = std::max(r.opening_slide_mm, r.protrusion_mm) * kMillimetre;
+  const TmjJoint joint = makeTmjJoint(f1::kTmjLeft_mm * kMillimetre, f1::kTmjRight_mm * kMillimetre,
                                       f1::kSuperior_W, Iso3::Identity(), tmj);
   out.fork = f1Fork(r);
-  out.p_L = {f1::kIncisor_mm * kMm, f1::kTmjLeft_mm * kMm, f1::kTmjRight_mm * kMm};
+  out.p_L = {f1::kIncisor_mm * kMillimetre, f1::kTmjLeft_mm * kMillimetre,
+             f1::kTmjRight_mm * kMillimetre};
   LandmarkTrajectory& rec = out.recording;
   rec.file = "generated F1 landmark motion";
   rec.names = {"incisor", "tmj_left", "tmj_right"};
@@ -76,7 +77,7 @@ GeneratedLandmarkMotion generateF1LandmarkMotion(const LandmarkMotionRecipe& r) 
     rec.line.push_back(-1);
     for (const Vec3& p : out.p_L) {
       Vec3 noise;
-      for (int a = 0; a < 3; ++a) noise[a] = r.noise_mm * kMm * symmetricUnit(engine);
+      for (int a = 0; a < 3; ++a) noise[a] = r.noise_mm * kMillimetre * symmetricUnit(engine);
       rec.p_R.push_back(X_RW * (X_WL * p) + noise);
     }
   }

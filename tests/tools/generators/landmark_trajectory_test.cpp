@@ -16,7 +16,7 @@ namespace quern {
 namespace {
 
 namespace f1 = generators::f1;
-constexpr double kMm = units::kMillimetre;
+using units::kMillimetre;
 const std::string kShipped =
     std::string(QUERN_SOURCE_DIR) + "/scenarios/data/human_f1_landmarks.csv";
 
@@ -52,8 +52,8 @@ TEST(LandmarkTrajectoryGenerator, RecoversTheMotionWithinTheNoise) {
                                                recorderFrame(g.fork), g.p_L, Iso3::Identity());
   ASSERT_EQ(m.samples.size(), g.X_WL.size());
   EXPECT_EQ(m.rejected, 0);
-  const std::vector<Vec3> points = {f1::kIncisor_mm * kMm, f1::kTmjLeft_mm * kMm,
-                                    f1::kTmjRight_mm * kMm, f1::kBiteLeft_mm * kMm};
+  const std::vector<Vec3> points = {f1::kIncisor_mm * kMillimetre, f1::kTmjLeft_mm * kMillimetre,
+                                    f1::kTmjRight_mm * kMillimetre, f1::kBiteLeft_mm * kMillimetre};
   double worst = 0, sum = 0;
   int count = 0;
   for (std::size_t k = 0; k < g.X_WL.size(); ++k)
@@ -61,19 +61,19 @@ TEST(LandmarkTrajectoryGenerator, RecoversTheMotionWithinTheNoise) {
       const double e = (m.samples[k].X_WL * points[i] - g.X_WL[k] * points[i]).norm();
       worst = std::max(worst, e), sum += e * e, ++count;
     }
-  EXPECT_LT(worst, 0.3 * kMm);
-  EXPECT_LT(std::sqrt(sum / count), 0.1 * kMm);
+  EXPECT_LT(worst, 0.3 * kMillimetre);
+  EXPECT_LT(std::sqrt(sum / count), 0.1 * kMillimetre);
   // A point inside the triangle (the left bite point) errs no more than the landmarks do.
   double bite = 0;
   for (std::size_t k = 0; k < g.X_WL.size(); ++k)
     bite = std::max(bite, (m.samples[k].X_WL * points[3] - g.X_WL[k] * points[3]).norm());
-  EXPECT_LT(bite, 0.3 * kMm);
+  EXPECT_LT(bite, 0.3 * kMillimetre);
 }
 
 // The motions the seed recorded: a wide opening, a protrusion, excursions to both sides.
 TEST(LandmarkTrajectoryGenerator, HoldsOpeningProtrusionAndBothExcursions) {
   const auto g = generators::generateF1LandmarkMotion();
-  const Vec3 incisor = f1::kIncisor_mm * kMm, condyle = f1::kTmjLeft_mm * kMm;
+  const Vec3 incisor = f1::kIncisor_mm * kMillimetre, condyle = f1::kTmjLeft_mm * kMillimetre;
   double lowest = 0, most_anterior = 0, left = 0, right = 0, condyle_forward = 0;
   for (const Iso3& X : g.X_WL) {
     const Vec3 d = X * incisor - incisor;
@@ -81,13 +81,13 @@ TEST(LandmarkTrajectoryGenerator, HoldsOpeningProtrusionAndBothExcursions) {
     left = std::max(left, d.x()), right = std::min(right, d.x());
     condyle_forward = std::max(condyle_forward, -(X * condyle - condyle).y());
   }
-  EXPECT_LT(lowest, -40 * kMm);  // the widest opening
+  EXPECT_LT(lowest, -40 * kMillimetre);  // the widest opening
   // Protrusion: the condyles 10 mm down F1's 40-degree path (7.66 mm forward), the incisors
   // 6.3 mm (the 2-degree opening of the guidance takes 1.4 mm back).
-  EXPECT_NEAR(condyle_forward, 10 * kMm * std::cos(40 * units::kDegree), 1e-6);
-  EXPECT_LT(most_anterior, -6 * kMm);
-  EXPECT_GT(left, 7 * kMm);  // 6 degrees at 78 mm in front of the condyles: 8.2 mm
-  EXPECT_LT(right, -7 * kMm);
+  EXPECT_NEAR(condyle_forward, 10 * kMillimetre * std::cos(40 * units::kDegree), 1e-6);
+  EXPECT_LT(most_anterior, -6 * kMillimetre);
+  EXPECT_GT(left, 7 * kMillimetre);  // 6 degrees at 78 mm in front of the condyles: 8.2 mm
+  EXPECT_LT(right, -7 * kMillimetre);
   // The noise stays within the axiograph's accuracy on every coordinate.
   const auto clean = [] {
     generators::LandmarkMotionRecipe r;
@@ -98,8 +98,8 @@ TEST(LandmarkTrajectoryGenerator, HoldsOpeningProtrusionAndBothExcursions) {
   for (std::size_t i = 0; i < g.recording.p_R.size(); ++i)
     largest =
         std::max(largest, (g.recording.p_R[i] - clean.recording.p_R[i]).cwiseAbs().maxCoeff());
-  EXPECT_LE(largest, 0.1 * kMm);
-  EXPECT_GT(largest, 0.09 * kMm);  // and uses it
+  EXPECT_LE(largest, 0.1 * kMillimetre);
+  EXPECT_GT(largest, 0.09 * kMillimetre);  // and uses it
 }
 
 // The recorder's lateral axis flipped (a left-handed export): every sample fits only with the jaw
