@@ -52,16 +52,27 @@ io::BuiltModel blockOnGround(io::ContactMode mode) {
   return buildScene(parts, s);
 }
 
-void settle(Simulation& sim) {
-  while (!sim.done()) sim.step();
-  sim.finish();
-}
-
 int surfaceOf(const Model& model, Jaw jaw) {
   for (std::size_t s = 0; s < model.surfaces.size(); ++s)
     if (model.surfaces[s].jaw == jaw) return int(s);
   return -1;
 }
+
+// The block settled on the ground: the simulation at its end, each surface's pressures, and which
+// surface is the block's (lower) and which the ground's (upper).
+struct Settled {
+  explicit Settled(io::ContactMode mode) : built(blockOnGround(mode)), sim(built.model) {
+    while (!sim.done()) sim.step();
+    sim.finish();
+    p = contactPressures(sim);
+    block = surfaceOf(sim.model(), Jaw::kLower);
+    ground = surfaceOf(sim.model(), Jaw::kUpper);
+  }
+  io::BuiltModel built;
+  Simulation sim;
+  std::vector<SurfacePressure> p;
+  int block = -1, ground = -1;
+};
 
 // The surface's node nearest the block's bottom centre, in world.
 std::size_t centreNode(const Simulation& sim, int surface_index) {
@@ -85,12 +96,11 @@ const NodeContact* contactOf(const ContactPassState& state, std::size_t node) {
 }
 
 TEST(ContactPressure, TwoWayCombinedIsTheWholeInterfacePressure) {
-  const io::BuiltModel built = blockOnGround(io::ContactMode::kTwoWay);
-  Simulation sim(built.model);
-  settle(sim);
+  const Settled settled(io::ContactMode::kTwoWay);
+  const Simulation& sim = settled.sim;
   const Model& model = sim.model();
-  const std::vector<SurfacePressure> p = contactPressures(sim);
-  const int block = surfaceOf(model, Jaw::kLower), ground = surfaceOf(model, Jaw::kUpper);
+  const std::vector<SurfacePressure>& p = settled.p;
+  const int block = settled.block, ground = settled.ground;
   const std::size_t c = centreNode(sim, block), g = centreNode(sim, ground);
   ASSERT_EQ(model.pairs[0].passes.size(), 2u);
   const int block_pass = model.pairs[0].passes[0].slave_surface == block ? 0 : 1;
@@ -125,12 +135,10 @@ TEST(ContactPressure, TwoWayCombinedIsTheWholeInterfacePressure) {
 }
 
 TEST(ContactPressure, OneWayMasterReceivesTheWholeLoad) {
-  const io::BuiltModel built = blockOnGround(io::ContactMode::kLowerNodes);
-  Simulation sim(built.model);
-  settle(sim);
-  const Model& model = sim.model();
-  const std::vector<SurfacePressure> p = contactPressures(sim);
-  const int block = surfaceOf(model, Jaw::kLower), ground = surfaceOf(model, Jaw::kUpper);
+  const Settled settled(io::ContactMode::kLowerNodes);
+  const Model& model = settled.sim.model();
+  const std::vector<SurfacePressure>& p = settled.p;
+  const int block = settled.block, ground = settled.ground;
   // The slave's combined pressure is its own; the master has no own pressure.
   EXPECT_EQ(p[block].combined_Pa, p[block].own_Pa);
   double force_N = 0, own_max = 0;

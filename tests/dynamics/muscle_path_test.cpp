@@ -11,6 +11,7 @@
 #include <functional>
 
 #include "tests/support/matchers.h"
+#include "tests/support/wrench_differences.h"
 
 namespace quern {
 namespace {
@@ -44,15 +45,6 @@ Vec6 wrenchAt(const MusclePath& path, const Iso3& X, const Vec3& v, const Vec3& 
   return pathWrench(s, TestLaw().at(s).force_N).asVector();
 }
 
-// The pose and velocity perturbations of wrench.h: dp_C, a left rotation dtheta about C; v_C, w.
-Iso3 perturbed(const Iso3& X, const Vec6& dq) {
-  Iso3 Y = X;
-  Y.translation() += dq.head<3>();
-  const Vec3 th = dq.tail<3>();
-  if (th.norm() > 0) Y.linear() = Eigen::AngleAxisd(th.norm(), th.normalized()) * X.linear();
-  return Y;
-}
-
 void expectJacobianMatchesDifferences(const MusclePath& path) {
   const Iso3 X = jawPose();
   const PathState s = path.evaluate(X, kV, kW);
@@ -60,17 +52,10 @@ void expectJacobianMatchesDifferences(const MusclePath& path) {
   // Steps of 1e-7 m and rad on a 5 cm path: truncation ~ (1e-7 / 0.05)^2 relative, rounding
   // ~ 1e-16 x 100 N / 1e-7 = 1e-7 N/m, against entries of ~1e3-1e5: 1e-6 of the largest.
   const double h = 1e-7;
-  Mat6 fd_q, fd_u;
-  for (int j = 0; j < 6; ++j) {
-    Vec6 e = Vec6::Zero();
-    e[j] = h;
-    fd_q.col(j) =
-        (wrenchAt(path, perturbed(X, e), kV, kW) - wrenchAt(path, perturbed(X, -e), kV, kW)) /
-        (2 * h);
-    const Vec3 dv = e.head<3>(), dw = e.tail<3>();
-    fd_u.col(j) =
-        (wrenchAt(path, X, kV + dv, kW + dw) - wrenchAt(path, X, kV - dv, kW - dw)) / (2 * h);
-  }
+  const testing::WrenchDifferences fd = testing::wrenchDifferences(
+      [&](const Iso3& Y, const Vec3& v, const Vec3& w) { return wrenchAt(path, Y, v, w); }, X, kV,
+      kW, h);
+  const Mat6 &fd_q = fd.dw_dq, &fd_u = fd.dw_du;
   const double scale = std::max(fd_q.cwiseAbs().maxCoeff(), 1.0);
   EXPECT_LT((J.dw_dq - fd_q).cwiseAbs().maxCoeff(), 1e-6 * scale) << "analytic\n"
                                                                   << J.dw_dq << "\nfd\n"

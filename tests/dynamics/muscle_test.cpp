@@ -10,6 +10,7 @@
 #include "engine/io/muscle_table.h"
 #include "tests/support/anatomy_dir.h"
 #include "tests/support/matchers.h"
+#include "tests/support/wrench_differences.h"
 
 namespace quern {
 namespace {
@@ -76,22 +77,8 @@ TEST(Muscle, WrenchJacobianOfAHillMuscleMatchesCentralDifferences) {
   // Steps of 1e-7 m, rad, m/s, rad/s: rounding 1e-16 x 100 N / 1e-7, truncation (1e-7 / 0.05)^2;
   // 1e-6 of the largest entry.
   const double h = 1e-7;
-  Mat6 fd_q, fd_u;
-  for (int j = 0; j < 6; ++j) {
-    Vec6 e = Vec6::Zero();
-    e[j] = h;
-    auto moved = [&](double sign) {
-      Iso3 Y = X;
-      Y.translation() += sign * e.head<3>();
-      const Vec3 th = sign * e.tail<3>();
-      if (th.norm() > 0) Y.linear() = Eigen::AngleAxisd(th.norm(), th.normalized()) * X.linear();
-      return Y;
-    };
-    fd_q.col(j) = (wrench(moved(1), v, w) - wrench(moved(-1), v, w)) / (2 * h);
-    fd_u.col(j) = (wrench(X, v + e.head<3>(), w + e.tail<3>()) -
-                   wrench(X, v - e.head<3>(), w - e.tail<3>())) /
-                  (2 * h);
-  }
+  const testing::WrenchDifferences fd = testing::wrenchDifferences(wrench, X, v, w, h);
+  const Mat6 &fd_q = fd.dw_dq, &fd_u = fd.dw_du;
   const double scale = fd_q.cwiseAbs().maxCoeff();
   EXPECT_GT(out.tension.dF_dv_N_s_per_m, 0.0);  // the speed term is exercised
   EXPECT_LT((out.jacobian.dw_dq - fd_q).cwiseAbs().maxCoeff(), 1e-6 * scale);

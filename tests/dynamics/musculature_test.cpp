@@ -7,6 +7,7 @@
 
 #include "engine/io/muscle_table.h"
 #include "tests/support/anatomy_dir.h"
+#include "tests/support/wrench_differences.h"
 
 namespace quern {
 namespace {
@@ -81,22 +82,8 @@ TEST(Musculature, JacobianOfTheSumMatchesCentralDifferences) {
   // Central differences with steps of 1e-7 (m, rad, m/s, rad/s): truncation (h / 1 cm)^2 ~ 1e-10
   // and rounding 1e-16 x 1e3 N / 1e-7 ~ 1e-6 N/m against entries of 1e3-1e5: 1e-6 of the largest.
   const double h = 1e-7;
-  Mat6 fd_q, fd_u;
-  for (int j = 0; j < 6; ++j) {
-    Vec6 e = Vec6::Zero();
-    e[j] = h;
-    auto moved = [&](double sign) {
-      Iso3 Y = X;
-      Y.translation() += sign * e.head<3>();
-      const Vec3 th = sign * e.tail<3>();
-      if (th.norm() > 0) Y.linear() = Eigen::AngleAxisd(th.norm(), th.normalized()) * X.linear();
-      return Y;
-    };
-    fd_q.col(j) = (wrench(moved(1), v, w) - wrench(moved(-1), v, w)) / (2 * h);
-    fd_u.col(j) = (wrench(X, v + e.head<3>(), w + e.tail<3>()) -
-                   wrench(X, v - e.head<3>(), w - e.tail<3>())) /
-                  (2 * h);
-  }
+  const testing::WrenchDifferences fd = testing::wrenchDifferences(wrench, X, v, w, h);
+  const Mat6 &fd_q = fd.dw_dq, &fd_u = fd.dw_du;
   const double scale = fd_q.cwiseAbs().maxCoeff();
   EXPECT_GT(fd_u.cwiseAbs().maxCoeff(), 0.0);  // the Hill muscles' speed term is exercised
   EXPECT_LT((J.dw_dq - fd_q).cwiseAbs().maxCoeff(), 1e-6 * scale);

@@ -14,24 +14,25 @@ sys.path.insert(0, os.environ.get("QUERN_PYTHONPATH", os.path.join(SOURCE_DIR, "
 
 import quern  # noqa: E402
 
-# The goat study on a 1 mm mesh for 0.08 s (rehab's coarse setting): a clench, then the stroke.
-SMALL_GOAT = f"""
-base: {SOURCE_DIR}/scenarios/goat_grinding.yaml
-name: small_goat
-geometry: {{generator: goat_jaw, recipe: {SOURCE_DIR}/assets/goat/goat_jaw.yaml,
+
+def coarse(base, generator, recipe, name, duration_s):
+    """A shipped scenario on a 1 mm mesh (rehab's coarse setting), cut short, two VTK frames."""
+    return f"""
+base: {SOURCE_DIR}/{base}
+name: {name}
+geometry: {{generator: {generator}, recipe: {SOURCE_DIR}/{recipe},
            recipe_overrides: {{edge_mm: 1.0}}}}
-time: {{duration_s: 0.08}}
+time: {{duration_s: {duration_s}}}
 output: {{vtk_frames: 2}}
 """
+
+
+# The goat study for 0.08 s: a clench, then the stroke.
+SMALL_GOAT = coarse("scenarios/goat_grinding.yaml", "goat_jaw", "assets/goat/goat_jaw.yaml",
+                    "small_goat", 0.08)
 # The generated human jaw (FDI teeth: teeth, occlusion and guidance tables), short.
-SMALL_HUMAN = f"""
-base: {SOURCE_DIR}/scenarios/human_grinding.yaml
-name: small_human
-geometry: {{generator: human_jaw, recipe: {SOURCE_DIR}/assets/human/human_jaw.yaml,
-           recipe_overrides: {{edge_mm: 1.0}}}}
-time: {{duration_s: 0.12}}
-output: {{vtk_frames: 2}}
-"""
+SMALL_HUMAN = coarse("scenarios/human_grinding.yaml", "human_jaw", "assets/human/human_jaw.yaml",
+                     "small_human", 0.12)
 
 
 def small(text, name):

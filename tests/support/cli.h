@@ -6,8 +6,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "tests/support/temp_dir.h"
@@ -51,6 +53,18 @@ inline pid_t startQuern(const std::vector<std::string>& args, const std::string&
   const int rc = posix_spawn(&pid, argv[0], &files, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&files);
   return rc == 0 ? pid : -1;
+}
+
+// Polls `ready` every 100 ms for at most `limit`: whether it came true. For tests that signal a
+// command once it has got far enough (a case under way, an evaluation done).
+template <class Ready>
+bool pollUntil(const Ready& ready, std::chrono::seconds limit = std::chrono::seconds(300)) {
+  const auto end = std::chrono::steady_clock::now() + limit;
+  while (!ready()) {
+    if (std::chrono::steady_clock::now() > end) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  return true;
 }
 
 // Waits for it: its exit code, or 128 + the signal that killed it.

@@ -8,13 +8,11 @@
 #include <signal.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
-#include <thread>
 
 #include "tests/support/cli.h"
 #include "tests/support/run_scenario.h"
@@ -197,9 +195,8 @@ TEST(RehabCommand, SigtermEndsTheSearchWithTheBestPointSoFar) {
   const pid_t pid = testing::startQuern({"rehab", study, "--out", out}, dir.file("log"));
   // eval_003 under way: three evaluations have finished (each ran, or failed and was scored).
   const std::string fourth = out + "/eval_003/summary.json";
-  for (int k = 0; k < 3000 && !std::filesystem::exists(fourth); ++k)
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  ASSERT_TRUE(std::filesystem::exists(fourth)) << testing::readFile(dir.file("log"));
+  ASSERT_TRUE(testing::pollUntil([&] { return std::filesystem::exists(fourth); }))
+      << testing::readFile(dir.file("log"));
   kill(pid, SIGTERM);
   EXPECT_EQ(testing::waitQuern(pid), 143);
   EXPECT_THAT(testing::readFile(dir.file("log")), HasSubstr("stopped by SIGTERM after"));

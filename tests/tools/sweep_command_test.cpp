@@ -6,11 +6,9 @@
 
 #include <signal.h>
 
-#include <chrono>
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <thread>
 
 #include "tests/support/cli.h"
 #include "tests/support/run_folder_checks.h"
@@ -86,12 +84,9 @@ TEST(SweepCommand, CtrlCStopsTheRunningCasesStartsNoMoreAndCollectsWhatTheyReach
   const pid_t pid =
       testing::startQuern({"sweep", study, "--out", out, "--jobs", "2"}, dir.file("log"));
   const std::string third = out + "/cases/case_002/resultants.csv";
-  bool running = false;
-  for (int k = 0; k < 3000 && !running; ++k) {
-    running = std::filesystem::exists(third) && testing::wholeCsvRows(third) >= 40;
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  }
-  ASSERT_TRUE(running) << testing::readFile(dir.file("log"));
+  ASSERT_TRUE(testing::pollUntil([&] {
+    return std::filesystem::exists(third) && testing::wholeCsvRows(third) >= 40;
+  })) << testing::readFile(dir.file("log"));
   kill(pid, SIGINT);
   EXPECT_EQ(testing::waitQuern(pid), 130);
   const std::string log = testing::readFile(dir.file("log"));

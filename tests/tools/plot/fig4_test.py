@@ -3,9 +3,7 @@ point by default, the centroid or the seed's action point as options, named on t
 the occlusal, frontal and sagittal views, over the upper jaw's surfaces; on real runs, every drawn
 point of a contacting region lies within 2 mm of that region's surface."""
 
-import contextlib
 import fnmatch
-import io
 import json
 import os
 import subprocess
@@ -16,19 +14,13 @@ import pytest
 import synthetic
 from quern_plot import fig4
 from quern_plot.regions import region_colours
-from quern_plot.run_folder import Run
-from support import SOURCE_DIR, FigureCatcher, assert_png, run_plot
+from support import SOURCE_DIR, assert_png, draw_figure, run_plot
 from transients import transients_run
 
 
 def draw(run_dir, point="pierce"):
     """(figure, Run) of fig 4 drawn in-process."""
-    catcher = FigureCatcher()
-    with contextlib.redirect_stderr(io.StringIO()):
-        run = Run(run_dir, point=point)
-    fig4.fig4_contact_points(run, catcher, region_colours(run.order), run.plotted_regions(),
-                             os.path.join(run_dir, f"fig4_{point}.png"))
-    return catcher.figures[0], run
+    return draw_figure(fig4.fig4_contact_points, run_dir, point, f"fig4_{point}.png")
 
 
 def traces(fig, run, view):

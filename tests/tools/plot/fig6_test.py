@@ -2,27 +2,17 @@
 the own regions, each region's point as an offset from a reference so that shifts of a few mm
 show, losses of contact marked, the control node, and with teeth the teeth's forces in N."""
 
-import contextlib
-import io
-import os
-
 import numpy as np
 import pytest
 
 from quern_plot import fig6
 from quern_plot.regions import region_colours
-from quern_plot.run_folder import Run
-from support import FigureCatcher, figure_texts
+from support import draw_figure, figure_texts
 from transients import transients_run
 
 
 def draw(run_dir, point="pierce"):
-    catcher = FigureCatcher()
-    with contextlib.redirect_stderr(io.StringIO()):
-        run = Run(run_dir, point=point)
-    fig6.fig6_forces_and_points(run, catcher, region_colours(run.order), run.plotted_regions(),
-                                os.path.join(run_dir, f"fig6_{point}.png"))
-    return catcher.figures[0], run
+    return draw_figure(fig6.fig6_forces_and_points, run_dir, point, f"fig6_{point}.png")
 
 
 def panel(fig, letter):

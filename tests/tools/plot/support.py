@@ -132,6 +132,24 @@ class FigureCatcher:
         self._plt.close(fig)
 
 
+def draw_figure(figure, run_dir, point, png_name):
+    """(figure, Run): one of the package's run figures (fig4.fig4_contact_points,
+    fig6.fig6_forces_and_points, ...) drawn in-process on run_dir with `point`, caught by
+    FigureCatcher; what reading the run says on stderr is left out."""
+    import contextlib
+    import io
+
+    from quern_plot.regions import region_colours
+    from quern_plot.run_folder import Run
+
+    catcher = FigureCatcher()
+    with contextlib.redirect_stderr(io.StringIO()):
+        run = Run(run_dir, point=point)
+    figure(run, catcher, region_colours(run.order), run.plotted_regions(),
+           os.path.join(run_dir, png_name))
+    return catcher.figures[0], run
+
+
 def figure_texts(fig):
     """Every title, axis label and legend text of a figure, as one list of strings."""
     out = [t.get_text() for t in fig.texts]
