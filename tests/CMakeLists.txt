@@ -47,9 +47,10 @@ foreach(source ${QUERN_TEST_SOURCES})
   quern_add_test(${source})
 endforeach()
 # The signal handling of the command line, tested on its own.
-target_sources(tools_interrupt_test PRIVATE ${PROJECT_SOURCE_DIR}/tools/quern/interrupt.cpp)
+target_sources(tools_quern_interrupt_test PRIVATE ${PROJECT_SOURCE_DIR}/tools/quern/interrupt.cpp)
 # The command-line tests run the quern binary.
-foreach(t tools_quern_cli_test tools_compare_command_test tools_rehab_command_test tools_sweep_command_test)
+foreach(t tools_quern_quern_cli_test tools_quern_compare_command_test tools_quern_rehab_command_test
+          tools_quern_sweep_command_test)
   add_dependencies(${t} quern)
 endforeach()
 
@@ -86,7 +87,7 @@ set_tests_properties(install_prefix PROPERTIES LABELS "install" TIMEOUT 600)
 
 # quern sweep as a Slurm job array on a real single-node cluster that the script configures and
 # starts (slurm-wlm and munge from .ci/deps); compared with the local run.
-add_test(NAME tools_slurm_sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/slurm_sweep_test.sh $<TARGET_FILE:quern> ${PROJECT_SOURCE_DIR})
+add_test(NAME tools_slurm_sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/quern/slurm_sweep_test.sh $<TARGET_FILE:quern> ${PROJECT_SOURCE_DIR})
 set_tests_properties(tools_slurm_sweep PROPERTIES LABELS "tools" TIMEOUT 900 RUN_SERIAL TRUE)
 
 # Every source follows the committed .clang-format (clang-format from .ci/deps).

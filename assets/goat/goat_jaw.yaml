@@ -5,7 +5,7 @@
 # direction), z to the animal's right. Adult skull length ~220-240 mm (not a parameter: only the
 # jaws' contact surfaces are modelled; incisors are omitted as in the seed).
 #
-# What it produces (measured with this recipe; checked by tests/tools/goat_jaw_test.cpp):
+# What it produces (measured with this recipe; checked by tests/tools/generators/goat_jaw_test.cpp):
 #   edge 0.2 mm: 268,670 nodes, 537,308 triangles (seed model: ~280,000 nodes, ~550,000 shells)
 #                generated in well under 0.1 s (Release build)
 #   edge 0.5 mm:  43,302 nodes,  86,572 triangles

@@ -6,7 +6,7 @@
 # The template is the original model of the human FE seed (fe-kinetics-of-chewing-cycles, Table 5:
 # length 87, width 117, height 71 mm), placed like F1 (a 35-year-old male, CT).
 #
-# What it produces (measured with this recipe; checked by tests/tools/human_jaw_test.cpp):
+# What it produces (measured with this recipe; checked by tests/tools/generators/human_jaw_test.cpp):
 #   edge 0.5 mm: 28,576 nodes, 57,008 triangles (crowns 16,922 nodes, joints 11,654); F1's meshes:
 #                27,205 + 17,992 triangles. Generated in 0.04-0.09 s (Release build, 2 cores)
 #   edge 1.0 mm:  8,672 nodes, 17,200 triangles;  edge 0.25 mm: 110,892 nodes, 221,640 triangles, ~0.9 s

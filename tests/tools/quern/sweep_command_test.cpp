@@ -1,6 +1,6 @@
 // quern sweep locally: nine derived cases of the displaced goat arch, run in parallel and
 // collected into one tidy table; Ctrl-C passed on to the running cases, and sweep.csv of what they
-// reached. (The Slurm array is tests/tools/slurm_sweep_test.sh.)
+// reached. (The Slurm array is tests/tools/quern/slurm_sweep_test.sh.)
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
