@@ -21,7 +21,7 @@ std::vector<Vec3> functionalNodes(const Model& model, Jaw jaw,
     for (const std::string& p : labels)
       wanted[l] |= fnmatch(p.c_str(), model.labels[l].c_str(), 0) == 0;
   std::vector<Vec3> points;
-  const Iso3& X_WL = model.lower_body.X_WB0;
+  const Iso3& X_WL = model.lower_body.X_WL0;
   for (const ContactPairModel& pair : model.pairs) {
     if (!only_pair.empty() && pair.name != only_pair) continue;
     const int own = jaw == Jaw::kUpper ? pair.upper_surface : pair.lower_surface;

@@ -62,7 +62,7 @@ Vec3 leftDirection(const Model& model) {
       const auto fdi = toothNumber(model.labels[labelOfAtom(sm.surface.nodeLabel(i))]);
       if (!fdi) continue;
       const int side = toothOnLeft(*fdi) ? 0 : 1;
-      sum[side] += model.lower_body.X_WB0 * sm.surface.node(i);
+      sum[side] += model.lower_body.X_WL0 * sm.surface.node(i);
       ++count[side];
     }
   }

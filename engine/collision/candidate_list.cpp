@@ -61,11 +61,12 @@ void CandidateList::rebuild(const ContactSurface& slave, const ContactSurface& m
 }
 
 void CandidateList::advance(const ContactSurface& slave, const Iso3& X_MS) {
-  const double moved = motionBound(X_MS, X_MS_previous_, slave.boundCentre(), slave.boundRadius());
+  const double moved =
+      motionBound(X_MS, X_MS_previous_, slave.boundCentre(), slave.boundRadius_m());
   odometer_m_ += moved;
   lifetime_travel_m_ += moved;
   travelled_since_build_m_ =
-      motionBound(X_MS, X_MS_build_, slave.boundCentre(), slave.boundRadius());
+      motionBound(X_MS, X_MS_build_, slave.boundCentre(), slave.boundRadius_m());
   X_MS_previous_ = X_MS;
 }
 

@@ -92,7 +92,7 @@ ContactSurface::ContactSurface(TriMesh mesh_B, std::vector<double> vertex_offset
   const Aabb box = boundingBox(mesh_);
   bound_centre_ = box.empty() ? Vec3::Zero() : box.centre();
   for (const Vec3& v : mesh_.vertices)
-    bound_radius_ = std::max(bound_radius_, (v - bound_centre_).norm());
+    bound_radius_m_ = std::max(bound_radius_m_, (v - bound_centre_).norm());
 }
 
 void ContactSurface::setOffsets(const std::vector<char>& which, double offset_m) {

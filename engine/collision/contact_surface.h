@@ -67,7 +67,7 @@ class ContactSurface {
   // its boundary, and not deeper behind it than max_depth (beyond that a node is on the far side
   // of the bone, not in contact).
   bool open() const { return open_; }
-  double maxDepth() const { return max_depth_m_; }
+  double maxDepth_m() const { return max_depth_m_; }
   void setOneSidedDepth(double max_depth_m) { max_depth_m_ = max_depth_m; }
   // Replaces the thickness offsets of the nodes for which `which` is true by `offset_m`.
   void setOffsets(const std::vector<char>& which, double offset_m);
@@ -87,7 +87,7 @@ class ContactSurface {
   const AabbTree& tree() const { return tree_; }
   // Bounding sphere of the nodes in frame B (centre, radius), for motion bounds.
   const Vec3& boundCentre() const { return bound_centre_; }
-  double boundRadius() const { return bound_radius_; }
+  double boundRadius_m() const { return bound_radius_m_; }
 
   // Exact closest point by the BVH, searching no farther than max_distance.
   SurfacePoint closestByTree(const Vec3& p_B, double max_distance) const;
@@ -132,7 +132,7 @@ class ContactSurface {
   Adjacency triangle_neighbours_;
   AabbTree tree_;
   Vec3 bound_centre_ = Vec3::Zero();
-  double bound_radius_ = 0;
+  double bound_radius_m_ = 0;
 };
 
 }  // namespace quern

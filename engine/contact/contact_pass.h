@@ -92,7 +92,7 @@ struct ContactPassState {
 inline double contactGap(const ContactSurface& slave, int node, const ContactSurface& master,
                          const SurfacePoint& sp) {
   const double gap = sp.signed_distance - slave.nodeOffset(node) - sp.offset_m;
-  if (master.open() && (sp.on_boundary || -gap > master.maxDepth()))
+  if (master.open() && (sp.on_boundary || -gap > master.maxDepth_m()))
     return std::numeric_limits<double>::infinity();
   return gap;
 }

@@ -39,9 +39,9 @@ RigidBody::RigidBody(const RigidBodySettings& s) : impl_(std::make_unique<Impl>(
   impl_->world.setGravity(btVector3(0, 0, 0));
   btTransform start;
   start.setIdentity();
-  const Quat q(s.X_WB0.linear());
+  const Quat q(s.X_WL0.linear());
   start.setRotation(btQuaternion(q.x(), q.y(), q.z(), q.w()));
-  start.setOrigin(toBt(s.X_WB0.translation()));
+  start.setOrigin(toBt(s.X_WL0.translation()));
   impl_->motion_state = std::make_unique<btDefaultMotionState>(start);
   btRigidBody::btRigidBodyConstructionInfo info(s.mass_kg, impl_->motion_state.get(), &impl_->shape,
                                                 toBt(s.principal_inertia_kg_m2));

@@ -42,10 +42,10 @@ Simulation::Simulation(const Model& model, StepObserver* observer)
   bolus_.resize(model.boluses.size());
   for (const SurfaceModel& s : model_.surfaces)
     if (s.jaw == Jaw::kLower)
-      reach_m_ = std::max(reach_m_, s.surface.boundCentre().norm() + s.surface.boundRadius());
+      reach_m_ = std::max(reach_m_, s.surface.boundCentre().norm() + s.surface.boundRadius_m());
   if (explicit_) return;
   const IntegratorSettings& in = model.integrator;
-  state_.X_WL = model.lower_body.X_WB0;
+  state_.X_WL = model.lower_body.X_WL0;
   state_.I_W = inertiaWorld(state_.X_WL, model.lower_body.principal_inertia_kg_m2);
   const double reach = reach_m_ > 0 ? reach_m_ : 1.0;
   if (in.kind == IntegratorKind::kImplicit) {

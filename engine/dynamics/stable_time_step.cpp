@@ -5,7 +5,7 @@
 
 namespace quern {
 
-StableStep estimateStableStep(double mass_kg, const Mat3& inertia_W, const Vec3& p_Wcom,
+StableStep estimateStableStep(double mass_kg, const Mat3& inertia_W, const Vec3& p_com_W,
                               const std::vector<LinearSpring>& springs, double alpha) {
   using Mat6 = Eigen::Matrix<double, 6, 6>;
   using Vec6 = Eigen::Matrix<double, 6, 1>;
@@ -16,7 +16,7 @@ StableStep estimateStableStep(double mass_kg, const Mat3& inertia_W, const Vec3&
     K += k * J * J.transpose();
   };
   for (const LinearSpring& s : springs) {
-    const Vec3 r = s.p_W - p_Wcom;
+    const Vec3 r = s.p_W - p_com_W;
     if (s.isotropic) {
       for (int i = 0; i < 3; ++i) add(r, Vec3::Unit(i), s.stiffness_N_per_m);
     } else {
@@ -76,7 +76,7 @@ StableStep estimateStableStep(const Simulation& sim) {
 }
 
 StableStep estimateInitialStableStep(const Model& model) {
-  const Iso3& X_WL = model.lower_body.X_WB0;
+  const Iso3& X_WL = model.lower_body.X_WL0;
   std::vector<LinearSpring> springs;
   addSprings(model, X_WL, springs);
   for (const ContactPairModel& pair : model.pairs) {

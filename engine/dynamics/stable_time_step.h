@@ -28,7 +28,7 @@ struct StableStep {
   std::size_t springs = 0;
 };
 
-StableStep estimateStableStep(double mass_kg, const Mat3& inertia_W, const Vec3& p_Wcom,
+StableStep estimateStableStep(double mass_kg, const Mat3& inertia_W, const Vec3& p_com_W,
                               const std::vector<LinearSpring>& springs, double mass_damping_per_s);
 
 }  // namespace quern

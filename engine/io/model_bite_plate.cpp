@@ -121,21 +121,21 @@ TriMesh plateBox(const BitePlateSettings& b, const std::vector<std::vector<Vec3>
 
 void openToBitePlate(const Scenario& s, BuiltModel& out) {
   Model& model = out.model;
-  out.X_WL_closed = model.lower_body.X_WB0;
+  out.X_WL_closed = model.lower_body.X_WL0;
   const BitePlateSettings& b = s.bite_plate;
   if (!b.present) return;
   const Vec3 up = model.vertical_W.normalized();
   // The points were given at the imported pose; the overlap's opening moved the jaw down.
   const Vec3 shift = -out.opened_m * up;
-  const Iso3 X_WL0 = model.lower_body.X_WB0;
+  const Iso3 X_WL0 = model.lower_body.X_WL0;
   Hinge h{makeTmjJoint(b.p_left_condyle_W + shift, b.p_right_condyle_W + shift, up, X_WL0),
           X_WL0.inverse()};
   h.rx = h.joint.dofIndex("Rx");
   BitePlatePlacement& placed = out.bite_plate;
   placed.opening_rad = openingAngle(h, b.p_incisor_W + shift, up, b.thickness_m, b);
   const Iso3 M = h.motion(placed.opening_rad);
-  model.lower_body.X_WB0 = M * X_WL0;
-  model.X_LW0 = model.lower_body.X_WB0.inverse();
+  model.lower_body.X_WL0 = M * X_WL0;
+  model.X_LW0 = model.lower_body.X_WL0.inverse();
   placed.teeth = b.teeth;
   std::vector<std::vector<Vec3>> teeth;
   for (const std::string& label : b.teeth) {

@@ -49,16 +49,16 @@ void placeLowerBody(const Scenario& s, BuiltModel& out) {
                        "the lower jaw has no closed part to take its mass from");
   } else {
     out.lower_mass.mass_kg = s.mass.mass_kg;
-    out.lower_mass.p_com = s.mass.p_Wcom;
+    out.lower_mass.p_com = s.mass.p_com_W;
     out.lower_mass.inertia_com = s.mass.inertia_kg_m2;
   }
   const PrincipalAxes axes = principalAxes(out.lower_mass.inertia_com);
   Model& model = out.model;
   model.lower_body.mass_kg = out.lower_mass.mass_kg;
   model.lower_body.principal_inertia_kg_m2 = axes.moments;
-  model.lower_body.X_WB0.linear() = axes.R_FP;
-  model.lower_body.X_WB0.translation() = out.lower_mass.p_com;
-  model.X_LW0 = model.lower_body.X_WB0.inverse();
+  model.lower_body.X_WL0.linear() = axes.R_FP;
+  model.lower_body.X_WL0.translation() = out.lower_mass.p_com;
+  model.X_LW0 = model.lower_body.X_WL0.inverse();
 }
 
 // The scenario's pairs, or by default one pair per label present on both jaws; the bolus' last.
@@ -208,7 +208,7 @@ void placeNodes(const Scenario& s, const PartSet& parts, Model& model) {
 // (the body-frame geometry and nodes move with the jaw).
 void resolveInitialOverlap(const Scenario& s, BuiltModel& out) {
   Model& model = out.model;
-  out.penetration_at_rest = initialPenetration(model, model.lower_body.X_WB0);
+  out.penetration_at_rest = initialPenetration(model, model.lower_body.X_WL0);
   const InitialPenetrationSettings& ip = s.initial_penetration;
   if (ip.action == InitialPenetrationSettings::Action::kError &&
       out.penetration_at_rest.deepest_m > ip.tolerance_m)
@@ -219,10 +219,10 @@ void resolveInitialOverlap(const Scenario& s, BuiltModel& out) {
                          "geometry");
   if (ip.action == InitialPenetrationSettings::Action::kOpen) out.opened_m = ip.open_m;
   if (ip.action == InitialPenetrationSettings::Action::kSeparate)
-    out.opened_m = separationDistance(model, model.lower_body.X_WB0, ip.tolerance_m);
+    out.opened_m = separationDistance(model, model.lower_body.X_WL0, ip.tolerance_m);
   if (out.opened_m > 0) {
-    model.lower_body.X_WB0.translation() -= out.opened_m * model.vertical_W;
-    model.X_LW0 = model.lower_body.X_WB0.inverse();
+    model.lower_body.X_WL0.translation() -= out.opened_m * model.vertical_W;
+    model.X_LW0 = model.lower_body.X_WL0.inverse();
   }
 }
 
@@ -234,7 +234,7 @@ void seatRegions(const Scenario& s, BuiltModel& out) {
     const int label = static_cast<int>(std::find(model.labels.begin(), model.labels.end(), r.name) -
                                        model.labels.begin());
     constexpr double kSeatSearch_m = 10e-3;  // a joint space is a few millimetres
-    const double gap = minimumGap(model, model.lower_body.X_WB0, label, kSeatSearch_m);
+    const double gap = minimumGap(model, model.lower_body.X_WL0, label, kSeatSearch_m);
     if (!std::isfinite(gap))
       throw InputError(
           r.written.file, "regions." + r.name + ".seat", r.written.line,
@@ -249,7 +249,7 @@ void seatRegions(const Scenario& s, BuiltModel& out) {
                      (sm.jaw == Jaw::kUpper ? r.seat_upper_fraction : 1.0 - r.seat_upper_fraction));
     }
   }
-  out.penetration_at_start = initialPenetration(model, model.lower_body.X_WB0);
+  out.penetration_at_start = initialPenetration(model, model.lower_body.X_WL0);
   if (out.penetration_at_start.deepest_m > s.initial_penetration.tolerance_m)
     out.warnings.push_back(describe(out.penetration_at_start) +
                            " at the start: expect a force spike (initial_penetration: {action: "
@@ -262,7 +262,7 @@ void addSpringsAndLoads(const Scenario& s, Model& model) {
     const NamedNode* n = model.findNode(name);
     if (!n)
       throw InputError(s.file, key, -1, "unknown node '" + name + "' (define it under 'nodes')");
-    return Vec3(model.lower_body.X_WB0 * n->p_LN);
+    return Vec3(model.lower_body.X_WL0 * n->p_LN);
   };
   for (const SpringSettings& sp : s.springs) {
     ClenchSpringSettings cs;

@@ -35,7 +35,7 @@ double TeethClearance::motionBound(const Iso3& X_a, const Iso3& X_b) const {
   for (const SurfaceModel& s : model_.surfaces)
     if (s.jaw == Jaw::kLower)
       bound = std::max(
-          bound, quern::motionBound(X_a, X_b, s.surface.boundCentre(), s.surface.boundRadius()));
+          bound, quern::motionBound(X_a, X_b, s.surface.boundCentre(), s.surface.boundRadius_m()));
   return bound;
 }
 
@@ -48,7 +48,7 @@ Vec3 nodeAtStart(const Model& model, const MotionSettings& ms, const std::string
     throw InputError(ms.file, "motion.joint.condyles", ms.line,
                      "give the condyles (joint: {condyles: {left_mm: ..., right_mm: ...}}) or "
                      "define the nodes NL and NR at the TMJ reference points");
-  return model.lower_body.X_WB0 * n->p_LN;
+  return model.lower_body.X_WL0 * n->p_LN;
 }
 
 void buildCurve(const MotionSettings& ms, const Vec3& shift_W, Model& model) {
@@ -61,7 +61,7 @@ void buildCurve(const MotionSettings& ms, const Vec3& shift_W, Model& model) {
   mm.curve = *ms.curve;
   mm.chewing_side = ms.chewing_side;
   mm.has_chewing_side = true;
-  mm.joint = makeTmjJoint(left_W, right_W, model.vertical_W, model.lower_body.X_WB0, ms.joint);
+  mm.joint = makeTmjJoint(left_W, right_W, model.vertical_W, model.lower_body.X_WL0, ms.joint);
   mm.joint_as_given = mm.joint;
   if (!ms.end_points) return;
   TeethClearance clearance(model);
@@ -105,7 +105,7 @@ void buildMotion(const Scenario& s, double opened_m, Model& model) {
   mm.interference_threshold_m = ms.interference_threshold_m;
   // Points are given where the scan has them: the jaw before any opening at the start.
   const Vec3 shift_W = -opened_m * model.vertical_W;
-  Iso3 X_WL_scan = model.lower_body.X_WB0;
+  Iso3 X_WL_scan = model.lower_body.X_WL0;
   X_WL_scan.translation() -= shift_W;
   if (ms.curve) buildCurve(ms, shift_W, model);
   if (ms.recorded) buildRecorded(ms, X_WL_scan, shift_W, model);

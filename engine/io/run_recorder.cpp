@@ -76,17 +76,17 @@ nlohmann::json modelJson(const Model& model) {
   m["labels"] = model.labels;  // region_id in the VTK frames indexes this list
   m["lower_jaw"] = {
       {"mass_kg", model.lower_body.mass_kg},
-      {"centre_of_mass_mm", jsonMm(model.lower_body.X_WB0.translation())},
+      {"centre_of_mass_mm", jsonMm(model.lower_body.X_WL0.translation())},
       {"principal_inertia_kg_mm2", jsonVec(model.lower_body.principal_inertia_kg_m2 * kMm2PerM2)}};
   for (const NamedNode& n : model.nodes)
-    m["nodes_mm"][n.name] = jsonMm(model.lower_body.X_WB0 * n.p_LN);
+    m["nodes_mm"][n.name] = jsonMm(model.lower_body.X_WL0 * n.p_LN);
   return m;
 }
 
 // Tooth centroids at the start, for occlusal maps.
 nlohmann::json toothCentroidsJson(const Model& model) {
   nlohmann::json teeth;
-  const Iso3& X_WL0 = model.lower_body.X_WB0;
+  const Iso3& X_WL0 = model.lower_body.X_WL0;
   for (const SurfaceModel& sm : model.surfaces) {
     std::map<int, std::pair<Vec3, int>> sums;
     for (std::size_t i = 0; i < sm.surface.nodeCount(); ++i) {
@@ -232,7 +232,7 @@ RunRecorder::RunRecorder(const BuiltModel& built, const Scenario& scenario,
   const int frames = dir_.empty() ? 0 : scenario.output.vtk_frames;
   outputs_per_frame_ = frames > 0 ? std::max(1L, outputs / frames) : 0;
   for (const Phase& p : model.phases) phases_.push_back({p.name, p.end_s, -1, {}});
-  p_W_control0_ = model.lower_body.X_WB0 * controlNode_L(model);
+  p_W_control0_ = model.lower_body.X_WL0 * controlNode_L(model);
   left_W_ = leftDirection(model);
   warnings_ = built.warnings;
   motion_ = std::make_unique<MotionReport>(model, dir_);
@@ -377,7 +377,7 @@ void RunRecorder::writePose(const Simulation& sim) {
   const Model& model = sim.model();
   const Iso3 X_WL = sim.X_WL();
   const Vec3 p = X_WL * controlNode_L(model);
-  const Quat q(Mat3(X_WL.linear() * model.lower_body.X_WB0.linear().transpose()));
+  const Quat q(Mat3(X_WL.linear() * model.lower_body.X_WL0.linear().transpose()));
   const Eigen::AngleAxisd aa(q);
   const Vec3 rotvec_deg = degrees(Vec3(aa.axis() * aa.angle()));
   CsvWriter& w = *pose_;

@@ -79,7 +79,7 @@ struct MassSettings {
   bool from_meshes = true;
   double density_kg_per_m3 = 1900.0;
   double mass_kg = 0;
-  Vec3 p_Wcom = Vec3::Zero();
+  Vec3 p_com_W = Vec3::Zero();
   Mat3 inertia_kg_m2 = Mat3::Zero();  // about the centre of mass, world axes
 };
 

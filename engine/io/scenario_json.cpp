@@ -179,7 +179,7 @@ nlohmann::json toJson(const Scenario& s) {
                     {"density_kg_per_m3", s.mass.density_kg_per_m3}};
   if (!s.mass.from_meshes) {
     j["lower_jaw"]["mass_kg"] = s.mass.mass_kg;
-    j["lower_jaw"]["centre_of_mass_mm"] = jsonMm(s.mass.p_Wcom);
+    j["lower_jaw"]["centre_of_mass_mm"] = jsonMm(s.mass.p_com_W);
     // In the reader's order [Ixx, Iyy, Izz, Ixy, Iyz, Izx].
     const Mat3& I = s.mass.inertia_kg_m2;
     j["lower_jaw"]["inertia_kg_m2"] = {I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(1, 2), I(2, 0)};

@@ -153,7 +153,7 @@ void readLowerJaw(YamlMap& root, Scenario& s) {
   m.density_kg_per_m3 =
       lj->quantity("density", Dimension::kDensity, m.density_kg_per_m3, Range::positive());
   m.mass_kg = lj->quantity("mass", Dimension::kMass, m.mass_kg, Range::nonNegative());
-  m.p_Wcom = lj->vector("centre_of_mass", Dimension::kLength, m.p_Wcom);
+  m.p_com_W = lj->vector("centre_of_mass", Dimension::kLength, m.p_com_W);
   if (auto inertia = lj->quantityList("inertia", Dimension::kInertia)) {
     if (inertia->size() != 6)
       throw lj->error("inertia_kg_mm2", "expected [Ixx, Iyy, Izz, Ixy, Iyz, Izx]");

@@ -32,7 +32,7 @@ struct Musculature;
 struct Model {
   std::string name;
   RigidBodySettings lower_body;
-  Iso3 X_LW0 = Iso3::Identity();  // inverse of lower_body.X_WB0
+  Iso3 X_LW0 = Iso3::Identity();  // inverse of lower_body.X_WL0
   std::vector<SurfaceModel> surfaces;
   std::vector<ContactPairModel> pairs;  // which surfaces touch which
   std::vector<std::string> labels;      // part labels; atoms are labels on a jaw

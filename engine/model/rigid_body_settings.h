@@ -9,7 +9,7 @@ namespace quern {
 struct RigidBodySettings {
   double mass_kg = 1.0;
   Vec3 principal_inertia_kg_m2 = Vec3::Ones();  // about the centre of mass, body axes
-  Iso3 X_WB0 = Iso3::Identity();                // initial pose: centre of mass, principal axes
+  Iso3 X_WL0 = Iso3::Identity();                // initial pose: centre of mass, principal axes
 };
 
 }  // namespace quern

@@ -67,9 +67,9 @@ Model model(const TriMesh& lower, double height, double upper_offset = 0.0,
   pair.upper_surface = 0;
   pair.lower_surface = 1;
   m.pairs.push_back(pair);
-  m.lower_body.X_WB0 = Iso3::Identity();
-  m.lower_body.X_WB0.translation() = Vec3(0, height, 0);
-  m.X_LW0 = m.lower_body.X_WB0.inverse();
+  m.lower_body.X_WL0 = Iso3::Identity();
+  m.lower_body.X_WL0.translation() = Vec3(0, height, 0);
+  m.X_LW0 = m.lower_body.X_WL0.inverse();
   return m;
 }
 
@@ -134,7 +134,7 @@ TEST(FunctionalSurface, SphereThroughAConcentricBallAndSocket) {
   pair.upper_surface = 0;
   pair.lower_surface = 1;
   m.pairs.push_back(pair);
-  m.lower_body.X_WB0.translation() = c;
+  m.lower_body.X_WL0.translation() = c;
   const SphereFit fit = fitFunctionalSphere(m, Jaw::kLower, {"LJ"}, 1.0 * kMillimetre);
   ASSERT_TRUE(fit.valid);
   EXPECT_EQ(fit.points, ball.vertexCount());

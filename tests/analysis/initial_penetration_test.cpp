@@ -66,7 +66,7 @@ io::Scenario scenario() {
 }
 
 Iso3 moved(const Model& model, double along_vertical_m) {
-  Iso3 X = model.lower_body.X_WB0;
+  Iso3 X = model.lower_body.X_WL0;
   X.translation() += along_vertical_m * model.vertical_W;
   return X;
 }
@@ -79,7 +79,7 @@ int labelId(const Model& model, const std::string& label) {
 TEST(InitialPenetration, CountsTheNodesPastOnsetPerPass) {
   const double delta = 0.3 * kMillimetre;
   const io::BuiltModel built = buildScene(boxes(0.3), scenario());
-  const PenetrationReport r = initialPenetration(built.model, built.model.lower_body.X_WB0);
+  const PenetrationReport r = initialPenetration(built.model, built.model.lower_body.X_WL0);
   EXPECT_EQ(r.nodes, kLowerTopNodes + kUpperBottomNodesInside);
   EXPECT_THAT(r.per_pass, ElementsAre(Pair("R: lower nodes", kLowerTopNodes),
                                       Pair("R: upper nodes", kUpperBottomNodesInside)));
@@ -102,7 +102,7 @@ TEST(InitialPenetration, OneWayContactHasOnePass) {
   io::Scenario s = scenario();
   s.default_mode = io::ContactMode::kLowerNodes;
   const io::BuiltModel built = buildScene(boxes(0.3), s);
-  const PenetrationReport r = initialPenetration(built.model, built.model.lower_body.X_WB0);
+  const PenetrationReport r = initialPenetration(built.model, built.model.lower_body.X_WL0);
   EXPECT_THAT(r.per_pass, ElementsAre(Pair("R: lower nodes", kLowerTopNodes)));
   EXPECT_EQ(r.nodes, kLowerTopNodes);
 }
@@ -128,14 +128,14 @@ TEST(InitialPenetration, DepthFollowsThePose) {
 TEST(InitialPenetration, OnsetIsOneNanometrePastTheSurfaces) {
   // Half a nanometre of overlap is contact onset, not penetration; two nanometres count.
   const io::BuiltModel half = buildScene(boxes(0.5e-6), scenario());
-  EXPECT_EQ(initialPenetration(half.model, half.model.lower_body.X_WB0).nodes, 0u);
+  EXPECT_EQ(initialPenetration(half.model, half.model.lower_body.X_WL0).nodes, 0u);
   const io::BuiltModel two = buildScene(boxes(2e-6), scenario());
-  const PenetrationReport r = initialPenetration(two.model, two.model.lower_body.X_WB0);
+  const PenetrationReport r = initialPenetration(two.model, two.model.lower_body.X_WL0);
   EXPECT_EQ(r.nodes, kLowerTopNodes + kUpperBottomNodesInside);
   EXPECT_NEAR(r.deepest_m, 2e-9, kGap_m);
   // Touching exactly: nothing.
   const io::BuiltModel touching = buildScene(boxes(0.0), scenario());
-  EXPECT_EQ(initialPenetration(touching.model, touching.model.lower_body.X_WB0).nodes, 0u);
+  EXPECT_EQ(initialPenetration(touching.model, touching.model.lower_body.X_WL0).nodes, 0u);
 }
 
 TEST(InitialPenetration, OffsetsCountAsOverlap) {
@@ -143,12 +143,12 @@ TEST(InitialPenetration, OffsetsCountAsOverlap) {
   io::Scenario s = scenario();
   s.regions.push_back({"R", 0.15 * kMillimetre, 0.10 * kMillimetre, false, 0.5});
   const io::BuiltModel built = buildScene(boxes(-0.2), s);
-  const PenetrationReport r = initialPenetration(built.model, built.model.lower_body.X_WB0);
+  const PenetrationReport r = initialPenetration(built.model, built.model.lower_body.X_WL0);
   EXPECT_EQ(r.nodes, kLowerTopNodes + kUpperBottomNodesInside);
   EXPECT_NEAR(r.deepest_m, 0.05 * kMillimetre, kGap_m);
   // Without the offsets the same geometry is clear.
   EXPECT_EQ(
-      initialPenetration(buildScene(boxes(-0.2), scenario()).model, built.model.lower_body.X_WB0)
+      initialPenetration(buildScene(boxes(-0.2), scenario()).model, built.model.lower_body.X_WL0)
           .nodes,
       0u);
 }
@@ -173,7 +173,7 @@ TEST(InitialPenetration, DeepestNodeCarriesItsLabel) {
   teeth.law = s.default_law;
   s.pairs = {teeth};
   const io::BuiltModel built = buildScene(set, s);
-  const PenetrationReport r = initialPenetration(built.model, built.model.lower_body.X_WB0);
+  const PenetrationReport r = initialPenetration(built.model, built.model.lower_body.X_WL0);
   EXPECT_THAT(r.per_pass, ElementsAre(Pair("teeth: lower nodes", kLowerTopNodes + 4),
                                       Pair("teeth: upper nodes", kUpperBottomNodesInside)));
   EXPECT_NEAR(r.deepest_m, 0.5 * kMillimetre, kGap_m);
@@ -188,7 +188,7 @@ TEST(InitialPenetration, DeepestNodeCarriesItsLabel) {
 // The separation search: no overlap at the returned opening, overlap just below it (by the
 // tolerance), and the opening within the tolerance of the closed form.
 void expectSeparation(const Model& m, double tolerance_m, double expected_m) {
-  const double d = separationDistance(m, m.lower_body.X_WB0, tolerance_m);
+  const double d = separationDistance(m, m.lower_body.X_WL0, tolerance_m);
   EXPECT_EQ(initialPenetration(m, moved(m, -d)).nodes, 0u)
       << "still overlapping at the returned opening " << d;
   EXPECT_GT(initialPenetration(m, moved(m, -(d - tolerance_m))).nodes, 0u)
@@ -205,7 +205,7 @@ TEST(SeparationDistance, SmallestOpeningThatClearsEverything) {
 
 TEST(SeparationDistance, NoOverlapNeedsNoOpening) {
   const io::BuiltModel built = buildScene(boxes(-0.1), scenario());
-  EXPECT_EQ(separationDistance(built.model, built.model.lower_body.X_WB0, 1e-6), 0.0);
+  EXPECT_EQ(separationDistance(built.model, built.model.lower_body.X_WL0, 1e-6), 0.0);
 }
 
 TEST(SeparationDistance, OpensAlongTheModelsVerticalAxis) {
@@ -232,7 +232,7 @@ TEST(SeparationDistance, RotatedSceneGivesTheSameOpening) {
   io::Scenario s = scenario();
   s.clench_axis_W = R * Vec3::UnitY();
   const io::BuiltModel built = buildScene(set, s);
-  const PenetrationReport r = initialPenetration(built.model, built.model.lower_body.X_WB0);
+  const PenetrationReport r = initialPenetration(built.model, built.model.lower_body.X_WL0);
   EXPECT_EQ(r.nodes, kLowerTopNodes + kUpperBottomNodesInside);
   EXPECT_NEAR(r.deepest_m, 0.3 * kMillimetre, kGap_m);
   expectSeparation(built.model, 1e-8, 0.3 * kMillimetre - kOnset_m);
@@ -242,13 +242,13 @@ TEST(MinimumGap, SeparatedBoxesGiveTheAnalyticGap) {
   const io::BuiltModel built = buildScene(boxes(-0.4), scenario());
   const Model& m = built.model;
   const int R = labelId(m, "R");
-  EXPECT_NEAR(minimumGap(m, m.lower_body.X_WB0, R, 10 * kMillimetre), 0.4 * kMillimetre, kGap_m);
+  EXPECT_NEAR(minimumGap(m, m.lower_body.X_WL0, R, 10 * kMillimetre), 0.4 * kMillimetre, kGap_m);
   EXPECT_NEAR(minimumGap(m, moved(m, 0.15 * kMillimetre), R, 10 * kMillimetre), 0.25 * kMillimetre,
               kGap_m);
   EXPECT_NEAR(minimumGap(m, moved(m, -1.0 * kMillimetre), R, 10 * kMillimetre), 1.4 * kMillimetre,
               kGap_m);
   // Beyond the search distance the surfaces do not face each other.
-  EXPECT_EQ(minimumGap(m, m.lower_body.X_WB0, R, 0.3 * kMillimetre),
+  EXPECT_EQ(minimumGap(m, m.lower_body.X_WL0, R, 0.3 * kMillimetre),
             std::numeric_limits<double>::infinity());
   // Overlapping: the gap is minus the depth.
   EXPECT_NEAR(minimumGap(m, moved(m, 0.5 * kMillimetre), R, 10 * kMillimetre), -0.1 * kMillimetre,
@@ -259,7 +259,7 @@ TEST(MinimumGap, IsTakenPastTheOffsets) {
   io::Scenario s = scenario();
   s.regions.push_back({"R", 0.1 * kMillimetre, 0.05 * kMillimetre, false, 0.5});
   const io::BuiltModel built = buildScene(boxes(-0.4), s);
-  EXPECT_NEAR(minimumGap(built.model, built.model.lower_body.X_WB0, labelId(built.model, "R"),
+  EXPECT_NEAR(minimumGap(built.model, built.model.lower_body.X_WL0, labelId(built.model, "R"),
                          10 * kMillimetre),
               0.25 * kMillimetre, kGap_m);
 }
@@ -273,9 +273,9 @@ TEST(MinimumGap, EachLabelSeesOnlyItsOwnSurfaces) {
   set.parts.push_back(makePart("lower_J", Jaw::kLower, "J", transformed(lowerBox(-1.0), X)));
   const io::BuiltModel built = buildScene(set, scenario());
   const Model& m = built.model;
-  EXPECT_NEAR(minimumGap(m, m.lower_body.X_WB0, labelId(m, "R"), 10 * kMillimetre),
+  EXPECT_NEAR(minimumGap(m, m.lower_body.X_WL0, labelId(m, "R"), 10 * kMillimetre),
               0.4 * kMillimetre, kGap_m);
-  EXPECT_NEAR(minimumGap(m, m.lower_body.X_WB0, labelId(m, "J"), 10 * kMillimetre),
+  EXPECT_NEAR(minimumGap(m, m.lower_body.X_WL0, labelId(m, "J"), 10 * kMillimetre),
               1.0 * kMillimetre, kGap_m);
 }
 

@@ -81,7 +81,7 @@ JawKinematics poseAt(const Model& model, long n) {
   const double omega = kSwaySpeed_m_per_s / kSwayAmplitude_m;
   const double t = static_cast<double>(n) * kStep_s;
   JawKinematics k;
-  k.X_WL = model.lower_body.X_WB0;
+  k.X_WL = model.lower_body.X_WL0;
   k.X_WL.translation() += Vec3(0, kLift_m, kSwayAmplitude_m * std::sin(omega * t));
   k.v_com_W = Vec3(0, 0, kSwaySpeed_m_per_s * std::cos(omega * t));
   return k;

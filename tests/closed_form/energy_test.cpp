@@ -57,7 +57,7 @@ TEST(Energy, UndampedContactConservesEnergy) {
                   Vec3(0.3 * rest / 0.005 * omega, 0, 0.2 * rest / 0.005 * omega));
   const Vec3 load_W(0, -kLoad_N, 0);
   const Vec3 p_LC = built.model.loads[0].p_LN;
-  const Vec3 p_WC0 = built.model.lower_body.X_WB0 * p_LC;
+  const Vec3 p_WC0 = built.model.lower_body.X_WL0 * p_LC;
   auto energy = [&]() {
     sim.finish();  // refresh the contact state at the current pose
     const double load_potential = -load_W.dot(sim.X_WL() * p_LC - p_WC0);

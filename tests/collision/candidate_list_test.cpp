@@ -173,7 +173,7 @@ TEST(CandidateList, RotationCountsTheFarthestNodeOfTheBoundingSphere) {
   testing::Random rng(6);
   const Surfaces s = makeSurfaces(rng);
   const Iso3 X0 = poseAbove(rng, 2e-4);
-  const double R = s.slave.boundRadius();
+  const double R = s.slave.boundRadius_m();
   const double theta_skin = 2 * std::asin(kSkin_m / (2 * R));
   for (const double f : {0.98, 1.02}) {
     CandidateList list;

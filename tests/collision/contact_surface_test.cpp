@@ -174,9 +174,9 @@ TEST(ContactSurface, NodeVectorAreasCloseOnAClosedSurface) {
 TEST(ContactSurface, BoundingSphereContainsEveryNode) {
   const ContactSurface s(makeIcosphere(Vec3(0.01, 0.02, 0.03), 0.005, 2), {});
   for (std::size_t i = 0; i < s.nodeCount(); ++i)
-    EXPECT_LE((s.node(i) - s.boundCentre()).norm(), s.boundRadius());
+    EXPECT_LE((s.node(i) - s.boundCentre()).norm(), s.boundRadius_m());
   // About the box centre of a sphere it is the sphere, give or take the box centre's offset.
-  EXPECT_NEAR(s.boundRadius(), 0.005, 1e-4);
+  EXPECT_NEAR(s.boundRadius_m(), 0.005, 1e-4);
 }
 
 TEST(ContactSurface, OpenPatchIsOneSided) {

@@ -21,7 +21,7 @@ Model bodyModel(const Iso3& X_WL0, int parts = kAll) {
   Model m;
   m.lower_body.mass_kg = 0.2;
   m.lower_body.principal_inertia_kg_m2 = Vec3(1e-4, 2e-4, 3e-4);
-  m.lower_body.X_WB0 = X_WL0;
+  m.lower_body.X_WL0 = X_WL0;
   m.X_LW0 = X_WL0.inverse();
   ClenchSpringSettings a;
   a.name = "NC";

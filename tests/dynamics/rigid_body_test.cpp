@@ -20,11 +20,11 @@ constexpr double kMass_kg = 0.2;
 const Vec3 kInertia(2e-4, 3e-4, 4e-4);
 constexpr double kDt_s = 1e-4;
 
-RigidBodySettings settings(const Iso3& X_WB0 = Iso3::Identity()) {
+RigidBodySettings settings(const Iso3& X_WL0 = Iso3::Identity()) {
   RigidBodySettings s;
   s.mass_kg = kMass_kg;
   s.principal_inertia_kg_m2 = kInertia;
-  s.X_WB0 = X_WB0;
+  s.X_WL0 = X_WL0;
   return s;
 }
 

@@ -145,10 +145,10 @@ TEST(StableTimeStep, InitialEstimateOfAModelWithClenchSprings) {
   model.lower_body.mass_kg = kMass_kg;
   model.lower_body.principal_inertia_kg_m2 = Vec3(2e-4, 3e-4, 4e-4);
   testing::Random rng(2);
-  model.lower_body.X_WB0 = rng.transform(0.05);
-  model.X_LW0 = model.lower_body.X_WB0.inverse();
+  model.lower_body.X_WL0 = rng.transform(0.05);
+  model.X_LW0 = model.lower_body.X_WL0.inverse();
   ClenchSpringSettings at_com;
-  at_com.p_WN0 = model.lower_body.X_WB0.translation();
+  at_com.p_WN0 = model.lower_body.X_WL0.translation();
   at_com.stiffness_N_per_m = 50000.0;
   model.springs.emplace_back(at_com, model.X_LW0);
   const StableStep one = estimateInitialStableStep(model);
@@ -156,12 +156,12 @@ TEST(StableTimeStep, InitialEstimateOfAModelWithClenchSprings) {
   EXPECT_EQ(one.springs, 1u);
   // The same answer as the general estimate with the world inertia R diag R^T.
   ClenchSpringSettings front = at_com;
-  front.p_WN0 += model.lower_body.X_WB0.linear() * Vec3(0.03, 0, 0);
+  front.p_WN0 += model.lower_body.X_WL0.linear() * Vec3(0.03, 0, 0);
   model.springs.emplace_back(front, model.X_LW0);
-  const Mat3 R = model.lower_body.X_WB0.linear();
+  const Mat3 R = model.lower_body.X_WL0.linear();
   const Mat3 I_W = R * model.lower_body.principal_inertia_kg_m2.asDiagonal() * R.transpose();
   const StableStep general = estimateStableStep(
-      kMass_kg, I_W, model.lower_body.X_WB0.translation(),
+      kMass_kg, I_W, model.lower_body.X_WL0.translation(),
       {{at_com.p_WN0, Vec3::UnitY(), 50000.0, true}, {front.p_WN0, Vec3::UnitY(), 50000.0, true}},
       0.0);
   EXPECT_THAT(estimateInitialStableStep(model).omega_max_rad_per_s,

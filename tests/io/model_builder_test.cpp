@@ -549,7 +549,7 @@ TEST(ModelBuilder, SeatFillsTheGapSplitByTheUpperFraction) {
     EXPECT_EQ(built.seated[0].first, "LJ");
     EXPECT_NEAR(built.seated[0].second, 0.8 * kMillimetre, kGap_m);
     expectOffsets(m, "LJ", fraction * 0.8 * kMillimetre, (1 - fraction) * 0.8 * kMillimetre);
-    EXPECT_NEAR(minimumGap(m, m.lower_body.X_WB0, labelId(m, "LJ"), 10 * kMillimetre), 0.0, kSeat_m)
+    EXPECT_NEAR(minimumGap(m, m.lower_body.X_WL0, labelId(m, "LJ"), 10 * kMillimetre), 0.0, kSeat_m)
         << "fraction " << fraction;
     EXPECT_EQ(built.penetration_at_start.nodes, 0u);
   }
@@ -573,7 +573,7 @@ TEST(ModelBuilder, SeatIsTakenAfterTheOpening) {
   EXPECT_LE(built.opened_m, 0.3 * kMillimetre - kOnset_m + 1e-8 + kGap_m);
   ASSERT_EQ(built.seated.size(), 1u);
   EXPECT_NEAR(built.seated[0].second, 0.8 * kMillimetre + built.opened_m, kGap_m);
-  EXPECT_NEAR(minimumGap(m, m.lower_body.X_WB0, labelId(m, "LJ"), 10 * kMillimetre), 0.0, kSeat_m);
+  EXPECT_NEAR(minimumGap(m, m.lower_body.X_WL0, labelId(m, "LJ"), 10 * kMillimetre), 0.0, kSeat_m);
   EXPECT_EQ(built.penetration_at_start.nodes, 0u);
 }
 
@@ -611,7 +611,7 @@ TEST(ModelBuilder, InitialPenetrationReportLeavesThePose) {
   EXPECT_NEAR(built.penetration_at_rest.deepest_m, 0.3 * kMillimetre, kGap_m);
   EXPECT_EQ(built.opened_m, 0.0);
   EXPECT_EQ(built.penetration_at_start.nodes, kOverlappingNodes);
-  EXPECT_THAT(Vec3(built.model.lower_body.X_WB0 * built.model.nodes[0].p_LN),
+  EXPECT_THAT(Vec3(built.model.lower_body.X_WL0 * built.model.nodes[0].p_LN),
               IsNearVec(Vec3(0, -3, 0) * kMillimetre, kPosition_m));
 }
 
@@ -627,13 +627,13 @@ TEST(ModelBuilder, InitialPenetrationOpenMovesTheJawAndItsNodes) {
   EXPECT_EQ(built.penetration_at_start.nodes, 0u);
   // The body moved by -0.5 mm along the clench axis (+y); the node moved with it.
   EXPECT_THAT(
-      Vec3(built.model.lower_body.X_WB0.translation()),
-      IsNearVec(Vec3(rest.model.lower_body.X_WB0.translation() - 0.5 * kMillimetre * Vec3::UnitY()),
+      Vec3(built.model.lower_body.X_WL0.translation()),
+      IsNearVec(Vec3(rest.model.lower_body.X_WL0.translation() - 0.5 * kMillimetre * Vec3::UnitY()),
                 kPosition_m));
-  EXPECT_THAT(Vec3(built.model.lower_body.X_WB0 * built.model.nodes[0].p_LN),
+  EXPECT_THAT(Vec3(built.model.lower_body.X_WL0 * built.model.nodes[0].p_LN),
               IsNearVec(Vec3(0, -3.5, 0) * kMillimetre, kPosition_m));
   // X_LW0 follows: it still inverts the moved body frame.
-  EXPECT_THAT(Vec3(built.model.X_LW0 * built.model.lower_body.X_WB0.translation()),
+  EXPECT_THAT(Vec3(built.model.X_LW0 * built.model.lower_body.X_WL0.translation()),
               IsNearVec(Vec3::Zero(), kPosition_m));
   // An opening smaller than the overlap leaves the rest of it.
   s.initial_penetration.open_m = 0.1 * kMillimetre;
@@ -649,12 +649,12 @@ TEST(ModelBuilder, InitialPenetrationSeparateOpensBySeparationDistance) {
   s.initial_penetration.action = InitialPenetrationSettings::Action::kSeparate;
   s.initial_penetration.tolerance_m = tolerance;
   const BuiltModel built = buildScene(overlapping(), s);
-  EXPECT_EQ(built.opened_m, separationDistance(rest.model, rest.model.lower_body.X_WB0, tolerance));
+  EXPECT_EQ(built.opened_m, separationDistance(rest.model, rest.model.lower_body.X_WL0, tolerance));
   EXPECT_GE(built.opened_m, 0.3 * kMillimetre - kOnset_m - kGap_m);
   EXPECT_LE(built.opened_m, 0.3 * kMillimetre - kOnset_m + tolerance + kGap_m);
   EXPECT_EQ(built.penetration_at_rest.nodes, kOverlappingNodes);
   EXPECT_EQ(built.penetration_at_start.nodes, 0u);
-  EXPECT_EQ(initialPenetration(built.model, built.model.lower_body.X_WB0).nodes, 0u);
+  EXPECT_EQ(initialPenetration(built.model, built.model.lower_body.X_WL0).nodes, 0u);
   // Without overlap nothing opens.
   const BuiltModel clear = buildScene(overlapping(-0.2), s);
   EXPECT_EQ(clear.opened_m, 0.0);
@@ -697,7 +697,7 @@ TEST(ModelBuilder, NodesAtComputedLandmarksAndPoints) {
   const BuiltModel built = buildScene(teethAndJoint(), s);
   const Model& m = built.model;
   auto world = [&](const std::string& name) {
-    return Vec3(m.lower_body.X_WB0 * m.findNode(name)->p_LN);
+    return Vec3(m.lower_body.X_WL0 * m.findNode(name)->p_LN);
   };
   // The lower parts' box: x from -12 to 39, y from -8 to -0.2, z from -5 to 5 mm.
   EXPECT_THAT(world("C"), IsNearVec(Vec3(13.5, -4.1, 0) * kMillimetre, kPosition_m));

@@ -132,7 +132,7 @@ TEST_F(MotionF1, GuidedModeMatchesTheForceDrivenClench) {
 
   io::BuiltModel guided = io::buildModel(s);
   Model& model = guided.model;
-  const Iso3 X0 = model.lower_body.X_WB0;
+  const Iso3 X0 = model.lower_body.X_WL0;
   Vec3 F = Vec3::Zero(), T = Vec3::Zero();
   for (const ClenchSpring& sp : model.springs) {
     const Vec3 f = sp.force_W(X0);

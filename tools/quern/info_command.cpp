@@ -31,7 +31,7 @@ void printMuscles(const io::BuiltModel& built) {
   for (std::size_t i = 0; i < n; ++i) {
     const Muscle& m = model.musculature->muscles[i];
     const double l0 =
-        m.path.evaluate(model.lower_body.X_WB0, Vec3::Zero(), Vec3::Zero(), false).length_m;
+        m.path.evaluate(model.lower_body.X_WL0, Vec3::Zero(), Vec3::Zero(), false).length_m;
     std::printf("  %-6s %-7s %-6s %-5s length %.1f mm, %.1f N at full activation\n",
                 m.tag.name.c_str(), bodySideName(m.tag.side), muscleRoleName(m.tag.role),
                 muscleLawName(m.law.kind), l0 * kMmPerM,
@@ -150,7 +150,7 @@ void printPairs(const Model& model) {
 
 // The lower jaw's mass properties, its auxiliary nodes and the clench springs on them.
 void printLowerJaw(const Model& model) {
-  const Vec3 p_com_mm = model.lower_body.X_WB0.translation() * kMmPerM;
+  const Vec3 p_com_mm = model.lower_body.X_WL0.translation() * kMmPerM;
   const Vec3 inertia_kg_mm2 = model.lower_body.principal_inertia_kg_m2 * kMm2PerM2;
   std::printf(
       "\nLower jaw\n  mass %.4f kg  centre of mass (%.2f, %.2f, %.2f) mm  principal inertia (%.2f, "
@@ -159,7 +159,7 @@ void printLowerJaw(const Model& model) {
       inertia_kg_mm2.y(), inertia_kg_mm2.z());
   std::printf("\nAuxiliary nodes (world, at the start)\n");
   for (const NamedNode& n : model.nodes) {
-    const Vec3 p = model.lower_body.X_WB0 * n.p_LN * kMmPerM;
+    const Vec3 p = model.lower_body.X_WL0 * n.p_LN * kMmPerM;
     std::printf("  %-6s (%8.2f, %8.2f, %8.2f) mm\n", n.name.c_str(), p.x(), p.y(), p.z());
   }
   std::printf("\nClench springs\n");
