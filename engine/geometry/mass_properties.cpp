@@ -31,7 +31,7 @@ MassProperties massProperties(const TriMesh& mesh, double density) {
   mp.volume_m3 = v;
   mp.mass_kg = density * v;
   if (v == 0.0) return mp;
-  mp.p_com = first / v;
+  mp.p_com_M = first / v;
   // Inertia about the origin, then shift to the centre of mass (parallel axis theorem).
   Mat3 I0;
   I0(0, 0) = squares[1] + squares[2];
@@ -41,7 +41,7 @@ MassProperties massProperties(const TriMesh& mesh, double density) {
   I0(1, 2) = I0(2, 1) = -products[1];
   I0(2, 0) = I0(0, 2) = -products[2];
   I0 *= density;
-  const Vec3& c = mp.p_com;
+  const Vec3& c = mp.p_com_M;
   mp.inertia_com = I0 - mp.mass_kg * (c.squaredNorm() * Mat3::Identity() - c * c.transpose());
   return mp;
 }
@@ -51,9 +51,9 @@ MassProperties combine(const MassProperties& a, const MassProperties& b) {
   r.mass_kg = a.mass_kg + b.mass_kg;
   r.volume_m3 = a.volume_m3 + b.volume_m3;
   if (r.mass_kg <= 0.0) return r;
-  r.p_com = (a.mass_kg * a.p_com + b.mass_kg * b.p_com) / r.mass_kg;
+  r.p_com_M = (a.mass_kg * a.p_com_M + b.mass_kg * b.p_com_M) / r.mass_kg;
   auto shifted = [&](const MassProperties& m) {
-    const Vec3 d = m.p_com - r.p_com;
+    const Vec3 d = m.p_com_M - r.p_com_M;
     return Mat3(m.inertia_com +
                 m.mass_kg * (d.squaredNorm() * Mat3::Identity() - d * d.transpose()));
   };

@@ -10,7 +10,7 @@ namespace quern {
 
 struct MassProperties {
   double mass_kg = 0.0;
-  Vec3 p_com = Vec3::Zero();        // centre of mass, mesh frame
+  Vec3 p_com_M = Vec3::Zero();      // centre of mass in the mesh's frame M
   Mat3 inertia_com = Mat3::Zero();  // inertia tensor about the centre of mass, mesh frame axes
   double volume_m3 = 0.0;
 };

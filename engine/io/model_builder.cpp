@@ -49,7 +49,7 @@ void placeLowerBody(const Scenario& s, BuiltModel& out) {
                        "the lower jaw has no closed part to take its mass from");
   } else {
     out.lower_mass.mass_kg = s.mass.mass_kg;
-    out.lower_mass.p_com = s.mass.p_com_W;
+    out.lower_mass.p_com_M = s.mass.p_com_W;
     out.lower_mass.inertia_com = s.mass.inertia_kg_m2;
   }
   const PrincipalAxes axes = principalAxes(out.lower_mass.inertia_com);
@@ -57,7 +57,7 @@ void placeLowerBody(const Scenario& s, BuiltModel& out) {
   model.lower_body.mass_kg = out.lower_mass.mass_kg;
   model.lower_body.principal_inertia_kg_m2 = axes.moments;
   model.lower_body.X_WL0.linear() = axes.R_FP;
-  model.lower_body.X_WL0.translation() = out.lower_mass.p_com;
+  model.lower_body.X_WL0.translation() = out.lower_mass.p_com_M;
   model.X_LW0 = model.lower_body.X_WL0.inverse();
 }
 

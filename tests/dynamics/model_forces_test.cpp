@@ -125,7 +125,7 @@ TEST(ModelForces, ClenchRampScalesThePrestrainOverTheFirstPhase) {
 TEST(ModelForces, SumEqualsTheSimulationsStagesOnTheGoat) {
   // The implicit path's elements and the stages that report a step's forces sum the same terms
   // in the same order: the same wrench up to the lever arms' rounding (r = R p_LN against
-  // X_WL p_LN - p_com), 1e-12 of the clench.
+  // X_WL p_LN - p_com_W), 1e-12 of the clench.
   generators::registerProjectGenerators();
   io::Scenario s = io::loadScenario(testing::sourcePath("tests/scenarios/data/goat_small.yaml"));
   s.time.integrator = IntegratorKind::kImplicit;

@@ -44,7 +44,7 @@ TEST(MassProperties, BoxMatchesClosedForm) {
       massProperties(makeBox(lo, hi, Eigen::Vector3i(3, 2, 4)), kDensity_kg_per_m3);
   EXPECT_THAT(mp.volume_m3, IsRelNear(e.prod(), kRelExact));
   EXPECT_THAT(mp.mass_kg, IsRelNear(kDensity_kg_per_m3 * e.prod(), kRelExact));
-  EXPECT_THAT(mp.p_com, IsNearVec(0.5 * (lo + hi), kRelExact * e.norm()));
+  EXPECT_THAT(mp.p_com_M, IsNearVec(0.5 * (lo + hi), kRelExact * e.norm()));
   const Mat3 expected = boxInertia(mp.mass_kg, e);
   EXPECT_LE(maxAbs(mp.inertia_com - expected), kRelExact * maxAbs(expected)) << mp.inertia_com;
 }
@@ -56,7 +56,7 @@ TEST(MassProperties, TranslationLeavesInertiaAboutCentreOfMassUnchanged) {
   Iso3 X = Iso3::Identity();
   X.translation() = Vec3(0.05, -0.08, 0.11);
   const MassProperties moved = massProperties(transformed(box, X), kDensity_kg_per_m3);
-  EXPECT_THAT(moved.p_com, IsNearVec(at_origin.p_com + X.translation(), 1e-15));
+  EXPECT_THAT(moved.p_com_M, IsNearVec(at_origin.p_com_M + X.translation(), 1e-15));
   EXPECT_THAT(moved.mass_kg, IsRelNear(at_origin.mass_kg, kRelExact));
   EXPECT_LE(maxAbs(moved.inertia_com - at_origin.inertia_com),
             kRelExact * maxAbs(at_origin.inertia_com));
@@ -71,7 +71,7 @@ TEST(MassProperties, RotationRotatesTheTensor) {
     const MassProperties mp = massProperties(transformed(box, X), kDensity_kg_per_m3);
     const Mat3 expected =
         X.linear() * boxInertia(kDensity_kg_per_m3 * e.prod(), e) * X.linear().transpose();
-    EXPECT_THAT(mp.p_com, IsNearVec(X.translation(), 1e-15));
+    EXPECT_THAT(mp.p_com_M, IsNearVec(X.translation(), 1e-15));
     EXPECT_LE(maxAbs(mp.inertia_com - expected), kRelExact * maxAbs(expected))
         << mp.inertia_com << "\n"
         << expected;
@@ -106,7 +106,7 @@ TEST(MassProperties, IcosphereIsBracketedByItsInsphereAndCircumsphere) {
     // Symmetry: off-diagonals vanish and the com is the centre, up to rounding at the size scale.
     const Mat3 off = mp.inertia_com - Mat3(mp.inertia_com.diagonal().asDiagonal());
     EXPECT_LE(maxAbs(off), 1e-12 * i_out) << "level " << level;
-    EXPECT_THAT(mp.p_com, IsNearVec(c, 1e-14)) << "level " << level;
+    EXPECT_THAT(mp.p_com_M, IsNearVec(c, 1e-14)) << "level " << level;
     // Convergence: the chordal error is O(h^2), a quarter per level (allow a third).
     const double error = v_out - mp.volume_m3;
     EXPECT_LT(error, previous_error / 3.0) << "level " << level;
@@ -131,7 +131,7 @@ TEST(MassProperties, CombineTwoHalfBoxesEqualsWholeBox) {
   const MassProperties sum = combine(a, b);
   EXPECT_THAT(sum.mass_kg, IsRelNear(whole.mass_kg, kRelExact));
   EXPECT_THAT(sum.volume_m3, IsRelNear(whole.volume_m3, kRelExact));
-  EXPECT_THAT(sum.p_com, IsNearVec(whole.p_com, 1e-15));
+  EXPECT_THAT(sum.p_com_M, IsNearVec(whole.p_com_M, 1e-15));
   EXPECT_LE(maxAbs(sum.inertia_com - whole.inertia_com), kRelExact * maxAbs(whole.inertia_com));
   // And the closed form of the whole box.
   EXPECT_LE(maxAbs(sum.inertia_com - boxInertia(whole.mass_kg, hi - lo)),
@@ -143,11 +143,11 @@ TEST(MassProperties, CombineWithNothingIsIdentity) {
       massProperties(makeBox(Vec3::Zero(), Vec3(1, 2, 3), Eigen::Vector3i(1, 1, 1)), 2.0);
   const MassProperties sum = combine(a, MassProperties{});
   EXPECT_DOUBLE_EQ(sum.mass_kg, a.mass_kg);
-  EXPECT_THAT(sum.p_com, IsNearVec(a.p_com, 0.0));
+  EXPECT_THAT(sum.p_com_M, IsNearVec(a.p_com_M, 0.0));
   EXPECT_LE(maxAbs(sum.inertia_com - a.inertia_com), 0.0);
   const MassProperties none = combine(MassProperties{}, MassProperties{});
   EXPECT_EQ(none.mass_kg, 0.0);
-  EXPECT_TRUE(none.p_com.allFinite());
+  EXPECT_TRUE(none.p_com_M.allFinite());
 }
 
 TEST(MassProperties, InsideOutMeshHasNegativeVolume) {

@@ -301,7 +301,7 @@ PartSet generateHumanJaw(const HumanJawRecipe& r, HumanJawReport* report) {
   };
   for (const GeneratedPart& p : jaw.parts)
     if (p.region.size() == 3 && p.region[0] == 'T')
-      jaw.landmarks.push_back({p.region + "_centre", massProperties(p.mesh_W, 1.0).p_com});
+      jaw.landmarks.push_back({p.region + "_centre", massProperties(p.mesh_W, 1.0).p_com_M});
   jaw.template_to_W = Eigen::Translation3d(layout.fixed_point) * Eigen::Scaling(layout.factor) *
                       Eigen::Translation3d(-layout.fixed_point);
 
