@@ -6,6 +6,7 @@
 
 #include "engine/api/api_internal.h"
 #include "engine/io/scenario_json.h"
+#include "engine/io/yaml_fields.h"
 
 namespace quern {
 
@@ -49,10 +50,14 @@ void merge(YAML::Node into, const YAML::Node& add) {
 
 YAML::Node parseYaml(const std::string& text, const std::string& file, const std::string& key) {
   try {
-    return YAML::Load(text);
+    YAML::Node doc = YAML::Load(text);
+    io::rejectDuplicateKeys(doc, file);
+    return doc;
   } catch (const YAML::ParserException& e) {
     throw api::toScenarioError(
         InputError(file, key, e.mark.line + 1, "YAML syntax error: " + e.msg));
+  } catch (const InputError& e) {
+    throw api::toScenarioError(e);
   }
 }
 

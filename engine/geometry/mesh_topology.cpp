@@ -1,6 +1,7 @@
 #include "engine/geometry/mesh_topology.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <numeric>
 #include <sstream>
@@ -104,7 +105,9 @@ std::string MeshDiagnosis::problems() const {
   if (nonmanifold_edges)
     out << "non-manifold (" << nonmanifold_edges << " edges shared by 3+ triangles); ";
   if (misoriented_edges) out << "inconsistent orientation (" << misoriented_edges << " edges); ";
-  if (closed() && consistentlyOriented() && signed_volume_m3 <= 0.0)
+  if (!std::isfinite(signed_volume_m3))
+    out << "a vertex that is not a finite number (the volume is " << signed_volume_m3 << "); ";
+  else if (closed() && consistentlyOriented() && signed_volume_m3 <= 0.0)
     out << "inside out (negative volume); ";
   std::string s = out.str();
   if (!s.empty()) s.resize(s.size() - 2);

@@ -12,20 +12,14 @@
 
 namespace quern::io {
 
-GroupedMesh loadGroupedMesh(const std::string& path, double unit_m) {
-  if (!std::filesystem::exists(path)) throw InputError(path, "", -1, "mesh file not found");
-  Assimp::Importer importer;
-  // JoinIdenticalVertices: STL stores three separate vertices per triangle. ValidateDataStructure
-  // runs first and refuses a scene with face indices past its vertices (a damaged binary PLY),
-  // which the other steps would read out of bounds (found by tests/fuzz/mesh_ply_fuzz).
-  const aiScene* scene =
-      importer.ReadFile(path, aiProcess_ValidateDataStructure | aiProcess_Triangulate |
-                                  aiProcess_JoinIdenticalVertices | aiProcess_DropNormals);
-  if (!scene || !scene->mRootNode)
-    throw InputError(path, "", -1, std::string("cannot read mesh: ") + importer.GetErrorString());
+namespace {
+
+// Every mesh of the scene appended to one surface (vertices in metres), with each triangle's group.
+void appendMeshes(const aiScene& scene, double unit_m, GroupedMesh& out,
+                  std::vector<std::string>& group) {
   // The node that holds each mesh names it where the mesh has no name of its own.
-  std::vector<std::string> node_name(scene->mNumMeshes);
-  std::vector<const aiNode*> stack{scene->mRootNode};
+  std::vector<std::string> node_name(scene.mNumMeshes);
+  std::vector<const aiNode*> stack{scene.mRootNode};
   while (!stack.empty()) {
     const aiNode* node = stack.back();
     stack.pop_back();
@@ -33,11 +27,9 @@ GroupedMesh loadGroupedMesh(const std::string& path, double unit_m) {
       if (node_name[node->mMeshes[i]].empty()) node_name[node->mMeshes[i]] = node->mName.C_Str();
     for (unsigned c = 0; c < node->mNumChildren; ++c) stack.push_back(node->mChildren[c]);
   }
-  GroupedMesh out;
   TriMesh& mesh = out.mesh;
-  std::vector<std::string> group;
-  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
-    const aiMesh* am = scene->mMeshes[m];
+  for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+    const aiMesh* am = scene.mMeshes[m];
     const std::string name = am->mName.length > 0 ? am->mName.C_Str() : node_name[m];
     const int base = static_cast<int>(mesh.vertices.size());
     for (unsigned v = 0; v < am->mNumVertices; ++v)
@@ -52,9 +44,63 @@ GroupedMesh loadGroupedMesh(const std::string& path, double unit_m) {
       group.push_back(name);
     }
   }
-  if (mesh.triangles.empty()) throw InputError(path, "", -1, "the file holds no triangles");
+}
+
+// The diagonal of the box around the vertices that triangles use; a vertex that is not a finite
+// number is an error naming it (its triangles would have no area, no normal and no volume).
+double usedExtent_m(const TriMesh& mesh, const std::string& path) {
+  Aabb box;
+  for (const Tri& t : mesh.triangles)
+    for (int k = 0; k < 3; ++k) {
+      const Vec3& p = mesh.vertices[t[k]];
+      if (!p.allFinite())
+        throw InputError(path, "", -1,
+                         "vertex " + std::to_string(t[k]) + " is not a finite number (" +
+                             std::to_string(p.x()) + ", " + std::to_string(p.y()) + ", " +
+                             std::to_string(p.z()) + ")");
+      box.grow(p);
+    }
+  return box.extent().norm();
+}
+
+}  // namespace
+
+GroupedMesh loadGroupedMesh(const std::string& path, double unit_m,
+                            const ExtentCheck& check_extent) {
+  if (!std::filesystem::exists(path)) throw InputError(path, "", -1, "mesh file not found");
+  if (std::filesystem::is_directory(path))
+    throw InputError(path, "", -1, "is a folder: expected a mesh file (STL, OBJ, PLY, ...)");
+  Assimp::Importer importer;
+  // JoinIdenticalVertices: STL stores three separate vertices per triangle. ValidateDataStructure
+  // runs first and refuses a scene with face indices past its vertices (a damaged binary PLY),
+  // which the other steps would read out of bounds (found by tests/fuzz/mesh_ply_fuzz).
+  const aiScene* scene =
+      importer.ReadFile(path, aiProcess_ValidateDataStructure | aiProcess_Triangulate |
+                                  aiProcess_JoinIdenticalVertices | aiProcess_DropNormals);
+  if (!scene || !scene->mRootNode)
+    throw InputError(path, "", -1, std::string("cannot read mesh: ") + importer.GetErrorString());
+  GroupedMesh out;
+  std::vector<std::string> group;
+  appendMeshes(*scene, unit_m, out, group);
+  if (out.mesh.triangles.empty()) throw InputError(path, "", -1, "the file holds no triangles");
+  const double extent_m = usedExtent_m(out.mesh, path);
+  if (check_extent) check_extent(extent_m);
   // Meshes split into groups repeat their seam vertices; join them (1 um in any sane unit).
-  for (int t : weldVertices(mesh, tol::kWeld_m)) out.triangle_group.push_back(group[t]);
+  const std::size_t read = out.mesh.triangleCount();
+  std::vector<std::string> kept_group;
+  for (int t : weldVertices(out.mesh, tol::kWeld_m)) kept_group.push_back(group[t]);
+  // Triangles whose corners the join made one are gone; so go those with three on a line.
+  TriMesh& mesh = out.mesh;
+  std::vector<Tri> triangles;
+  for (std::size_t i = 0; i < mesh.triangleCount(); ++i)
+    if (triangleArea(mesh, i) > tol::kDegenerateArea_m2) {
+      triangles.push_back(mesh.triangles[i]);
+      out.triangle_group.push_back(kept_group[i]);
+    }
+  out.degenerate_dropped = read - triangles.size();
+  mesh.triangles = std::move(triangles);
+  if (mesh.triangles.empty())
+    throw InputError(path, "", -1, "every triangle of the file is degenerate (no area)");
   return out;
 }
 

@@ -10,6 +10,7 @@
 #include "engine/io/model_muscles.h"
 #include "engine/io/motion_builder.h"
 #include "engine/io/part_sources.h"
+#include "engine/io/run_length.h"
 
 namespace quern::io {
 
@@ -257,16 +258,17 @@ void seatRegions(const Scenario& s, BuiltModel& out) {
 
 // Clench springs and point loads at their nodes, where the jaw is at the start.
 void addSpringsAndLoads(const Scenario& s, Model& model) {
-  auto nodeWorld = [&](const std::string& name, const std::string& key) {
+  auto nodeWorld = [&](const std::string& name, const std::string& key, const WrittenAt& at) {
     const NamedNode* n = model.findNode(name);
     if (!n)
-      throw InputError(s.file, key, -1, "unknown node '" + name + "' (define it under 'nodes')");
+      throw InputError(at.file.empty() ? s.file : at.file, key, at.line,
+                       "unknown node '" + name + "' (define it under 'nodes')");
     return Vec3(model.lower_body.X_WB0 * n->p_LN);
   };
   for (const SpringSettings& sp : s.springs) {
     ClenchSpringSettings cs;
     cs.name = sp.node;
-    cs.p_WN0 = nodeWorld(sp.node, "clench.springs.node");
+    cs.p_WN0 = nodeWorld(sp.node, "clench.springs.node", sp.at);
     cs.axis_W = s.clench_axis_W;
     cs.stiffness_N_per_m = sp.stiffness_N_per_m;
     cs.prestrain_m = sp.prestrain_m;
@@ -275,7 +277,7 @@ void addSpringsAndLoads(const Scenario& s, Model& model) {
   for (const LoadSettings& ls : s.loads) {
     PointLoad load;
     load.node = ls.node;
-    load.p_LN = model.X_LW0 * nodeWorld(ls.node, "loads.node");
+    load.p_LN = model.X_LW0 * nodeWorld(ls.node, "loads.node", ls.at);
     for (int k = 0; k < 3; ++k) load.force_N[k] = ls.force[k].resolve(s.time.duration_s);
     model.loads.push_back(load);
   }
@@ -347,6 +349,7 @@ BuiltModel buildModel(const Scenario& s) {
   addSpringsAndLoads(s, out.model);
   buildMotion(s, out.opened_m, out.model);
   chooseTimeStep(s, out);
+  checkRunLength(s, out);
   return out;
 }
 

@@ -138,6 +138,14 @@ std::vector<Part> numberedTeeth(const TriMesh& mesh, const PartSettings& ps, con
   if (teeth.empty())
     throw InputError(ps.file, "parts." + ps.name, ps.line,
                      "the selection takes no component of " + ps.mesh_path);
+  // One piece would be numbered as one tooth (a whole mandible labelled T41): FDI numbering
+  // needs each tooth as a component of its own.
+  if (teeth.size() == 1)
+    throw InputError(ps.file, "parts." + ps.name + ".region", ps.line,
+                     "region: fdi numbers separate tooth components, but the selection of " +
+                         ps.mesh_path +
+                         " is one connected piece: give each tooth as a separate closed "
+                         "component, or name the part's region (e.g. region: LDA)");
   std::vector<int> fdi;
   try {
     fdi = numberTeethFdi(centroids, ps.jaw, ps.fdi.left_W, ps.fdi.anterior_W);

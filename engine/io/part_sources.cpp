@@ -1,12 +1,15 @@
 #include "engine/io/part_sources.h"
 
+#include <cmath>
 #include <map>
+#include <sstream>
 
 #include "engine/core/error.h"
 #include "engine/core/units.h"
 #include "engine/geometry/mesh_topology.h"
 #include "engine/io/model_builder.h"
 #include "engine/io/part_selection.h"
+#include "engine/io/yaml_fields.h"
 
 namespace quern::io {
 
@@ -17,9 +20,47 @@ std::map<std::string, GeneratorFunction>& registry() {
   return generators;
 }
 
-// A jaw part smaller than this across was almost certainly read in the wrong unit.
+// The sizes this engine is for, as the diagonal of a part's bounding box: a tooth crown is a few
+// millimetres, a mandible about 100 mm and a whole skull about 300 mm. A file read in the wrong
+// unit (metres as millimetres, or the reverse) is a factor of 1000 off, and falls outside.
 constexpr double kSmallestPlausiblePart_m = 1e-3;
 constexpr double kLargestPlausiblePart_m = 1.0;
+constexpr double kTypicalPart_m = 0.03;
+
+std::string unitName(double unit_m) {
+  for (const auto& [name, size] : unitsOf(Dimension::kLength))
+    if (size == unit_m) return name;
+  return std::to_string(unit_m) + " m";
+}
+
+// The file unit that would make the part a jaw's size, nearest the typical size; empty if none.
+std::string likelyUnit(double extent_m, double unit_m) {
+  std::string best;
+  double best_ratio = 0;
+  for (const auto& [name, size] : unitsOf(Dimension::kLength)) {
+    const double e = extent_m / unit_m * size;
+    if (size == unit_m || e < kSmallestPlausiblePart_m || e > kLargestPlausiblePart_m) continue;
+    const double ratio = std::abs(std::log(e / kTypicalPart_m));
+    if (best.empty() || ratio < best_ratio) best = name, best_ratio = ratio;
+  }
+  return best;
+}
+
+// Refuses a part whose size says its unit is wrong, naming the size in the unit declared.
+void checkPartSize(const PartSettings& ps, const std::string& key, double extent_m) {
+  if (ps.allow_unusual_size ||
+      (extent_m >= kSmallestPlausiblePart_m && extent_m <= kLargestPlausiblePart_m))
+    return;
+  std::ostringstream m;
+  m << "part '" << ps.name << "' (" << ps.mesh_path << ") is " << extent_m / ps.unit_m << " "
+    << unitName(ps.unit_m) << " across in the unit declared (unit: " << unitName(ps.unit_m)
+    << "), outside the 1 mm to 1 m of teeth and jaws";
+  const std::string likely = likelyUnit(extent_m, ps.unit_m);
+  if (!likely.empty())
+    m << ": the file is likely in " << likely << " (write unit: " << likely << ")";
+  m << "; write allow_unusual_size: true if this size is meant";
+  throw InputError(ps.file, key, ps.line, m.str());
+}
 
 // The parts one listed mesh gives: selected (or numbered tooth by tooth), or the whole mesh.
 std::vector<Part> partsOfMesh(const PartSettings& ps, const GroupedMesh& file) {
@@ -45,22 +86,31 @@ bool hasGenerator(const std::string& name) {
 }
 
 PartSet runGenerator(const GeneratorSettings& settings, const std::string& file) {
+  const std::string& where = settings.at.file.empty() ? file : settings.at.file;
   auto it = registry().find(settings.name);
   if (it == registry().end()) {
     std::string known;
     for (const auto& [name, f] : registry()) known += (known.empty() ? "" : ", ") + name;
-    throw InputError(file, "geometry.generator", -1,
+    throw InputError(where, "geometry.generator", settings.at.line,
                      "unknown generator '" + settings.name + "' (known: " + known + ")");
   }
   return it->second(settings);
 }
 
 GroupedMesh loadPartMesh(const PartSettings& ps, const std::string& key) {
+  const auto check = [&](double extent_m) { checkPartSize(ps, key, extent_m); };
   try {
-    return loadGroupedMesh(ps.mesh_path, ps.unit_m);
+    return loadGroupedMesh(ps.mesh_path, ps.unit_m, check);
   } catch (const InputError& e) {
+    if (e.file() == ps.file && e.key() == key) throw;
     throw InputError(ps.file, key, ps.line, e.what());
   }
+}
+
+std::string degenerateWarning(const std::string& part, const GroupedMesh& mesh) {
+  return "part '" + part + "': " + std::to_string(mesh.degenerate_dropped) +
+         " degenerate triangle" + (mesh.degenerate_dropped == 1 ? "" : "s") +
+         " (two corners joined, or three on a line) dropped";
 }
 
 PartSet gatherParts(const Scenario& s, std::vector<std::string>& warnings) {
@@ -68,10 +118,7 @@ PartSet gatherParts(const Scenario& s, std::vector<std::string>& warnings) {
   if (s.generator) set = runGenerator(*s.generator, s.file);
   for (const PartSettings& ps : s.parts) {
     const GroupedMesh file = loadPartMesh(ps, "parts." + ps.name + ".mesh");
-    const double size = boundingBox(file.mesh).extent().norm();
-    if (size < kSmallestPlausiblePart_m || size > kLargestPlausiblePart_m)
-      warnings.push_back("part '" + ps.name + "' is " + std::to_string(size * units::kMmPerM) +
-                         " mm across: is its unit right?");
+    if (file.degenerate_dropped > 0) warnings.push_back(degenerateWarning(ps.name, file));
     for (Part& part : partsOfMesh(ps, file)) {
       const MeshDiagnosis d = diagnose(part.mesh_W);
       if (part.closed && !d.closedSolid())

@@ -84,6 +84,8 @@ Scenario loadChain(const std::string& path, std::vector<std::string>& visiting) 
       throw root.error("base", e.what());
     }
     if (!fs::exists(base_path)) throw root.error("base", base_path + ": scenario file not found");
+    if (fs::is_directory(base_path))
+      throw root.error("base", base_path + " is a folder: expected a scenario file (YAML)");
     s = loadChain(base_path, visiting);
     s.bases.insert(s.bases.begin(), s.file);
   }
@@ -107,14 +109,14 @@ void applyScenarioKeys(Scenario& s, const YAML::Node& keys, const std::string& f
   applyFile(root, s, dir);
   s.file = chain_file;
   resolvePairs(s);
+  checkTimes(s);
 }
 
 Scenario loadScenario(const std::string& path) {
   std::vector<std::string> visiting;
   Scenario s = loadChain(path, visiting);
   resolvePairs(s);
-  if (s.time.dt_s && *s.time.dt_s > s.time.duration_s)
-    throw InputError(s.file, "time.dt_s", -1, "the time step is longer than the duration");
+  checkTimes(s);
   return s;
 }
 

@@ -58,7 +58,10 @@ struct PartSettings {
       region;  // the part's label, or "fdi": one part per selected component, labelled T11 ... T48
   std::string mesh_path;  // resolved
   double unit_m = 1e-3;   // length of one file unit
-  bool closed = true;     // require a closed solid
+  // A part outside the sizes of jaws and teeth (1 mm to 1 m across) is refused as a likely
+  // wrong unit unless this says the size is meant.
+  bool allow_unusual_size = false;
+  bool closed = true;  // require a closed solid
   SelectSettings select;
   bool flip = false;          // side: back (the open patch's other side faces the antagonist)
   double max_depth_m = 2e-3;  // one-sided layer depth for open patches
@@ -67,11 +70,18 @@ struct PartSettings {
   int line = -1;
 };
 
+// Where a setting was written (a derived scenario may take it from its base), for messages.
+struct WrittenAt {
+  std::string file;
+  int line = -1;
+};
+
 struct GeneratorSettings {
   std::string name;         // registered generator, e.g. "goat_jaw"
   std::string recipe_path;  // resolved
   YAML::Node overrides;     // recipe keys given inline in the scenario
   std::string overrides_file;
+  WrittenAt at;  // the `generator` key
 };
 
 struct MassSettings {
@@ -80,12 +90,6 @@ struct MassSettings {
   double mass_kg = 0;
   Vec3 p_Wcom = Vec3::Zero();
   Mat3 inertia_kg_m2 = Mat3::Zero();  // about the centre of mass, world axes
-};
-
-// Where a setting was written (a derived scenario may take it from its base), for messages.
-struct WrittenAt {
-  std::string file;
-  int line = -1;
 };
 
 struct RegionSettings {
@@ -118,6 +122,7 @@ struct LawSettings {
   std::vector<double> table_t;
   bool table_dimless = false;
   std::vector<double> table_F_N;
+  WrittenAt at;  // a ramp's, for t1 < t0 found once the duration is known
   LoadLaw resolve(double duration_s) const;
 };
 
@@ -170,11 +175,13 @@ struct SpringSettings {
   std::string node;
   double stiffness_N_per_m = ClenchSpringSettings{}.stiffness_N_per_m;
   double prestrain_m = ClenchSpringSettings{}.prestrain_m;
+  WrittenAt at;  // its `node` key
 };
 
 struct LoadSettings {
   std::string node;
   std::array<LawSettings, 3> force;
+  WrittenAt at;  // its `node` key
 };
 
 // A change to the geometry of a base case: move or rotate a region (or a tooth), remove parts
@@ -212,15 +219,18 @@ struct TimeSettings {
   double output_interval_s = IntegratorSettings{}.output_interval_s;
   double mass_damping_per_s = IntegratorSettings{}.mass_damping_per_s;
   Vec3 gravity_W = IntegratorSettings{}.gravity_W;
+  WrittenAt duration_at, dt_at, output_interval_at;
 };
 
 struct PhaseSettings {
   std::string name;
   TimeValue end;
+  WrittenAt at;
 };
 
 struct OutputSettings {
   int vtk_frames = 40;  // VTK frames over the run (0: none)
+  WrittenAt vtk_frames_at;
 };
 
 struct Scenario {

@@ -6,6 +6,11 @@
 
 namespace quern::io {
 
+// A surface offset is a layer: cartilage (the seed's 0.7 mm), a disc, a restoration. One thicker
+// than 20 mm is none of these but a unit slip (1000 mm for 1 mm), which would sink the surfaces
+// into each other and blow the run up.
+const Range kOffsetRange = Range::closed(0.0, 0.02);
+
 namespace {
 
 void readContactLaw(YamlMap& m, ContactLaw& law) {
@@ -74,12 +79,12 @@ void readRegions(YamlMap& root, Scenario& s) {
       s.regions.back().name = name;
       existing = s.regions.end() - 1;
     }
-    if (auto both = r.quantity("offset", Dimension::kLength, Range::nonNegative()))
+    if (auto both = r.quantity("offset", Dimension::kLength, kOffsetRange))
       existing->offset_upper_m = existing->offset_lower_m = *both;
-    existing->offset_upper_m = r.quantity("offset_upper", Dimension::kLength,
-                                          existing->offset_upper_m, Range::nonNegative());
-    existing->offset_lower_m = r.quantity("offset_lower", Dimension::kLength,
-                                          existing->offset_lower_m, Range::nonNegative());
+    existing->offset_upper_m =
+        r.quantity("offset_upper", Dimension::kLength, existing->offset_upper_m, kOffsetRange);
+    existing->offset_lower_m =
+        r.quantity("offset_lower", Dimension::kLength, existing->offset_lower_m, kOffsetRange);
     existing->seat = r.boolean("seat", existing->seat);
     existing->seat_upper_fraction =
         r.number("seat_upper_fraction", existing->seat_upper_fraction, Range::closed(0.0, 1.0));

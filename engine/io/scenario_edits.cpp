@@ -6,11 +6,18 @@ namespace quern::io {
 
 namespace {
 
+constexpr double kLongestMove_m = 0.1;
+
 void readMove(YamlMap& move, EditSettings& edit) {
   edit.kind = EditSettings::Kind::kMove;
   edit.jaw = readJaw(move, "jaw", "lower");
   edit.region = move.requiredString("region");
   edit.translation_m = move.vector("translate", Dimension::kLength, Vec3::Zero());
+  // A move longer than a mandible (about 100 mm) takes the region out of the jaw: a unit slip.
+  if (edit.translation_m.norm() > kLongestMove_m)
+    throw move.error(move.givenKey("translate", Dimension::kLength),
+                     "a move of " + std::to_string(edit.translation_m.norm() * 1e3) +
+                         " mm is longer than a jaw (at most 100 mm): is its unit right?");
   edit.rotation_rad = move.quantity("rotate", Dimension::kAngle, 0.0);
   edit.rotation_axis = move.vector("axis", Dimension::kDimensionless, Vec3::UnitZ());
   if (edit.rotation_axis.norm() == 0)

@@ -13,6 +13,10 @@ LoadLaw LawSettings::resolve(double duration_s) const {
   law.value = value_N;
   law.t0_s = t0.seconds(duration_s);
   law.t1_s = t1.seconds(duration_s);
+  if (kind == LoadLaw::Kind::kRamp && law.t1_s < law.t0_s)
+    throw InputError(at.file, "", at.line,
+                     "the ramp ends at " + std::to_string(law.t1_s) + " s, before it starts at " +
+                         std::to_string(law.t0_s) + " s (t1 < t0)");
   law.v0 = from_N;
   law.v1 = to_N;
   law.amplitude = amplitude_N;
@@ -71,6 +75,12 @@ LawSettings readLoadLaw(YamlMap m, Dimension d, const std::string& table_values)
       throw m.error("", "a ramp needs t0 and t1 (in s or as t0_t_dimless, t1_t_dimless)");
     law.t0 = *t0;
     law.t1 = *t1;
+    law.at = {m.file(), m.line()};
+    // Both in seconds or both fractions of the duration compare here; a mixed pair once the
+    // duration is known (LawSettings::resolve).
+    if (t0->dimless == t1->dimless && t1->value < t0->value)
+      throw m.error(m.has("t1_t_dimless") ? "t1_t_dimless" : m.givenKey("t1", Dimension::kTime),
+                    "the ramp ends before it starts (t1 < t0)");
   } else if (kind == "sinusoid") {
     law.kind = LoadLaw::Kind::kSinusoid;
     law.amplitude_N = m.requiredQuantity("amplitude", d);
@@ -117,6 +127,7 @@ void readClench(YamlMap& root, Scenario& s) {
     for (YamlMap sp : cl->mapList("springs")) {
       SpringSettings spring;
       spring.node = sp.requiredString("node");
+      spring.at = {sp.file(), sp.lineOf("node")};
       spring.stiffness_N_per_m = sp.quantity("stiffness", Dimension::kStiffness,
                                              spring.stiffness_N_per_m, Range::nonNegative());
       spring.prestrain_m =
@@ -134,6 +145,7 @@ void readLoads(YamlMap& root, Scenario& s) {
   for (YamlMap l : root.mapList("loads")) {
     LoadSettings load;
     load.node = l.requiredString("node");
+    load.at = {l.file(), l.lineOf("node")};
     const char* axes[3] = {"Fx", "Fy", "Fz"};
     for (int k = 0; k < 3; ++k)
       if (auto law = l.map(axes[k])) load.force[k] = readLoadLaw(*law, Dimension::kForce, "F");

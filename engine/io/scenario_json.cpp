@@ -86,6 +86,7 @@ nlohmann::json partJson(const PartSettings& p) {
           {"region", p.region},
           {"mesh", p.mesh_path},
           {"unit_m", p.unit_m},
+          {"allow_unusual_size", p.allow_unusual_size},
           {"closed", p.closed},
           {"side", p.flip ? "back" : "front"},
           {"max_depth_mm", p.max_depth_m * kMmPerM}};

@@ -105,6 +105,7 @@ PartSettings readPart(YamlMap& p, const Scenario& s, const std::string& dir) {
   part.region = p.requiredString("region");
   part.mesh_path = readPath(p, "mesh", dir);
   part.unit_m = readMeshUnit(p);
+  part.allow_unusual_size = p.boolean("allow_unusual_size", part.allow_unusual_size);
   return part;
 }
 
@@ -113,6 +114,7 @@ void readGeometry(YamlMap& root, Scenario& s, const std::string& dir) {
   if (!g) return;
   GeneratorSettings gen;
   gen.name = g->requiredString("generator");
+  gen.at = {g->file(), g->lineOf("generator")};
   gen.recipe_path = readPath(*g, "recipe", dir);
   if (auto o = g->node("recipe_overrides")) {
     gen.overrides = *o;

@@ -42,6 +42,9 @@ void readLoads(YamlMap& root, Scenario& s);   // loads
 void readTime(YamlMap& root, Scenario& s);    // time
 void readPhases(YamlMap& root, Scenario& s);  // phases
 void readOutput(YamlMap& root, Scenario& s);  // output
+// Once the whole chain is read: a time step or output interval longer than the run, phases out
+// of order, ending at or before 0 or after the end. Each error names where it was written.
+void checkTimes(const Scenario& s);
 
 // scenario_muscles.cpp: the muscles, named groups of them and their excitations.
 void readMuscles(YamlMap& root, Scenario& s, const std::string& dir);     // muscles

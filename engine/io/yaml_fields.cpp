@@ -8,10 +8,43 @@
 
 namespace quern::io {
 
+namespace {
+
+// yaml-cpp keeps both of two equal keys and answers a look-up with the first: a second
+// `friction:` or `time:` block would be dropped without a word. `budget` bounds the nodes
+// visited: aliases share nodes, and a file of nested aliases would be exponential to walk
+// (a scenario has a few thousand nodes).
+void rejectDuplicateKeysOf(const YAML::Node& node, const std::string& file, long& budget) {
+  if (--budget < 0) return;
+  if (node.IsSequence())
+    for (const YAML::Node& item : node) rejectDuplicateKeysOf(item, file, budget);
+  if (!node.IsMap()) return;
+  std::set<std::string> seen;
+  for (const auto& kv : node) {
+    if (kv.first.IsScalar() && !seen.insert(kv.first.Scalar()).second)
+      throw InputError(file, kv.first.Scalar(), kv.first.Mark().line + 1,
+                       "duplicate key: given already at line " +
+                           std::to_string(YamlMap(node, file).lineOf(kv.first.Scalar())) +
+                           " of the same map (YAML keeps only one)");
+    rejectDuplicateKeysOf(kv.second, file, budget);
+  }
+}
+
+}  // namespace
+
+void rejectDuplicateKeys(const YAML::Node& node, const std::string& file) {
+  long budget = 1000000;
+  rejectDuplicateKeysOf(node, file, budget);
+}
+
 YAML::Node loadYamlFile(const std::string& path, const std::string& what) {
   if (!std::filesystem::exists(path)) throw InputError(path, "", -1, what + " not found");
+  if (std::filesystem::is_directory(path))
+    throw InputError(path, "", -1, "is a folder: expected a " + what + " (YAML)");
   try {
-    return YAML::LoadFile(path);
+    YAML::Node doc = YAML::LoadFile(path);
+    rejectDuplicateKeys(doc, path);
+    return doc;
   } catch (const YAML::ParserException& e) {
     throw InputError(path, "", e.mark.line + 1, "YAML syntax error: " + e.msg);
   } catch (const YAML::Exception& e) {

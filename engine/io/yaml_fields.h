@@ -55,7 +55,10 @@ const std::vector<std::pair<std::string, double>>& unitsOf(Dimension d);
 
 // Reads a YAML file; `what` names it in errors ("scenario file", "study file", ...). A missing
 // file, a syntax error (with its line) or an unreadable file is an InputError naming the file.
+// A map that gives the same key twice (at any depth) is an error at the second key's line.
 YAML::Node loadYamlFile(const std::string& path, const std::string& what);
+// The same check, for a document read from text (a sweep's changes, the fuzz target).
+void rejectDuplicateKeys(const YAML::Node& node, const std::string& file);
 
 class YamlMap {
  public:
@@ -96,13 +99,14 @@ class YamlMap {
   const std::string& file() const { return file_; }
   const std::string& path() const { return path_; }
   int line() const { return node_.Mark().line + 1; }
+  // The line of a key (of the map itself if the key is not there).
+  int lineOf(const std::string& key) const;
   const YAML::Node& raw() const { return node_; }
 
  private:
   std::string dotted(const std::string& key) const {
     return key.empty() ? path_ : path_.empty() ? key : path_ + "." + key;
   }
-  int lineOf(const std::string& key) const;
   double toDouble(const YAML::Node& n, const std::string& key) const;
   void checkRange(double v_si, double factor, const Range& r, const std::string& key) const;
 

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <fstream>
 
 #include "engine/core/units.h"
@@ -113,6 +114,67 @@ TEST(MeshIo, ObjObjectsAndGroupsNameTheirTriangles) {
     EXPECT_EQ(g.triangle_group[t], g.mesh.corner(t, 0).x() < 2e-3 ? "condyle_L" : "fossa_L")
         << "triangle " << t;
   EXPECT_EQ(loadMesh(path, units::kMillimetre).triangleCount(), 8u);
+}
+
+// A unit cube in mm (two triangles a face, corners 1-8) and two degenerate triangles: one whose
+// corners 9 and 10 are 0.1 um apart (joined by the 1 um weld), one with three corners on the
+// cube's edge from corner 1 to 2 (11 is its midpoint).
+const char* kCubeWithDegenerates =
+    "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
+    "f 1 4 3\nf 1 3 2\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\n"
+    "f 2 3 7\nf 2 7 6\nf 3 4 8\nf 3 8 7\nf 4 1 5\nf 4 5 8\n"
+    "v 0.5 0.5 0.5\nv 0.5 0.5 0.5001\nv 0.5 0 0\n"
+    "f 9 10 7\nf 1 11 2\n";
+
+TEST(MeshIo, DegenerateTrianglesAreDroppedAndCounted) {
+  TempDir dir;
+  const GroupedMesh g =
+      loadGroupedMesh(dir.write("cube.obj", kCubeWithDegenerates), units::kMillimetre);
+  EXPECT_EQ(g.degenerate_dropped, 2u);
+  EXPECT_EQ(g.mesh.triangleCount(), 12u);
+  EXPECT_EQ(g.triangle_group.size(), 12u);
+  const MeshDiagnosis d = diagnose(g.mesh);
+  EXPECT_EQ(d.degenerate_triangles, 0u);
+  EXPECT_TRUE(d.closedSolid()) << d.problems();
+  // A clean file drops nothing.
+  saveMesh(dir.file("box.stl"), testBox(), units::kMillimetre);
+  EXPECT_EQ(loadGroupedMesh(dir.file("box.stl"), units::kMillimetre).degenerate_dropped, 0u);
+}
+
+TEST(MeshIo, TheExtentIsCheckedBeforeTheVerticesAreJoined) {
+  TempDir dir;
+  // A 25 mm box written in metres and read as millimetres: 0.025 mm across, where the 1 um weld
+  // would join corners 0.008 mm apart. The check sees the size first, and may refuse it.
+  saveMesh(dir.file("box.stl"), testBox(), 1.0);
+  double seen_m = 0;
+  const auto check = [&](double extent_m) {
+    seen_m = extent_m;
+    throw InputError("refused");
+  };
+  EXPECT_THROW(loadGroupedMesh(dir.file("box.stl"), units::kMillimetre, check), InputError);
+  const double diagonal_m = (Vec3(0.0129, 0.0173, 0.0251) - Vec3(-0.0123, 0.0041, 0.0007)).norm();
+  EXPECT_THAT(seen_m, IsRelNear(diagonal_m * units::kMillimetre, 1e-6));  // float coordinates
+}
+
+TEST(MeshIo, ANonFiniteVertexIsAnErrorNamingIt) {
+  // A binary STL of one facet with a NaN coordinate (ASCII readers turn "nan" into 0).
+  TempDir dir;
+  const std::string path = dir.file("nan.stl");
+  std::ofstream out(path, std::ios::binary);
+  const char header[80] = {};
+  out.write(header, 80);
+  const std::uint32_t count = 1;
+  out.write(reinterpret_cast<const char*>(&count), 4);
+  const float facet[12] = {0, 0, 1, 0, 0, 0, 1, 0, 0, std::numeric_limits<float>::quiet_NaN(),
+                           1, 0};
+  out.write(reinterpret_cast<const char*>(facet), sizeof facet);
+  const std::uint16_t attributes = 0;
+  out.write(reinterpret_cast<const char*>(&attributes), 2);
+  out.close();
+  const InputError e =
+      quern::testing::expectInputError([&] { loadMesh(path, units::kMillimetre); });
+  EXPECT_EQ(e.file(), path);
+  EXPECT_THAT(e.what(), ::testing::HasSubstr("is not a finite number"));
 }
 
 TEST(MeshIo, MissingFileNamesTheFile) {

@@ -780,7 +780,7 @@ TEST(ModelBuilder, PartsFromMeshFilesWithFdiSelection) {
   EXPECT_TRUE(built.warnings.empty());
 }
 
-TEST(ModelBuilder, MeshFileErrorsAndUnitWarnings) {
+TEST(ModelBuilder, MeshFileErrors) {
   TempDir dir;
   TriMesh open = box(Vec3(0, -5, 0), Vec3(4, -1, 4));
   open.triangles.pop_back();
@@ -813,15 +813,82 @@ TEST(ModelBuilder, MeshFileErrorsAndUnitWarnings) {
   EXPECT_EQ(e.line(), 7);
   EXPECT_THAT(e.what(), HasSubstr(dir.file("open.stl")));
   EXPECT_THAT(e.what(), HasSubstr("closed: false"));
-  // A file read in metres that was written in millimetres: 6.9 m across, a warning.
-  saveMesh(dir.file("lower.stl"), box(Vec3(0, -5, 0), Vec3(4, -1, 4)), kMillimetre);
-  s.parts[1].mesh_path = dir.file("lower.stl");
-  s.parts[0].unit_m = 1.0;
-  s.parts[1].unit_m = 1.0;
+}
+
+// Two 4 mm cubes, upper over lower, as mesh files written in `written_unit_m` and declared in
+// `declared_unit_m`.
+Scenario cubesFromFiles(const TempDir& dir, double written_unit_m, double declared_unit_m) {
+  saveMesh(dir.file("upper.stl"), box(Vec3(0, 0, 0), Vec3(4, 4, 4)), written_unit_m);
+  saveMesh(dir.file("lower.stl"), box(Vec3(0, -5, 0), Vec3(4, -1, 4)), written_unit_m);
+  Scenario s = scenario();
+  s.file = dir.file("study.yaml");
+  PartSettings up;
+  up.name = "up";
+  up.jaw = Jaw::kUpper;
+  up.region = "R";
+  up.mesh_path = dir.file("upper.stl");
+  up.unit_m = declared_unit_m;
+  up.file = s.file;
+  up.line = 4;
+  PartSettings lo = up;
+  lo.name = "lo";
+  lo.jaw = Jaw::kLower;
+  lo.mesh_path = dir.file("lower.stl");
+  lo.line = 7;
+  s.parts = {up, lo};
+  return s;
+}
+
+TEST(ModelBuilder, AMeshInMetresDeclaredAsMillimetresIsAnErrorAboutItsUnit) {
+  TempDir dir;
+  // Scaled 1000 times too small, the cubes are 0.0069 mm across; the 1 um vertex join would have
+  // merged their corners and the part been refused as non-manifold, the wrong diagnosis.
+  const Scenario s = cubesFromFiles(dir, 1.0, kMillimetre);
+  const InputError e = expectInputError([&] { buildModel(s); });
+  EXPECT_EQ(e.file(), s.file);
+  EXPECT_EQ(e.key(), "parts.up.mesh");
+  EXPECT_EQ(e.line(), 4);
+  EXPECT_THAT(e.what(), HasSubstr("part 'up'"));
+  EXPECT_THAT(e.what(), HasSubstr("is 0.0069282 mm across in the unit declared (unit: mm)"));
+  EXPECT_THAT(e.what(), HasSubstr("likely in m (write unit: m)"));
+  EXPECT_THAT(e.what(), ::testing::Not(HasSubstr("non-manifold")));
+}
+
+TEST(ModelBuilder, AMeshInMillimetresDeclaredAsMetresIsAnErrorAboutItsUnit) {
+  TempDir dir;
+  const Scenario s = cubesFromFiles(dir, kMillimetre, 1.0);
+  const InputError e = expectInputError([&] { buildModel(s); });
+  EXPECT_EQ(e.key(), "parts.up.mesh");
+  EXPECT_THAT(e.what(), HasSubstr("is 6.9282 m across in the unit declared (unit: m)"));
+  EXPECT_THAT(e.what(), HasSubstr("likely in mm"));
+}
+
+TEST(ModelBuilder, AllowUnusualSizeAcceptsADeliberateSize) {
+  TempDir dir;
+  Scenario s = cubesFromFiles(dir, kMillimetre, 1.0);
+  for (PartSettings& p : s.parts) p.allow_unusual_size = true;
+  EXPECT_NO_THROW(buildModel(s));
+  // The declared unit right: nothing to allow.
+  EXPECT_NO_THROW(buildModel(cubesFromFiles(dir, kMillimetre, kMillimetre)));
+}
+
+TEST(ModelBuilder, DegenerateTrianglesAreReportedPerPart) {
+  TempDir dir;
+  Scenario s = cubesFromFiles(dir, kMillimetre, kMillimetre);
+  // The lower cube with a triangle of three corners on one edge, (0,-5,0), (2,-5,0), (4,-5,0).
+  TriMesh lower = box(Vec3(0, -5, 0), Vec3(4, -1, 4));
+  const int a = static_cast<int>(lower.vertices.size());
+  lower.vertices.push_back(Vec3(0, -5, 0) * kMillimetre);
+  lower.vertices.push_back(Vec3(2, -5, 0) * kMillimetre);
+  lower.vertices.push_back(Vec3(4, -5, 0) * kMillimetre);
+  lower.triangles.emplace_back(a, a + 1, a + 2);
+  saveMesh(dir.file("lower.stl"), lower, kMillimetre);
   const BuiltModel built = buildModel(s);
-  ASSERT_EQ(built.warnings.size(), 2u);
-  EXPECT_THAT(built.warnings[0], HasSubstr("part 'up'"));
-  EXPECT_THAT(built.warnings[0], HasSubstr("is its unit right?"));
+  ASSERT_EQ(built.warnings.size(), 1u);
+  EXPECT_THAT(built.warnings[0], HasSubstr("part 'lo': 1 degenerate triangle"));
+  EXPECT_THAT(built.warnings[0], HasSubstr("dropped"));
+  EXPECT_EQ(findPart(built.parts, "lo")->mesh_W.triangleCount(),
+            box(Vec3(0, -5, 0), Vec3(4, -1, 4)).triangleCount());
 }
 
 }  // namespace

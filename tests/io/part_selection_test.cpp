@@ -331,6 +331,24 @@ TEST(PartSelection, FdiGivesOnePartPerToothNamedByItsNumber) {
   }
 }
 
+TEST(PartSelection, FdiOnAOnePieceJawIsAnErrorSayingTeethMustBeSeparate) {
+  // A whole jaw as one connected surface would be numbered as one tooth: the mandible "T41".
+  const FileMesh f;
+  PartSettings ps = settings("mandible");
+  ps.jaw = Jaw::kLower;
+  ps.region = "fdi";
+  ps.select.component_indices = {0};  // the cube A alone: one component
+  const InputError e = expectInputError([&] { selectParts(f.all, ps); });
+  EXPECT_EQ(e.file(), "/data/study.yaml");
+  EXPECT_EQ(e.key(), "parts.mandible.region");
+  EXPECT_EQ(e.line(), 7);
+  EXPECT_THAT(e.what(), HasSubstr("one connected piece"));
+  EXPECT_THAT(e.what(), HasSubstr("separate closed component"));
+  // Two components are numbered as two teeth.
+  ps.select.component_indices = {0, 2};
+  EXPECT_EQ(selectParts(f.all, ps).size(), 2u);
+}
+
 TEST(PartSelection, FdiWithMoreThanEightOnASideIsAnErrorNamingThePart) {
   // Without the component criterion the gum counts as a ninth "tooth" on one side.
   const ArchFile f = archFile(Jaw::kLower, 8, 8);

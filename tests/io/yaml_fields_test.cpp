@@ -8,6 +8,7 @@
 #include "engine/core/units.h"
 #include "tests/support/expect_error.h"
 #include "tests/support/matchers.h"
+#include "tests/support/temp_dir.h"
 
 namespace quern::io {
 namespace {
@@ -209,6 +210,32 @@ TEST(YamlFields, NonMapIsRejected) {
   EXPECT_THROW(YamlMap(YAML::Load("[1, 2]"), kFile), InputError);
   YamlMap m = load("contact: 5\n");
   EXPECT_THAT(expectInputError([&] { m.map("contact"); }).what(), HasSubstr("expected a map"));
+}
+
+TEST(YamlFields, ADuplicateKeyIsAnErrorAtTheSecondKeyAtAnyDepth) {
+  quern::testing::TempDir dir;
+  // yaml-cpp keeps both and a look-up answers the first: mu would be 0.02, silently.
+  const std::string nested =
+      dir.write("a.yaml", "contact:\n  friction: {mu: 0.02,\n             mu: 5}\n");
+  const InputError e = expectInputError([&] { loadYamlFile(nested, "scenario file"); });
+  EXPECT_EQ(e.file(), nested);
+  EXPECT_EQ(e.key(), "mu");
+  EXPECT_EQ(e.line(), 3);
+  EXPECT_THAT(e.what(), HasSubstr("duplicate key: given already at line 2"));
+  // A second top-level block, and a key repeated inside a list item.
+  const std::string top = dir.write("b.yaml", "time: {duration_s: 1}\nname: x\ntime: {}\n");
+  EXPECT_EQ(expectInputError([&] { loadYamlFile(top, "scenario file"); }).line(), 3);
+  const std::string listed =
+      dir.write("c.yaml", "parts:\n  - name: a\n    unit: mm\n    unit: m\n");
+  EXPECT_EQ(expectInputError([&] { loadYamlFile(listed, "scenario file"); }).line(), 4);
+  // The same key in two different maps is no duplicate.
+  EXPECT_NO_THROW(loadYamlFile(dir.write("d.yaml", "a: {x: 1}\nb: {x: 2}\n"), "scenario file"));
+}
+
+TEST(YamlFields, AFolderGivenAsAFileSaysWhatWasExpected) {
+  quern::testing::TempDir dir;
+  const InputError e = expectInputError([&] { loadYamlFile(dir.path().string(), "study file"); });
+  EXPECT_THAT(e.what(), HasSubstr("is a folder: expected a study file (YAML)"));
 }
 
 }  // namespace

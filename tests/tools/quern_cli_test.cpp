@@ -213,11 +213,18 @@ TEST(QuernCli, EveryUsageErrorExitsWithTwoAndOneLineSaysWhy) {
       {"compare " + goat + " " + goat + " --threads x", "--threads"},
       {"info " + run_dir, "a run folder: quern info wants a scenario file"},
       {"report /nonexistent/folder", "not a folder"},
+      {"run " + goat + " --out x --threads abc", "expected a whole number of threads"},
+      {"run " + goat + " --out x --threads 100000", "at most 1024 threads"},
+      {"sweep s.yaml --threads 5000", "at most 1024 threads"},
+      {"run " + dir.file("no_scenario_here") + " --out x", "is a folder: expected a scenario"},
   };
+  std::filesystem::create_directories(dir.file("no_scenario_here"));
   for (const auto& c : cases) {
     const Result r = run(c.args, dir);
     EXPECT_EQ(r.exit_code, 2) << "quern " << c.args << "\n" << r.out;
     EXPECT_THAT(r.err, HasSubstr(c.says)) << "quern " << c.args;
+    // One short reason, not a range of 300 digits (CLI11's check of a number printed one).
+    EXPECT_LT(r.err.size(), 400u) << "quern " << c.args << "\n" << r.err;
   }
 }
 

@@ -12,12 +12,15 @@
 #include "tools/quern/commands.h"
 #include "tools/quern/interrupt.h"
 #include "tools/quern/suggest.h"
+#include "tools/quern/thread_count.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"Quern: rigid-jaw penalty-contact mechanics of mastication"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "quern " QUERN_VERSION);
 
+  // --threads of run, compare and sweep: a count, with a short message for anything else.
+  const CLI::Validator threads_check(quern::cli::checkThreadCount, "0..1024", "threads");
   quern::cli::RunOptions run;
   CLI::App* run_cmd =
       app.add_subcommand("run", "Run a scenario and write resultants, pose, VTK and summary");
@@ -27,7 +30,7 @@ int main(int argc, char** argv) {
       ->add_option(
           "--threads,-j", run.threads,
           "Threads for the contact kernel (default 0: the cores not busy, from the load average)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(threads_check);
   run_cmd->add_flag("--quiet,-q", run.quiet, "No progress bar");
   run_cmd->add_flag("--overwrite", run.overwrite,
                     "Write into a folder that holds other files than an earlier run's (its *.csv, "
@@ -78,7 +81,7 @@ int main(int argc, char** argv) {
   compare_cmd
       ->add_option("--threads,-j", compare.threads,
                    "Threads for the scenarios it runs (0: the cores not busy, see quern run)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(threads_check);
 
   quern::cli::SweepOptions sweep;
   CLI::App* sweep_cmd = app.add_subcommand(
@@ -90,7 +93,7 @@ int main(int argc, char** argv) {
   sweep_cmd
       ->add_option("--threads", sweep.threads,
                    "Threads per case (default: the cores shared among the jobs)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(threads_check);
   sweep_cmd->add_flag("--slurm", sweep.slurm,
                       "Write and submit an sbatch job array (one case per task)");
   sweep_cmd->add_flag("--wait", sweep.wait,

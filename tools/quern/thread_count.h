@@ -8,8 +8,17 @@
 // overrides it.
 #pragma once
 
+#include <string>
+
 namespace quern::cli {
 
 int freeCores();
+
+// More threads than this is a typo, not a machine (the largest servers have a few hundred cores).
+inline constexpr int kMaxThreads = 1024;
+
+// The check of a --threads value: "" when it is a whole number in [0, kMaxThreads], else a short
+// reason (CLI11's own check of a number prints its range with 300 digits).
+std::string checkThreadCount(const std::string& text);
 
 }  // namespace quern::cli
