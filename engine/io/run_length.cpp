@@ -45,11 +45,6 @@ void checkPhaseEnds(const Scenario& s, const IntegratorSettings& in) {
 
 void checkRunLength(const Scenario& s, BuiltModel& out) {
   const IntegratorSettings& in = out.model.integrator;
-  const double outputs = in.duration_s / in.output_interval_s;
-  if (outputs > kMaxOutputs)
-    throw errorAt(s.time.output_interval_at, s, "time.output_interval",
-                  "the run asks for " + count(outputs) + " outputs (duration / output interval), " +
-                      "more than " + count(kMaxOutputs) + ": is the interval's unit right?");
   const bool stepped = in.kind == IntegratorKind::kExplicit;
   const double steps = in.duration_s / in.dt_s;
   if (stepped && steps > kMaxSteps)
@@ -57,6 +52,11 @@ void checkRunLength(const Scenario& s, BuiltModel& out) {
                   "the run asks for " + count(steps) +
                       " steps (duration / dt = " + count(in.duration_s) + " s / " + count(in.dt_s) +
                       " s), more than " + count(kMaxSteps) + ": is the time step's unit right?");
+  const double outputs = in.duration_s / in.output_interval_s;
+  if (outputs > kMaxOutputs)
+    throw errorAt(s.time.output_interval_at, s, "time.output_interval",
+                  "the run asks for " + count(outputs) + " outputs (duration / output interval), " +
+                      "more than " + count(kMaxOutputs) + ": is the interval's unit right?");
   if (stepped) checkPhaseEnds(s, in);
   const long written = stepped ? in.stepCount() / in.stepsPerOutput() + 1
                                : static_cast<long>(stopTimes(out.model).size()) + 1;

@@ -6,7 +6,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstdint>
 #include <fstream>
 
 #include "engine/core/units.h"
@@ -157,24 +156,15 @@ TEST(MeshIo, TheExtentIsCheckedBeforeTheVerticesAreJoined) {
 }
 
 TEST(MeshIo, ANonFiniteVertexIsAnErrorNamingIt) {
-  // A binary STL of one facet with a NaN coordinate (ASCII readers turn "nan" into 0).
+  // A tetrahedron with a NaN coordinate: its volume is NaN, and the closed-solid check that reads
+  // it had no reason to give (an empty "needs a closed solid: ").
   TempDir dir;
-  const std::string path = dir.file("nan.stl");
-  std::ofstream out(path, std::ios::binary);
-  const char header[80] = {};
-  out.write(header, 80);
-  const std::uint32_t count = 1;
-  out.write(reinterpret_cast<const char*>(&count), 4);
-  const float facet[12] = {0, 0, 1, 0, 0, 0, 1, 0, 0, std::numeric_limits<float>::quiet_NaN(),
-                           1, 0};
-  out.write(reinterpret_cast<const char*>(facet), sizeof facet);
-  const std::uint16_t attributes = 0;
-  out.write(reinterpret_cast<const char*>(&attributes), 2);
-  out.close();
+  const std::string path = dir.write(
+      "nan.obj", "v 0 0 0\nv 1 0 0\nv nan 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n");
   const InputError e =
       quern::testing::expectInputError([&] { loadMesh(path, units::kMillimetre); });
   EXPECT_EQ(e.file(), path);
-  EXPECT_THAT(e.what(), ::testing::HasSubstr("is not a finite number"));
+  EXPECT_THAT(e.what(), ::testing::HasSubstr("is not a finite number (nan"));
 }
 
 TEST(MeshIo, MissingFileNamesTheFile) {

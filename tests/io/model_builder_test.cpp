@@ -715,12 +715,12 @@ TEST(ModelBuilder, UnknownLandmarkAndUnknownNodesAreErrors) {
   EXPECT_THAT(e.what(), HasSubstr("l36_centre"));
 
   s.nodes = {{"NC", "lower_centre", std::nullopt}};
-  s.springs = {{"NR", 50000.0, 0.013}};
+  s.springs = {{"NR", 50000.0, 0.013, {}}};
   e = expectInputError([&] { buildScene(teethAndJoint(), s); });
   EXPECT_EQ(e.key(), "clench.springs.node");
   EXPECT_THAT(e.what(), HasSubstr("unknown node 'NR'"));
 
-  s.springs = {{"NC", 50000.0, 0.013}};
+  s.springs = {{"NC", 50000.0, 0.013, {}}};
   LoadSettings load;
   load.node = "NL";
   s.loads = {load};

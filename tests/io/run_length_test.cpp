@@ -24,8 +24,9 @@ PartSet blockOnPlate() {
   parts.parts.push_back(
       makePart("plate", Jaw::kUpper, "R",
                makeBox(Vec3(-0.02, -0.01, -0.02), Vec3(0.02, 0, 0.02), {2, 1, 2})));
-  parts.parts.push_back(makePart("block", Jaw::kLower, "R",
-                                 makeBox(Vec3(-0.005, 0, -0.005), Vec3(0.005, 0.004, 0.005))));
+  parts.parts.push_back(
+      makePart("block", Jaw::kLower, "R",
+               makeBox(Vec3(-0.005, 0, -0.005), Vec3(0.005, 0.004, 0.005), {2, 2, 2})));
   return parts;
 }
 

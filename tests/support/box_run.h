@@ -32,7 +32,7 @@ inline io::Scenario boxRunScenario() {
   s.time.duration_s = 0.01;
   s.time.output_interval_s = 1e-3;
   s.time.mass_damping_per_s = 2000;
-  s.phases = {{"press", {0.005, false}}, {"hold", {0.01, false}}};
+  s.phases = {{"press", {0.005, false}, {}}, {"hold", {0.01, false}, {}}};
   s.output.vtk_frames = 10;
   s.report_regions.push_back({"all", {"R"}, {}});  // a second reported region, a union
   return s;
