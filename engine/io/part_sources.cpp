@@ -1,6 +1,6 @@
 #include "engine/io/part_sources.h"
 
-#include <cmath>
+#include <algorithm>
 #include <map>
 #include <sstream>
 
@@ -25,7 +25,6 @@ std::map<std::string, GeneratorFunction>& registry() {
 // unit (metres as millimetres, or the reverse) is a factor of 1000 off, and falls outside.
 constexpr double kSmallestPlausiblePart_m = 1e-3;
 constexpr double kLargestPlausiblePart_m = 1.0;
-constexpr double kTypicalPart_m = 0.03;
 
 std::string unitName(double unit_m) {
   for (const auto& [name, size] : unitsOf(Dimension::kLength))
@@ -33,17 +32,18 @@ std::string unitName(double unit_m) {
   return std::to_string(unit_m) + " m";
 }
 
-// The file unit that would make the part a jaw's size, nearest the typical size; empty if none.
+// The file unit that would make the part a jaw's size, the commonest first (scans and CAD
+// exports are in mm, then m); empty if none.
 std::string likelyUnit(double extent_m, double unit_m) {
-  std::string best;
-  double best_ratio = 0;
-  for (const auto& [name, size] : unitsOf(Dimension::kLength)) {
-    const double e = extent_m / unit_m * size;
-    if (size == unit_m || e < kSmallestPlausiblePart_m || e > kLargestPlausiblePart_m) continue;
-    const double ratio = std::abs(std::log(e / kTypicalPart_m));
-    if (best.empty() || ratio < best_ratio) best = name, best_ratio = ratio;
+  const auto& lengths = unitsOf(Dimension::kLength);
+  for (const char* name : {"mm", "m", "um", "cm"}) {
+    const auto u = std::find_if(lengths.begin(), lengths.end(),
+                                [&](const auto& l) { return l.first == name; });
+    if (u == lengths.end() || u->second == unit_m) continue;
+    const double e = extent_m / unit_m * u->second;
+    if (e >= kSmallestPlausiblePart_m && e <= kLargestPlausiblePart_m) return name;
   }
-  return best;
+  return "";
 }
 
 // Refuses a part whose size says its unit is wrong, naming the size in the unit declared.
