@@ -16,12 +16,18 @@ void CandidateList::rebuild(const ContactSurface& slave, const ContactSurface& m
   const double master_offset = master.maxOffset();
   const Aabb& master_box = master.tree().bounds();
   const double now = lifetime_travel_m_;
-  // Per-node results first (in parallel), then a serial compaction in node order.
+  // The nodes whose clearance ran out, then their searches (in parallel when they are many: a
+  // rebuild at every step, as in the kinematic mode, would otherwise wake the threads for a few
+  // searches), then a serial compaction in node order.
+  due_.clear();
+  for (int i = 0; i < n; ++i)
+    if (now >= clear_until_m_[i]) due_.push_back(i);
+  const int m = static_cast<int>(due_.size());
   std::vector<int> triangle(n, -1);
   int searched = 0;
-#pragma omp parallel for schedule(dynamic, kParallelChunk) reduction(+ : searched) if (n > kParallelMinimum)
-  for (int i = 0; i < n; ++i) {
-    if (now < clear_until_m_[i]) continue;
+#pragma omp parallel for schedule(dynamic, kParallelChunk) reduction(+ : searched) if (m > kParallelMinimum)
+  for (int k = 0; k < m; ++k) {
+    const int i = due_[k];
     const double reach = slave.nodeOffset(i) + master_offset + skin_m;
     const Vec3 p_M = X_MS * slave.node(i);
     const double box_d2 = master_box.squaredDistance(p_M);

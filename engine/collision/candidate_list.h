@@ -60,6 +60,7 @@ class CandidateList {
   double travelled_since_build_m_ = 0;
   double lifetime_travel_m_ = 0;       // never reset: the clock of clear_until_m_
   std::vector<double> clear_until_m_;  // per slave node: outside the list until this travel
+  std::vector<int> due_;               // the nodes a rebuild searches (kept for its capacity)
   int rebuilds_ = 0;
   int searched_ = 0;
   bool built_ = false;
