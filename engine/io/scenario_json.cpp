@@ -227,6 +227,8 @@ nlohmann::json toJson(const Scenario& s) {
   for (const PhaseSettings& p : s.phases)
     j["phases"].push_back({{"name", p.name}, {"end", timeJson(p.end)}});
   addMuscleJson(s, j);
+  addMotionJson(s, j);
+  addBitePlateJson(s, j);
   j["output"] = {{"vtk_frames", s.output.vtk_frames}};
   return j;
 }

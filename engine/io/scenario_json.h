@@ -31,6 +31,11 @@ nlohmann::json loadLawJson(const LawSettings& law);
 // them, added to `out`.
 void addMuscleJson(const Scenario& scenario, nlohmann::json& out);
 
+// The motion and the bite plate (scenario_json_motion.cpp), when the scenario has them, added to
+// `out`.
+void addMotionJson(const Scenario& scenario, nlohmann::json& out);
+void addBitePlateJson(const Scenario& scenario, nlohmann::json& out);
+
 // geometry.recipe_resolved holds the registered generator's resolved recipe (an error in the
 // recipe or its overrides is the InputError the generator would throw).
 nlohmann::json toJson(const Scenario& scenario);

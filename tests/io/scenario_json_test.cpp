@@ -21,11 +21,16 @@ const std::set<std::string> kDimensionless = {
     "mu", "stick_stiffness_ratio", "dt_safety", "vtk_frames", "axis", "t_dimless", "closed",
     "seat_upper_fraction", "load_steps", "max_iterations", "max_bisections", "relative_tolerance",
     "stall_tolerance",
+    // muscles, excitations (fractions of full activation), bolus, motion
+    "tendon_ratio", "from", "to", "value", "amplitude", "offset", "u", "between", "nu",
+    "crush_strain", "softening_strain", "crushed_residual", "friction_mu", "scale", "height",
+    "width", "cycles", "steps_per_cycle", "fork_x", "fork_y",
     // generator recipes (geometry.recipe_resolved)
     "back_edge_factor", "m3_third_lobe_fraction", "teeth_per_jaw"};
 const std::vector<std::string> kUnitSuffixes = {
-    "_m",     "_mm",        "_um", "_s",   "_N",   "_N_per_m", "_N_per_m3", "_kg",
-    "_kg_m2", "_kg_per_m3", "_Hz", "_rad", "_deg", "_per_s",   "_m_per_s2", "_m2"};
+    "_m",        "_mm",    "_um",        "_s",  "_N",         "_N_per_m",     "_N_per_m3",
+    "_kg",       "_kg_m2", "_kg_per_m3", "_Hz", "_rad",       "_deg",         "_per_s",
+    "_m_per_s2", "_m2",    "_MPa",       "_ms", "_N_s_per_m", "_N_m_per_rad", "_N_m_s_per_rad"};
 
 bool hasUnit(const std::string& key) {
   if (kDimensionless.count(key) || key == "s") return true;  // {"s": 0.1} inside a time value
@@ -77,6 +82,34 @@ TEST(ScenarioJson, EveryNumberCarriesItsUnitInTheKey) {
     std::vector<std::string> unitless;
     collectUnitless(j, "", "", unitless);
     EXPECT_TRUE(unitless.empty()) << time << "numbers without a unit in their key: "
+                                  << ::testing::PrintToString(unitless);
+  }
+}
+
+// The human scenarios' muscles, excitations, bolus, motion and bite plate are part of the
+// effective scenario (quern info --json, summary.json), each number with its unit.
+TEST(ScenarioJson, MusclesBolusMotionAndBitePlateAreInTheEffectiveScenario) {
+  generators::registerProjectGenerators();
+  const std::string dir = std::string(QUERN_SOURCE_DIR) + "/scenarios/";
+  const nlohmann::json bite = toJson(loadScenario(dir + "human_f1_molar_bite.yaml"));
+  EXPECT_EQ(bite.at("muscles").at("law"), "given");
+  EXPECT_EQ(bite.at("muscles").at("working_side"), "right");
+  ASSERT_EQ(bite.at("excitation").size(), 10u);  // the file's ten ramps, in order
+  EXPECT_EQ(bite.at("excitation")[0].at("muscles"), "rsm");
+  EXPECT_DOUBLE_EQ(bite.at("excitation")[0].at("to").get<double>(), 0.1313);
+  EXPECT_DOUBLE_EQ(bite.at("bolus").at("thickness_mm").get<double>(), 2.0);
+  EXPECT_DOUBLE_EQ(bite.at("bolus").at("E_MPa").get<double>(), 20.0);
+  const nlohmann::json curve = toJson(loadScenario(dir + "human_f1_mastication_curve.yaml"));
+  EXPECT_EQ(curve.at("motion").at("mode"), "kinematic");
+  EXPECT_EQ(curve.at("motion").at("curve").at("cycles"), 3);
+  const nlohmann::json recorded = toJson(loadScenario(dir + "human_f1_recorded_motion.yaml"));
+  EXPECT_GE(recorded.at("motion").at("recorded").at("landmarks_mm").size(), 3u);
+  const nlohmann::json plate = toJson(loadScenario(dir + "human_f1_bite_plate.yaml"));
+  EXPECT_GT(plate.at("bite_plate").at("thickness_mm").get<double>(), 0.0);
+  for (const nlohmann::json* j : {&bite, &curve, &recorded, &plate}) {
+    std::vector<std::string> unitless;
+    collectUnitless(*j, "", "", unitless);
+    EXPECT_TRUE(unitless.empty()) << j->at("name") << ": numbers without a unit in their key: "
                                   << ::testing::PrintToString(unitless);
   }
 }

@@ -43,7 +43,8 @@ class HumanSubjectsMolarBite : public ::testing::Test {
     const io::SweepStudy study =
         io::loadSweepStudy(sourcePath("studies/human_subjects_molar_bite.yaml"));
     for (const io::ParameterValues& values : study.combinations()) {
-      const std::string name = "subject_" + std::to_string(static_cast<int>(values.at("subject")));
+      const std::string name =
+          "subject_" + std::to_string(static_cast<int>(values.at("subject").number));
       runs_.push_back(testing::runScenario(io::makeCase(study.cases, values), dir_->file(name)));
       names_.push_back(name);
     }
