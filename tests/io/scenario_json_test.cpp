@@ -43,8 +43,10 @@ bool hasUnit(const std::string& key) {
 void collectUnitless(const nlohmann::json& j, const std::string& key, const std::string& path,
                      std::vector<std::string>& out) {
   if (j.is_object()) {
+    // A map of named points under a key with its unit (condyles_mm: {left: [...]}) keeps it.
+    const bool unit_for_all = !key.empty() && hasUnit(key) && !kDimensionless.count(key);
     for (auto it = j.begin(); it != j.end(); ++it)
-      collectUnitless(it.value(), it.key(), path + "." + it.key(), out);
+      collectUnitless(it.value(), unit_for_all ? key : it.key(), path + "." + it.key(), out);
   } else if (j.is_array()) {
     for (const auto& item : j) collectUnitless(item, item.is_object() ? "" : key, path + "[]", out);
   } else if (j.is_number() && !hasUnit(key)) {

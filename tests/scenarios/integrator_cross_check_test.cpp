@@ -83,6 +83,25 @@ double expectAgreement(const RunResult& ref, const RunResult& other, const std::
   return worst_pp;
 }
 
+// Scenarios that ask for static equilibrium under loads too small for a dynamic run to settle
+// within the scenario's own duration: the bite plate's passive muscle forces (~0.5 N) against the
+// jaw's mass damping. Their dynamic runs are compared with each other (implicit against explicit)
+// and their quasi-static equilibrium with a dynamic run given time to settle (the test below).
+const std::vector<std::string> kStaticOnly = {"human_f1_bite_plate"};
+
+// The largest difference of any loaded region's share at any phase end (pp).
+double maxShareDiff_pp(const RunResult& a, const RunResult& b) {
+  double worst = 0;
+  for (std::size_t p = 0; p < a.phases.size() && p < b.phases.size(); ++p)
+    for (std::size_t r = 0; r < a.phases[p].regions.size(); ++r) {
+      const RegionResult& x = a.phases[p].regions[r];
+      const RegionResult& y = b.phases[p].regions[r];
+      if (x.axis.F.norm() < kUnresolved_N && y.axis.F.norm() < kUnresolved_N) continue;
+      worst = std::max(worst, std::abs(x.vertical_share_pct - y.vertical_share_pct));
+    }
+  return worst;
+}
+
 class CrossCheck : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(CrossCheck, ImplicitIntegratorsAgreeWithTheExplicitReference) {
@@ -93,7 +112,9 @@ TEST_P(CrossCheck, ImplicitIntegratorsAgreeWithTheExplicitReference) {
   RecordProperty("implicit_max_pp", std::to_string(expectAgreement(ref, imp, name + " implicit")));
   const IntegratorKind chosen =
       io::loadScenario(sourcePath("scenarios/" + name + ".yaml")).time.integrator;
-  if (chosen == IntegratorKind::kQuasiStatic) {
+  const bool static_only =
+      std::find(kStaticOnly.begin(), kStaticOnly.end(), name) != kStaticOnly.end();
+  if (chosen == IntegratorKind::kQuasiStatic && !static_only) {
     const RunResult qs = run(scenarioWith(name, chosen), dir, "quasi_static");
     RecordProperty("quasi_static_max_pp",
                    std::to_string(expectAgreement(ref, qs, name + " quasi_static")));
@@ -101,6 +122,27 @@ TEST_P(CrossCheck, ImplicitIntegratorsAgreeWithTheExplicitReference) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, CrossCheck, ::testing::ValuesIn(scenarioNames()));
+
+TEST(CrossCheck, BitePlateEquilibriumIsWhereTheDynamicRunSettles) {
+  // The bite plate's 0.1 s is its quasi-static load path; the explicit run is still far from rest
+  // then (29 pp on the plate's share, measured) and approaches the equilibrium as it is given
+  // time: within 1.3 pp at 3 s, still moving (passive forces of ~0.5 N against mass damping, and
+  // friction on the plate keeps some of the path). Bounds: at 3 s at least 5 times closer than
+  // at 0.1 s, and within 2 pp.
+  testing::TempDir dir;
+  const RunResult qs =
+      run(scenarioWith("human_f1_bite_plate", IntegratorKind::kQuasiStatic), dir, "quasi_static");
+  io::Scenario early = scenarioWith("human_f1_bite_plate", IntegratorKind::kExplicit);
+  io::Scenario late = early;
+  late.time.duration_s = 3.0;
+  late.time.output_interval_s = 0.1;
+  const double d_early = maxShareDiff_pp(qs, run(early, dir, "explicit_0.1s"));
+  const double d_late = maxShareDiff_pp(qs, run(late, dir, "explicit_3s"));
+  RecordProperty("explicit_vs_quasi_static_pp_at_0.1s_and_3s",
+                 std::to_string(d_early) + " " + std::to_string(d_late));
+  EXPECT_LT(d_late, d_early / 5) << d_early << " pp at 0.1 s, " << d_late << " pp at 3 s";
+  EXPECT_LT(d_late, 2.0);
+}
 
 TEST(CrossCheck, EveryShippedScenarioIsChecked) {
   // Every scenarios/*.yaml is an instance above; the muscle-driven F1 cases among them.
