@@ -11,6 +11,7 @@
 namespace quern {
 namespace {
 
+using testing::expectErrorAt;
 using testing::expectInputError;
 using testing::IsNearVec;
 
@@ -90,10 +91,7 @@ TEST(LandmarkTrajectoryFile, EachMistakeNamesFileColumnAndLine) {
   for (const BadCase& c : cases) {
     const std::string file = dir.write("bad.csv", c.text);
     const InputError e = expectInputError([&] { io::readLandmarkTrajectory(file); });
-    EXPECT_EQ(e.file(), file) << c.text;
-    EXPECT_EQ(e.key(), c.column) << c.text;
-    EXPECT_EQ(e.line(), c.line) << c.text;
-    EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos) << e.what();
+    expectErrorAt(e, file, c.column, c.line, c.message, c.text);
   }
   const InputError missing =
       expectInputError([&] { io::readLandmarkTrajectory(dir.file("no.csv")); });

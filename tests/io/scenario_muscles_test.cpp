@@ -11,9 +11,9 @@
 namespace quern::io {
 namespace {
 
+using quern::testing::expectErrorAt;
 using quern::testing::expectInputError;
 using quern::testing::TempDir;
-using ::testing::HasSubstr;
 
 const char* kMuscles = R"(muscles:
   table: tables/muscles.csv
@@ -101,10 +101,7 @@ TEST(ScenarioMuscles, ErrorsNameFileKeyAndLine) {
   };
   for (const Case& c : cases) {
     const InputError e = expectInputError([&] { loadScenario(dir.write("bad.yaml", c.yaml)); });
-    EXPECT_EQ(e.file(), dir.file("bad.yaml")) << c.yaml;
-    EXPECT_EQ(e.key(), c.key) << c.yaml;
-    EXPECT_EQ(e.line(), c.line) << c.yaml;
-    EXPECT_THAT(e.what(), HasSubstr(c.says)) << c.yaml;
+    expectErrorAt(e, dir.file("bad.yaml"), c.key, c.line, c.says, c.yaml);
   }
 }
 
