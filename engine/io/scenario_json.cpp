@@ -55,29 +55,30 @@ nlohmann::json timeJson(const TimeValue& t) {
 
 }  // namespace
 
-nlohmann::json loadLawJson(const LawSettings& l) {
+nlohmann::json loadLawJson(const LawSettings& l, const std::string& unit,
+                           const std::string& table_values) {
   switch (l.kind) {
     case LoadLaw::Kind::kZero:
       return {{"law", "zero"}};
     case LoadLaw::Kind::kConstant:
-      return {{"law", "constant"}, {"value_N", l.value_N}, {"start", timeJson(l.start)}};
+      return {{"law", "constant"}, {"value" + unit, l.value_N}, {"start", timeJson(l.start)}};
     case LoadLaw::Kind::kRamp:
       return {{"law", "ramp"},
-              {"from_N", l.from_N},
-              {"to_N", l.to_N},
+              {"from" + unit, l.from_N},
+              {"to" + unit, l.to_N},
               {"t0", timeJson(l.t0)},
               {"t1", timeJson(l.t1)}};
     case LoadLaw::Kind::kSinusoid:
       return {{"law", "sinusoid"},
-              {"amplitude_N", l.amplitude_N},
+              {"amplitude" + unit, l.amplitude_N},
               {"frequency_Hz", l.frequency_Hz},
               {"phase_rad", l.phase_rad},
-              {"offset_N", l.offset_N},
+              {"offset" + unit, l.offset_N},
               {"start", timeJson(l.start)}};
     case LoadLaw::Kind::kTable:
       return {{"law", "table"},
               {l.table_dimless ? "t_dimless" : "t_s", l.table_t},
-              {"F_N", l.table_F_N}};
+              {table_values, l.table_F_N}};
   }
   return {};
 }

@@ -24,8 +24,11 @@ inline nlohmann::json jsonMm(const Vec3& v_m) {
 using RecipeJsonFunction = std::function<nlohmann::json(const GeneratorSettings&)>;
 void registerRecipeJson(const std::string& generator, RecipeJsonFunction resolve);
 
-// A load or excitation law as the scenario writes it, with its unit keys.
-nlohmann::json loadLawJson(const LawSettings& law);
+// A load or excitation law as the scenario writes it: its values' keys carry `unit` (a load's
+// "_N"; an excitation, a fraction, none) and a table's values stand under `table_values` (as
+// readLoadLaw reads them: a load's F_N, an excitation's u).
+nlohmann::json loadLawJson(const LawSettings& law, const std::string& unit = "_N",
+                           const std::string& table_values = "F_N");
 
 // The muscles, groups, excitations and bolus (scenario_json_muscles.cpp), when the scenario has
 // them, added to `out`.

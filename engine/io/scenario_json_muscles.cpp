@@ -57,29 +57,19 @@ nlohmann::json bolusJson(const BolusSettings& b) {
           {"friction_mu", b.friction_mu}};
 }
 
-// An excitation is a fraction (unit: 1): the load law's keys without their force unit, a table's
-// values under `u` as the scenario writes them.
-nlohmann::json excitationLawJson(const LawSettings& law) {
-  const nlohmann::json in = loadLawJson(law);
-  nlohmann::json out;
-  for (const auto& [key, value] : in.items()) {
-    const bool newtons = key.size() > 2 && key.compare(key.size() - 2, 2, "_N") == 0;
-    out[key == "F_N" ? "u" : newtons ? key.substr(0, key.size() - 2) : key] = value;
-  }
-  return out;
-}
-
 }  // namespace
 
 void addMuscleJson(const Scenario& s, nlohmann::json& out) {
   if (s.muscles.present) out["muscles"] = musclesJson(s.muscles);
   for (const MuscleGroupSettings& g : s.groups) out["groups"][g.name] = g.members;
   for (const ExcitationSettings& e : s.excitations) {
-    nlohmann::json ej = e.table_path.empty() ? excitationLawJson(e.law) : nlohmann::json::object();
-    if (e.table_path.empty())
+    nlohmann::json ej;
+    if (e.table_path.empty()) {
+      ej = loadLawJson(e.law, "", "u");  // an excitation is a fraction (unit: 1)
       ej["muscles"] = e.target;
-    else
+    } else {
       ej["table"] = e.table_path;
+    }
     out["excitation"].push_back(std::move(ej));
   }
   if (s.bolus.present) out["bolus"] = bolusJson(s.bolus);
