@@ -13,6 +13,7 @@ from .frame import COORDS
 from .points import POINT_NAMES
 from .regions import MAIN_REGIONS, MAX_PLOTTED_REGIONS, is_joint, region_colours
 from .run_folder import Run
+from .tables import force_magnitude
 from .style import (bottom_margin, case_style, draw_phase_lines, finish_figure, label_phase_ends,
                     legend_height, legend_row, ordered_unique, pyplot, style_share_axes)
 
@@ -135,8 +136,7 @@ def compare_fig6_forces(runs, names, plt, colours, regions, out_path):
         for r in regions:
             s = run.regions.get(r)
             if s is not None:
-                F = s["F_over_clench"] if over_clench else \
-                    np.sqrt(s["Fx_N"] ** 2 + s["Fy_N"] ** 2 + s["Fz_N"] ** 2)
+                F = s["F_over_clench"] if over_clench else force_magnitude(s)
                 ax_a.plot(s["t_dimless"], F, color=colours[r], ls=case_style(k),
                           lw=2.1 if k == 0 else 1.8, zorder=3 if k == 0 else 2)
     ax_a.set_ylabel("|F| / clench force  [-]" if over_clench else "|F|  [N]  (no clench springs)")

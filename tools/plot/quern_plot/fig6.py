@@ -9,6 +9,7 @@ from .frame import COORDS
 from .points import POINT_NAMES, contact_losses, last_traced_before, traced_point
 from .regions import EXTRA_COLOURS, is_joint, own_regions
 from .style import draw_phase_lines
+from .tables import force_magnitude
 
 TOOTH_PANEL_SHARE_PCT = 10.0   # teeth drawn in (f): at least this share of their jaw's bite
 TOOTH_PANEL_MAX = 8
@@ -24,7 +25,7 @@ def summed_over_regions(run, regions, axis=(0.0, 1.0, 0.0)):
         s = run.regions[r]
         i = np.searchsorted(times, s["t_dimless"])
         ok = np.isfinite(s["t_dimless"])
-        F = np.sqrt(s["Fx_N"] ** 2 + s["Fy_N"] ** 2 + s["Fz_N"] ** 2)
+        F = force_magnitude(s)
         np.add.at(mag, i[ok], np.nan_to_num(F[ok]))
         along = axis[0] * s["Fx_N"] + axis[1] * s["Fy_N"] + axis[2] * s["Fz_N"]
         np.add.at(vert, i[ok], np.nan_to_num(along[ok]))
@@ -35,7 +36,7 @@ def panel_forces(ax, run, colours, regions):
     """(a) |F| per region in N, with |F| / clench on the right axis; × where contact is lost."""
     for r in regions:
         s = run.regions[r]
-        F = np.sqrt(s["Fx_N"] ** 2 + s["Fy_N"] ** 2 + s["Fz_N"] ** 2)
+        F = force_magnitude(s)
         ax.plot(s["t_dimless"], F, color=colours[r], lw=2, label=r)
         mark_losses(ax, run, r, colours[r], F)
     ax.set_ylabel("|F|  [N]")
@@ -61,7 +62,7 @@ def panel_totals(ax, run, frame):
     ax.plot(t, vert / scale, color="k", lw=1.5, ls="--", label=f"Σ {frame.vertical_name()}{unit}")
     if run.pose is not None and all(f"contact_F{c}_N" in run.pose for c in "xyz"):
         p = run.pose
-        total = np.sqrt(p["contact_Fx_N"] ** 2 + p["contact_Fy_N"] ** 2 + p["contact_Fz_N"] ** 2)
+        total = force_magnitude(p, "contact_")
         ax.plot(p["t_dimless"], total / scale, color="tab:green", lw=1.5, ls=":",
                 label=f"|Σ F|{unit} (pose.csv)")
     ax.set_ylabel("total / clench force  [-]" if run.clench_N else "total  [N]  (no clench springs)")

@@ -6,7 +6,7 @@ import os
 
 import numpy as np
 
-from .tables import as_float, read_csv_columns, read_json_object
+from .tables import as_float, force_magnitude, read_csv_columns, read_json_object
 
 
 def _phase_ends(run_dir):
@@ -23,10 +23,6 @@ def _phase_lines(ax, ends, t_max):
             ax.axvline(end, color="0.35", ls="--", lw=1.0, zorder=1)
         ax.text(end, 1.01, name.replace("_", " "), transform=ax.get_xaxis_transform(), ha="right",
                 va="bottom", fontsize=8, color="0.25")
-
-
-def _magnitude(c, mask):
-    return np.sqrt(c["Fx_N"][mask] ** 2 + c["Fy_N"][mask] ** 2 + c["Fz_N"][mask] ** 2)
 
 
 def fig_muscle_forces(run_dir, plt, out_path):
@@ -66,11 +62,12 @@ def fig9_joint_and_bite_forces(run_dir, plt, out_path):
     styles = {"LJ": ("tab:blue", "left joint (LJ)"), "RJ": ("tab:red", "right joint (RJ)"),
               bite: ("k", f"bite ({bite})")}
     t_max = 0.0
+    F = force_magnitude(r)
     for region, (colour, label) in styles.items():
         if region not in present:
             continue
         sel = r["region"] == region
-        f = np.nan_to_num(_magnitude(r, sel))
+        f = np.nan_to_num(F[sel])
         ax.plot(r["time_s"][sel], f, color=colour, lw=2.0, label=label)
         t_max = max(t_max, float(np.nanmax(r["time_s"][sel])))
     _phase_lines(ax, _phase_ends(run_dir), t_max)

@@ -13,7 +13,7 @@ from .frame import run_frame
 from .guidance import load_timeline
 from .points import POINT_PREFIX, point_choice
 from .regions import MAIN_REGIONS, MAX_PLOTTED_REGIONS
-from .tables import as_float, check_times, dig, read_csv_columns, read_json_object
+from .tables import as_float, check_times, dig, force_magnitude, read_csv_columns, read_json_object
 
 # Columns of resultants.csv the figures cannot do without. The contract has more (docs/outputs.md);
 # the others (resultant, c*, p*, ...) are used when present.
@@ -197,7 +197,7 @@ class Run:
         if total and total > 0:
             return total
         # Without summary.json the clench force follows from |F| / F_over_clench on any row.
-        F = np.sqrt(cols["Fx_N"] ** 2 + cols["Fy_N"] ** 2 + cols["Fz_N"] ** 2)
+        F = force_magnitude(cols)
         ratio = cols["F_over_clench"]
         ok = np.isfinite(F) & np.isfinite(ratio) & (ratio > 1e-9)
         return float(np.median(F[ok] / ratio[ok])) if ok.any() else None

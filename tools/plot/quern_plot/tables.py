@@ -52,6 +52,12 @@ def read_csv_columns(path, required, text_columns):
     return columns
 
 
+def force_magnitude(columns, prefix=""):
+    """|F| in N of the columns {prefix}Fx_N, {prefix}Fy_N, {prefix}Fz_N (arrays, or a row)."""
+    return np.sqrt(columns[f"{prefix}Fx_N"] ** 2 + columns[f"{prefix}Fy_N"] ** 2 +
+                   columns[f"{prefix}Fz_N"] ** 2)
+
+
 def read_json_object(path):
     """A JSON file whose top level is an object; anything else is a RunFolderError naming it."""
     try:
