@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "engine/motion/path_metrics.h"
+#include "engine/motion/stroke_split.h"
 
 namespace quern {
 
@@ -30,7 +31,16 @@ std::vector<double> MotionModel::cycleBounds(double duration_s) const {
   }
   const double end =
       recorded.samples.empty() ? duration_s : std::min(duration_s, recorded.samples.back().t_s);
-  return {0.0, end};
+  if (!has_points) return {0.0, end};
+  std::vector<double> t_s;
+  std::vector<Vec3> p_incisor_W;
+  for (const RecordedPose& sample : recorded.samples)
+    if (sample.accepted && sample.t_s <= end)
+      t_s.push_back(sample.t_s), p_incisor_W.push_back(sample.X_WL * p_incisor_L);
+  std::vector<double> bounds = strokeBounds(t_s, p_incisor_W);
+  if (bounds.size() < 2) return {0.0, end};
+  bounds.front() = 0.0, bounds.back() = end;
+  return bounds;
 }
 
 }  // namespace quern

@@ -40,7 +40,8 @@ struct MotionModel {
   // kVelocityStep_s (the curve is smooth; a recording is piecewise linear between its samples).
   MotionState target(double t_s) const;
   Iso3 pose(double t_s) const;
-  // The cycles' boundaries (curve: its periods; recording: the whole recording as one).
+  // The cycles' boundaries (curve: its periods; recording: its strokes, motion/stroke_split.h,
+  // found from the incisor point when has_points, else the whole recording as one).
   std::vector<double> cycleBounds(double duration_s) const;
   static constexpr double kVelocityStep_s = 1e-4;
 };

@@ -148,8 +148,8 @@ StrokeClassification classifyStroke(const std::vector<Vec3>& p_W, const Vec3& le
   }
   c.mean_closing_offset_m = sum / kLevels;
   const double W = c.width_m;
-  if (most > kCrossing * W && least < -kCrossing * W) return typed(c, StrokeType::kCrossover);
   if (W < kChoppingWidth * H) return typed(c, StrokeType::kChopping);
+  if (most > kCrossing * W && least < -kCrossing * W) return typed(c, StrokeType::kCrossover);
   if (chewing_side && excursion != *chewing_side) return typed(c, StrokeType::kContralateral);
   if (std::abs(c.mean_closing_offset_m) < kRetrace * W)
     return irregular(c, "opening and closing retrace one path");

@@ -12,8 +12,9 @@
 //               retracing one path (|mean D| < 5 % of W);
 //   D(d)        sigma (x_closing(d) - x_opening(d)) at the depths d = 10, 20, ..., 90 % of H,
 //               sigma = +1 when the working side is the subject's left, -1 the right;
+//   chopping    W < 0.15 H: a narrow, vertical cycle, however its branches cross (within so
+//               narrow a path a crossing is noise: a recorded opening's 0.2 mm);
 //   crossover   D takes both signs, each beyond 10 % of W: the closing path crosses the opening;
-//   chopping    W < 0.15 H: a narrow, vertical cycle;
 //   contralateral  the widest excursion lies away from the given chewing side;
 //   normal      mean D > 0 (opening medial, closing from the working side: the seed's Fig. 1a
 //               drop) and W < 0.55 H; grinding the same with W >= 0.55 H;

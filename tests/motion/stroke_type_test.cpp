@@ -90,6 +90,14 @@ TEST(StrokeType, HandDrawnPaths) {
         Vec3(0.003 * std::sin(units::kPi * s), 0, -0.015 * std::abs(std::sin(2 * units::kPi * s))));
   }
   EXPECT_EQ(classify(vertical).type, StrokeType::kChopping);
+  // A recorded opening: straight down and up, its branches crossing in 0.2 mm of noise.
+  std::vector<Vec3> noisy;
+  for (int k = 0; k <= 100; ++k) {
+    const double s = k / 100.0;
+    noisy.push_back(
+        Vec3(0.0001 * std::sin(6 * units::kPi * s), 0, -0.04 * std::sin(units::kPi * s)));
+  }
+  EXPECT_EQ(classify(noisy).type, StrokeType::kChopping);
   EXPECT_EQ(classify(flat).reason, "no opening");
   EXPECT_EQ(classify(twice).reason, "a second stroke inside the cycle");
   std::vector<Vec3> open_only(vertical.begin(), vertical.begin() + 50);

@@ -99,9 +99,12 @@ TEST_F(MotionF1, EndPointsAreWhereTheTeethFirstMeet) {
   }
 }
 
-// The shipped recording drives F1 end to end: every sample fits within the axiograph's noise, and
-// the incisor point's path through the opening matches the generated (noise-free) motion's within
-// 0.3 mm (three times the +-0.1 mm noise, as the fit's own rejection tolerance).
+// The shipped recording drives F1 end to end: every sample fits within the axiograph's noise, the
+// recording splits into its four strokes (opening, protrusion, right, left; 2 s each) at the rests
+// between them, and each stroke's incisor path matches the generated (noise-free) motion's over
+// the same interval within 0.3 mm (three times the +-0.1 mm noise, as the fit's own rejection
+// tolerance). A boundary may fall 0.1 s off the true 2 s joint: within that window the excursion
+// is under the noise (tests/motion/stroke_split_test.cpp).
 TEST_F(MotionF1, RecordedMotionDrivesTheJawEndToEnd) {
   testing::TempDir dir;
   runScenarioFile(sourcePath("scenarios/human_f1_recorded_motion.yaml"), dir.file("run"));
@@ -110,13 +113,22 @@ TEST_F(MotionF1, RecordedMotionDrivesTheJawEndToEnd) {
   EXPECT_LT(j["recorded"]["max_residual_mm"].get<double>(), 0.3);
   const generators::GeneratedLandmarkMotion truth = generators::generateF1LandmarkMotion();
   const Vec3 p_incisor_L = truth.p_L[0];
-  double lo = 1e9, hi = -1e9;
-  for (const Iso3& X : truth.X_WL) {
-    const double z = (X * p_incisor_L).z();
-    lo = std::min(lo, z), hi = std::max(hi, z);
+  ASSERT_EQ(j["cycles"].size(), 4u);
+  for (std::size_t c = 0; c < 4; ++c) {
+    const nlohmann::json& cj = j["cycles"][c];
+    const double begin = cj["begin_s"], end = cj["end_s"];
+    EXPECT_NEAR(begin, 2.0 * static_cast<double>(c), 0.1) << "stroke " << c;
+    EXPECT_NEAR(end, 2.0 * static_cast<double>(c + 1), 0.1) << "stroke " << c;
+    Vec3 lo = Vec3::Constant(1e9), hi = -lo;
+    for (std::size_t k = 0; k < truth.X_WL.size(); ++k) {
+      const double t = truth.recording.t_s[k];
+      if (t < begin || t > end) continue;
+      const Vec3 p = truth.X_WL[k] * p_incisor_L;
+      lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+    }
+    EXPECT_NEAR(cj["incisor"]["height_mm"].get<double>(), (hi - lo).z() * 1e3, 0.3) << c;
+    EXPECT_NEAR(cj["incisor"]["width_mm"].get<double>(), (hi - lo).x() * 1e3, 0.3) << c;
   }
-  ASSERT_EQ(j["cycles"].size(), 1u);
-  EXPECT_NEAR(j["cycles"][0]["incisor"]["height_mm"].get<double>(), (hi - lo) * 1e3, 0.3);
   EXPECT_GT(rowsOf(dir.file("run/pose.csv")), 1600u);
 }
 
