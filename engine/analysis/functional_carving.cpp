@@ -11,11 +11,6 @@ namespace quern {
 
 namespace {
 
-struct Bound {
-  Vec3 centre_S = Vec3::Zero();
-  double radius_m = 0;
-};
-
 Bound boundOf(const TriMesh& mesh) {
   const Aabb box = boundingBox(mesh);
   Bound b;
@@ -46,6 +41,27 @@ int flippedTriangles(const TriMesh& before, const TriMesh& after) {
 }
 
 }  // namespace
+
+void antagonistNodeDepths(const TriMesh& crown_S, const ContactSurface& antagonist_W,
+                          std::span<const Iso3> X_WS, std::span<const int> samples, const Bound& b,
+                          const CarvingSettings& s, std::vector<double>& depth) {
+  const ContactSurface crown(crown_S, {});
+  const double min_cos = std::cos(kSteepestWall_rad);
+  const double reach_m = 2.0 * b.radius_m + s.clearance_m;
+  for (int k : samples) {
+    const Iso3 X_SW = X_WS[k].inverse();
+    for (std::size_t j = 0; j < antagonist_W.nodeCount(); ++j) {
+      const Vec3 p_S = X_SW * antagonist_W.node(j);
+      if ((p_S - b.centre_S).norm() > b.radius_m + s.clearance_m) continue;
+      const SurfacePoint q = crown.closestByTree(p_S, reach_m);
+      if (!q.found() || q.signed_distance >= s.clearance_m) continue;
+      const double cos = std::max(std::abs(q.normal.dot(s.axis_S)), min_cos);
+      const double need = (s.clearance_m - q.signed_distance) / cos;
+      for (int v : crown_S.triangles[static_cast<std::size_t>(q.triangle)])
+        depth[static_cast<std::size_t>(v)] = std::max(depth[static_cast<std::size_t>(v)], need);
+    }
+  }
+}
 
 double sinkingToClear(const ContactSurface& antagonist_W, const Vec3& p_W, const Vec3& a_W,
                       double reach_m, const CarvingSettings& s) {
@@ -78,6 +94,7 @@ std::vector<double> carvingDepths(const TriMesh& crown_S, const ContactSurface& 
     }
     depth[i] = need;
   }
+  if (s.antagonist_nodes) antagonistNodeDepths(crown_S, antagonist_W, X_WS, samples, b, s, depth);
   return depth;
 }
 

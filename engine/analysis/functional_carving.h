@@ -15,6 +15,10 @@
 // it does. Against a flat antagonist face it lands there in one step; near a steep wall it takes
 // a few (a node 0.05 mm from a wall, 0.3 mm below a face, needs the 0.3 mm, not a slope's
 // estimate 0.05 mm / cos).
+// The antagonist's own nodes (a cusp tip between the crown's vertices) count too: a node j at gap
+// g_jk < c inside the crown's triangle T asks T's three vertices to sink by
+// (c - g_jk) / max(|n_T . a|, cos 60 deg), the depth above T's plane along a (walls steeper than
+// 60 degrees count as 60: they do not stand in the way of closing).
 // Vertices move independently, so a sunk vertex may let the antagonist between it and its
 // neighbours: the carving is repeated (passes) on the carved crown until no vertex falls short of
 // the clearance by more than the tolerance.
@@ -32,6 +36,7 @@
 #include <vector>
 
 #include "engine/collision/contact_surface.h"
+#include "engine/core/units.h"
 #include "engine/geometry/tri_mesh.h"
 
 namespace quern {
@@ -42,6 +47,8 @@ struct CarvingSettings {
   double min_height_m = 1e-3;   // carved vertices stay this far above the base (unit: m)
   double tolerance_m = 1e-6;    // a pass stops the carving when no vertex needs more (unit: m)
   int max_passes = 6;
+  // Also sink the triangles that the antagonist's nodes enter (off: the crown's vertices only).
+  bool antagonist_nodes = true;
 };
 
 struct CarvingResult {
@@ -58,6 +65,16 @@ struct CarvingResult {
   bool closed_solid = false;
   int flipped_triangles = 0;  // normal turned by more than 90 degrees
 };
+
+struct Bound {
+  Vec3 centre_S = Vec3::Zero();
+  double radius_m = 0;
+};
+inline constexpr double kSteepestWall_rad = 60 * units::kDegree;
+// Raises depth[v] for the crown's vertices under the antagonist's nodes inside the crown.
+void antagonistNodeDepths(const TriMesh& crown_S, const ContactSurface& antagonist_W,
+                          std::span<const Iso3> X_WS, std::span<const int> samples, const Bound& b,
+                          const CarvingSettings& s, std::vector<double>& depth);
 
 // How far a point p_W must sink along -a_W to clear the antagonist by c (s* above; unit: m).
 inline constexpr int kMaxMarchSteps = 200;

@@ -1,6 +1,7 @@
 // The quern command line: one function per subcommand.
 #pragma once
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -63,6 +64,8 @@ struct RehabOptions {
   std::string out_dir;
 };
 int rehabCommand(const RehabOptions& options);
+// A functional-crown study (engine/io/functional_crown_study.h), which rehabCommand hands over.
+int functionalCrownCommand(const std::string& study_file, const std::filesystem::path& out);
 
 struct GenerateOptions {
   std::string generator = "goat_jaw";

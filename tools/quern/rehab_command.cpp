@@ -14,6 +14,7 @@
 #include "engine/core/error.h"
 #include "engine/io/atomic_file.h"
 #include "engine/io/csv_writer.h"
+#include "engine/io/functional_crown_study.h"
 #include "engine/io/model_builder.h"
 #include "engine/io/run_recorder.h"
 #include "engine/io/study.h"
@@ -402,6 +403,10 @@ void printResults(const Context& c, const Outcome& o) {
 }  // namespace
 
 int rehabCommand(const RehabOptions& options) {
+  if (io::isFunctionalCrownStudy(options.study))
+    return functionalCrownCommand(options.study, options.out_dir.empty()
+                                                     ? fs::path("runs") / "functional_crown"
+                                                     : fs::path(options.out_dir));
   const io::RehabStudy study = io::loadRehabStudy(options.study);
   const fs::path out =
       options.out_dir.empty() ? fs::path("runs") / study.name : fs::path(options.out_dir);
