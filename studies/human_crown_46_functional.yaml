@@ -1,6 +1,6 @@
 # A crown on 46 carved free of interference along the motion: the functionally generated path
 # (fe-kinetics-of-chewing-cycles.txt, issue 12 section 5). The generic crown of
-# human_f1_crown_46_curve.yaml (0.11 mm proud of the natural dentition's rest) is carved by the
+# human_f1_crown_46_curve.yaml (built 0.61 mm proud of the natural dentition's rest) is carved by the
 # envelope its antagonists sweep along the TMJ seed's mastication curve, then checked along the
 # same motion (a kinematic run) and in F1's muscle clench against 36 (docs/motion.md).
 name: human_crown_46_functional

@@ -50,6 +50,7 @@ endforeach()
 target_sources(tools_quern_interrupt_test PRIVATE ${PROJECT_SOURCE_DIR}/tools/quern/interrupt.cpp)
 # The command-line tests run the quern binary.
 foreach(t tools_quern_quern_cli_test tools_quern_compare_command_test tools_quern_rehab_command_test
+          tools_quern_functional_crown_command_test
           tools_quern_sweep_command_test)
   add_dependencies(${t} quern)
 endforeach()
