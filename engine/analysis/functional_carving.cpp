@@ -55,7 +55,9 @@ void antagonistNodeDepths(const TriMesh& crown_S, const ContactSurface& antagoni
       if ((p_S - b.centre_S).norm() > b.radius_m + s.clearance_m) continue;
       const SurfacePoint q = crown.closestByTree(p_S, reach_m);
       if (!q.found() || q.signed_distance >= s.clearance_m) continue;
-      const double cos = std::max(std::abs(q.normal.dot(s.axis_S)), min_cos);
+      // Sinking a wall along the axis does not move it away from a node beside it.
+      const double cos = std::abs(q.normal.dot(s.axis_S));
+      if (cos < min_cos) continue;
       const double need = (s.clearance_m - q.signed_distance) / cos;
       for (int v : crown_S.triangles[static_cast<std::size_t>(q.triangle)])
         depth[static_cast<std::size_t>(v)] = std::max(depth[static_cast<std::size_t>(v)], need);

@@ -17,8 +17,9 @@
 // estimate 0.05 mm / cos).
 // The antagonist's own nodes (a cusp tip between the crown's vertices) count too: a node j at gap
 // g_jk < c inside the crown's triangle T asks T's three vertices to sink by
-// (c - g_jk) / max(|n_T . a|, cos 60 deg), the depth above T's plane along a (walls steeper than
-// 60 degrees count as 60: they do not stand in the way of closing).
+// (c - g_jk) / |n_T . a|, the depth above T's plane along a. Triangles steeper than 60 degrees
+// are left out: sinking a wall along the axis does not move it away from a node beside it (the
+// node would drag the wall down without end), and walls do not stand in the way of closing.
 // Vertices move independently, so a sunk vertex may let the antagonist between it and its
 // neighbours: the carving is repeated (passes) on the carved crown until no vertex falls short of
 // the clearance by more than the tolerance.

@@ -52,7 +52,7 @@ struct Case {
 TEST(FunctionalCarving, CarvesTheRaisedCrownByItsRiseWhereSweptAndNowhereElse) {
   Case c;
   // The vertices' own depths (exact against U's flat face). U's edge nodes entering the top's
-  // triangles sink those by the plane estimate, up to 22 um more at the band's edge (the next
+  // triangles sink those by the plane estimate, up to 13 um more at the band's edge (the next
   // test carves with them).
   c.settings.antagonist_nodes = false;
   const CarvingResult r = carveAlongMotion(c.crown, c.upper, c.X_WS, c.settings);
@@ -82,12 +82,10 @@ TEST(FunctionalCarving, CarvesTheRaisedCrownByItsRiseWhereSweptAndNowhereElse) {
   EXPECT_NEAR(r.max_removed_m, 0.3 * kMillimetre + kClearance_m, 2e-6);
 }
 
-// Disabled, a known defect: with the antagonist's nodes carving too, the top row at the z-walls
-// sinks to within a few um of the row below where U's edge nodes enter the wall triangles, and 4
-// wall triangles turn over (flipped_triangles 4). carveAlongMotion reports it and quern rehab
-// refuses such a mesh; the fix (sink no vertex below its wall neighbour, or carve the wall rows
-// with the top) is not done yet.
-TEST(FunctionalCarving, DISABLED_CarvedCrownIsAValidSolidFreeOfTheEnvelope) {
+// U's bottom nodes at z = +-3 mm lie on the crown's side walls: sinking the walls would not clear
+// them, so they must be left alone (they once dragged the wall rows down and turned 4 triangles
+// over).
+TEST(FunctionalCarving, CarvedCrownIsAValidSolidFreeOfTheEnvelope) {
   Case c;
   const CarvingResult r = carveAlongMotion(c.crown, c.upper, c.X_WS, c.settings);
   EXPECT_TRUE(r.closed_solid);
