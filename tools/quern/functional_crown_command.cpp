@@ -138,12 +138,17 @@ std::pair<double, double> clenchShares(const std::string& scenario_file, const s
 
 }  // namespace
 
+// The time of the deepest interference, null when there is none.
+nlohmann::json atOrNull(double t_s) {
+  return t_s < 0 ? nlohmann::json(nullptr) : nlohmann::json(t_s);
+}
+
 // The carving's summary: volume, where the most was removed, the mesh's validity.
 nlohmann::json carvingJson(const Carving& c) {
   const CarvingResult& r = c.result;
   nlohmann::json j = {{"samples", c.samples},
                       {"passes", r.passes},
-                      {"volume_removed_mm3", r.volume_removed_m3 * 1e9},
+                      {"volume_removed_mm3", r.volume_removed_m3 * units::kMm3PerM3},
                       {"max_removed_mm", r.max_removed_m * kMmPerM},
                       {"carved_vertices", r.carved_vertices},
                       {"vertices", r.carved_S.vertexCount()},
@@ -151,6 +156,11 @@ nlohmann::json carvingJson(const Carving& c) {
                       {"shortfall_mm", r.shortfall_m * kMmPerM},
                       {"closed_solid", r.closed_solid},
                       {"flipped_triangles", r.flipped_triangles}};
+  const std::vector<double> area_m2 = vertexAreas(c.crown_S);
+  double removed_area_m2 = 0;
+  for (std::size_t i = 0; i < area_m2.size(); ++i)
+    if (r.removed_m[i] > 0) removed_area_m2 += area_m2[i];
+  j["removed_area_mm2"] = removed_area_m2 * units::kMm2PerM2;
   if (r.max_vertex >= 0) {
     const Vec3& p = c.crown_S.vertices[static_cast<std::size_t>(r.max_vertex)];
     j["max_removed_at_mm"] = {p.x() * kMmPerM, p.y() * kMmPerM, p.z() * kMmPerM};
@@ -169,12 +179,12 @@ int functionalCrownCommand(const std::string& study_file, const fs::path& out) {
     throw std::runtime_error("the carved crown is not a valid solid (" +
                              std::to_string(r.flipped_triangles) + " flipped triangles)");
   const fs::path mesh = out / ("carved_" + study.tooth + ".stl");
-  io::saveMesh(mesh.string(), r.carved_S, 1e-3);
+  io::saveMesh(mesh.string(), r.carved_S, units::kMillimetre);
   writeRemovedVtk((out / ("carved_" + study.tooth + ".vtk")).string(), r);
   std::printf(
       "  %zu poses, %d passes: %.3f mm^3 removed, at most %.3f mm, from %d of %zu vertices\n",
-      c.samples, r.passes, r.volume_removed_m3 * 1e9, r.max_removed_m * kMmPerM, r.carved_vertices,
-      r.carved_S.vertexCount());
+      c.samples, r.passes, r.volume_removed_m3 * units::kMm3PerM3, r.max_removed_m * kMmPerM,
+      r.carved_vertices, r.carved_S.vertexCount());
   const std::string curve =
       writeCarvedScenario(out, "carved_motion", study.case_file, study.tooth, mesh);
   const std::string clench =
@@ -201,9 +211,9 @@ int functionalCrownCommand(const std::string& study_file, const fs::path& out) {
   j["carving"] = carvingJson(c);
   j["motion"] = {{"tolerance_mm", tol_mm},
                  {"generic_max_depth_mm", generic_depth.first},
-                 {"generic_at_s", generic_depth.second},
+                 {"generic_at_s", atOrNull(generic_depth.second)},
                  {"carved_max_depth_mm", carved_depth.first},
-                 {"carved_at_s", carved_depth.second},
+                 {"carved_at_s", atOrNull(carved_depth.second)},
                  {"passed", motion_ok}};
   const std::string contra = "T" + std::to_string(contralateralTooth(fdi));
   j["clench"] = {{"generic_share_pct", generic_share.first},
@@ -215,11 +225,17 @@ int functionalCrownCommand(const std::string& study_file, const fs::path& out) {
                  {"passed", clench_ok}};
   j["compare"] = "quern compare " + study.clench_file + " " + clench;
   io::writeFileAtomically((out / "functional_crown.json").string(), j.dump(2) + "\n");
+  auto depthText = [](std::pair<double, double> d) {
+    char text[64];
+    if (d.second < 0) return std::string("none");
+    std::snprintf(text, sizeof text, "%.4f mm at t = %.3f s", d.first, d.second);
+    return std::string(text);
+  };
   std::printf(
-      "Deepest interference of %s along the motion: generic %.4f mm (t = %.3f s), carved "
-      "%.4f mm (t = %.3f s; tolerance %.4f mm): %s\n",
-      study.tooth.c_str(), generic_depth.first, generic_depth.second, carved_depth.first,
-      carved_depth.second, tol_mm, motion_ok ? "passed" : "FAILED");
+      "Deepest interference of %s along the motion: generic %s, carved %s (tolerance %.4f "
+      "mm): %s\n",
+      study.tooth.c_str(), depthText(generic_depth).c_str(), depthText(carved_depth).c_str(),
+      tol_mm, motion_ok ? "passed" : "FAILED");
   std::printf(
       "Clench share of %s: generic %.2f %%, carved %.2f %% against %s's %.2f %% (%.0f %% of "
       "it; at least %.0f %%): %s\n",
