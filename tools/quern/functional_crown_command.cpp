@@ -3,6 +3,7 @@
 // write the carved mesh, the material removed per vertex and the scenarios of the carved case,
 // then check it along the motion (a kinematic run: its interference.csv) and in a clench (its
 // tooth shares against the contralateral tooth's).
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -34,6 +35,7 @@ struct Carving {
   CarvingResult result;
   TriMesh crown_S;
   std::size_t samples = 0;
+  double wall_s = 0;
 };
 
 // The crown and its antagonists in the parts' frame S (the scan's), and the motion's poses of S
@@ -62,7 +64,11 @@ Carving carve(const io::FunctionalCrownStudy& study) {
   cs.clearance_m = study.clearance_m;
   cs.min_height_m = study.min_height_m;
   const ContactSurface antagonist_W(std::move(antagonist), {});
-  return {carveAlongMotion(crown->mesh_W, antagonist_W, X_WS, cs), crown->mesh_W, X_WS.size()};
+  const auto start = std::chrono::steady_clock::now();
+  CarvingResult r = carveAlongMotion(crown->mesh_W, antagonist_W, X_WS, cs);
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return {std::move(r), crown->mesh_W, X_WS.size(), wall_s};
 }
 
 // Legacy ASCII VTK: the carved crown (mm) with removed_mm per vertex (ParaView, VisIt).
@@ -147,6 +153,7 @@ nlohmann::json atOrNull(double t_s) {
 nlohmann::json carvingJson(const Carving& c) {
   const CarvingResult& r = c.result;
   nlohmann::json j = {{"samples", c.samples},
+                      {"wall_s", c.wall_s},
                       {"passes", r.passes},
                       {"volume_removed_mm3", r.volume_removed_m3 * units::kMm3PerM3},
                       {"max_removed_mm", r.max_removed_m * kMmPerM},
