@@ -36,6 +36,7 @@ struct Carving {
   TriMesh crown_S;
   std::size_t samples = 0;
   double wall_s = 0;
+  Vec3 axis_S = Vec3::UnitZ();  // the occlusal direction it sank along
 };
 
 // The crown and its antagonists in the parts' frame S (the scan's), and the motion's poses of S
@@ -68,7 +69,7 @@ Carving carve(const io::FunctionalCrownStudy& study) {
   CarvingResult r = carveAlongMotion(crown->mesh_W, antagonist_W, X_WS, cs);
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return {std::move(r), crown->mesh_W, X_WS.size(), wall_s};
+  return {std::move(r), crown->mesh_W, X_WS.size(), wall_s, cs.axis_S};
 }
 
 // Legacy ASCII VTK: the carved crown (mm) with removed_mm per vertex (ParaView, VisIt).
@@ -154,6 +155,7 @@ nlohmann::json carvingJson(const Carving& c) {
   const CarvingResult& r = c.result;
   nlohmann::json j = {{"samples", c.samples},
                       {"wall_s", c.wall_s},
+                      {"occlusal_axis", {c.axis_S.x(), c.axis_S.y(), c.axis_S.z()}},
                       {"passes", r.passes},
                       {"volume_removed_mm3", r.volume_removed_m3 * units::kMm3PerM3},
                       {"max_removed_mm", r.max_removed_m * kMmPerM},

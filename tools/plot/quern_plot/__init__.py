@@ -21,6 +21,7 @@ with tools/plot on PYTHONPATH (`quern plot` sets it). Modules, in the order a ru
     muscles       with muscles.csv: muscle forces, joint and bite forces (the seed's Fig 9)
     times_table   the --times tables
     compare, sweep                   --compare and --sweep
+    functional_crown                 a functional-crown study folder: the material removed
     html, report  --report: one self-contained report.html, its tables naming their files
     cli           the command line
 

@@ -11,6 +11,7 @@ from .errors import RunFolderError, UsageError
 from .fig4 import fig4_contact_points
 from .fig5 import fig5_vertical_shares
 from .fig6 import fig6_forces_and_points
+from .functional_crown import fig_removed_material, is_functional_crown
 from .muscles import fig9_joint_and_bite_forces, fig_muscle_forces
 from .occlusal_map import fig_occlusal_map
 from .points import ALIASES, POINT_CHOICES, point_choice
@@ -103,6 +104,9 @@ def plot_run(run_dir, out_dir, point, times):
     """The single-run mode: figs 4-6, the occlusal map (with teeth.csv) and the --times tables."""
     if not os.path.isdir(run_dir):
         raise RunFolderError(f"{run_dir}: not a directory")
+    if is_functional_crown(run_dir):  # a study folder: its carved crown; its runs are in it
+        os.makedirs(out_dir, exist_ok=True)
+        return [fig_removed_material(run_dir, pyplot(), os.path.join(out_dir, "fig_removed_material.png"))]
     run = Run(run_dir, point=point)
     os.makedirs(out_dir, exist_ok=True)
     plt = pyplot()
