@@ -11,18 +11,18 @@
 //   r_i = max_k s*_ik,   s*_ik = min { s >= 0 : d(X_WS(t_k) (p_i - s a)) >= c },
 // the depth below the envelope measured along a, plus the clearance c. s* is found by marching
 // down the axis: d is 1-Lipschitz, so from a point with gap g < c the gap cannot reach c before
-// a step of c - g (sphere tracing, Hart 1996), and the march never passes the first point where
-// it does. Against a flat antagonist face it lands there in one step; near a steep wall it takes
-// a few (a node 0.05 mm from a wall, 0.3 mm below a face, needs the 0.3 mm, not a slope's
-// estimate 0.05 mm / cos).
-// The antagonist's own nodes (a cusp tip between the crown's vertices) count too: a node j at gap
-// g_jk < c inside the crown's triangle T asks T's three vertices to sink by
-// (c - g_jk) / |n_T . a|, the depth above T's plane along a. Triangles steeper than 60 degrees
-// are left out: sinking a wall along the axis does not move it away from a node beside it (the
-// node would drag the wall down without end), and walls do not stand in the way of closing.
-// Vertices move independently, so a sunk vertex may let the antagonist between it and its
-// neighbours: the carving is repeated (passes) on the carved crown until no vertex falls short of
-// the clearance by more than the tolerance.
+// a step of c - g (sphere tracing, Hart 1996), and the march (each step c - g plus half the
+// tolerance, so that it ends) passes the first point where it does by half the tolerance at most.
+// Against a flat antagonist face it lands there in one step; near a steep wall it takes a few (a
+// node 0.05 mm from a wall, 0.3 mm below a face, needs the 0.3 mm, not a slope's estimate 0.05 mm /
+// cos). The antagonist's own nodes (a cusp tip between the crown's vertices) count too: a node j at
+// gap g_jk < c inside the crown's triangle T asks T's three vertices to sink by (c - g_jk) / |n_T .
+// a|, the depth above T's plane along a. Triangles steeper than 60 degrees are left out: sinking a
+// wall along the axis does not move it away from a node beside it (the node would drag the wall
+// down without end), and walls do not stand in the way of closing. Vertices move independently, so
+// a sunk vertex may let the antagonist between it and its neighbours: the carving is repeated
+// (passes) on the carved crown until no vertex falls short of the clearance by more than the
+// tolerance.
 //
 // Why along the occlusal axis and not along each contact normal: the crown's occlusal table is a
 // height field over its footprint (engine/geometry/crown.h), and a common direction keeps it one:

@@ -15,6 +15,8 @@
 
 #include <string>
 
+#include "engine/analysis/functional_carving.h"
+
 namespace quern::io {
 
 struct FunctionalCrownStudy {
@@ -22,11 +24,11 @@ struct FunctionalCrownStudy {
   std::string name;
   std::string case_file;  // the motion-driven scenario with the uncarved crown
   std::string tooth;      // e.g. T46, on the lower jaw
-  double clearance_m = 20e-6;
-  double min_height_m = 1e-3;
-  double tolerance_m = 10e-6;
-  std::string clench_file;  // the same crown in a clench
-  double min_contralateral_share_pct = 50;
+  double clearance_m = CarvingSettings{}.clearance_m;    // (unit: m)
+  double min_height_m = CarvingSettings{}.min_height_m;  // (unit: m)
+  double tolerance_m = 10e-6;  // the check along the motion: the deepest interference (unit: m)
+  std::string clench_file;     // the same crown in a clench
+  double min_contralateral_share_pct = 50;  // of the contralateral tooth's clench share (unit: %)
 };
 
 // Whether a study file is of this kind (it has `carve`).
