@@ -6,7 +6,10 @@
 
 namespace quern {
 
-ContactKernel::ContactKernel(const Model& model) : model_(model) {
+ContactKernel::ContactKernel(const Model& model)
+    : model_(model),
+      X_LS_(model.surfaces.size(), Iso3::Identity()),
+      moved_(model.surfaces.size(), 0) {
   passes_.resize(model.pairs.size());
   motion_.resize(model.pairs.size());
   for (std::size_t i = 0; i < model.pairs.size(); ++i) {
@@ -15,25 +18,39 @@ ContactKernel::ContactKernel(const Model& model) : model_(model) {
   }
 }
 
-void ContactKernel::gatherCandidates(const JawKinematics& jaw) {
+bool ContactKernel::inFilter(const ContactPassModel& pass, int only_surface) {
+  return only_surface < 0 || pass.slave_surface == only_surface ||
+         pass.master_surface == only_surface;
+}
+
+void ContactKernel::gatherCandidates(const JawKinematics& jaw, int only_surface) {
   jaw_ = jaw;
-  const Iso3 X_LW = jaw.X_WL.inverse();
   const Vec3& p_com_W = jaw.X_WL.translation();
   for (std::size_t i = 0; i < model_.pairs.size(); ++i) {
     const ContactPairModel& pair = model_.pairs[i];
     for (std::size_t k = 0; k < pair.passes.size(); ++k) {
       const ContactPassModel& pass = pair.passes[k];
+      if (!inFilter(pass, only_surface)) continue;
       RelativeMotion& m = motion_[i][k];
+      // The lower surface's frame S in W: L itself, or a displaced mobile tooth's, whose small
+      // motion relative to L is quasi-static (it moves with the jaw's velocity).
+      const int lower = pass.slave_jaw == Jaw::kLower ? pass.slave_surface : pass.master_surface;
+      const bool moved = moved_[lower] != 0;
+      const Iso3 X_WS = moved ? Iso3(jaw.X_WL * X_LS_[lower]) : jaw.X_WL;
       if (pass.slave_jaw == Jaw::kLower) {
         // Lower nodes against upper facets: the master frame is W.
-        m.X_MS = jaw.X_WL;
+        m.X_MS = X_WS;
         m.w_MS_M = jaw.w_W;
         m.v_MSo_M = jaw.v_com_W - jaw.w_W.cross(p_com_W);
       } else {
-        // Upper nodes against lower facets: the master frame is L, and the world moves in it.
-        m.X_MS = X_LW;
-        m.w_MS_M = -(X_LW.linear() * jaw.w_W);
-        m.v_MSo_M = -(X_LW.linear() * jaw.v_com_W);
+        // Upper nodes against lower facets: the master frame is S, and the world moves in it
+        // (with the jaw's material point at S's origin).
+        const Iso3 X_SW = X_WS.inverse();
+        const Vec3 v_So_W =
+            moved ? Vec3(jaw.v_com_W + jaw.w_W.cross(X_WS.translation() - p_com_W)) : jaw.v_com_W;
+        m.X_MS = X_SW;
+        m.w_MS_M = -(X_SW.linear() * jaw.w_W);
+        m.v_MSo_M = -(X_SW.linear() * v_So_W);
       }
       quern::gatherCandidates(model_.surfaces[pass.slave_surface].surface,
                               model_.surfaces[pass.master_surface].surface, m.X_MS,
@@ -44,13 +61,14 @@ void ContactKernel::gatherCandidates(const JawKinematics& jaw) {
   gathered_ = true;
 }
 
-void ContactKernel::computeContactForces(const ContactEvaluation& evaluation) {
+void ContactKernel::computeContactForces(const ContactEvaluation& evaluation, int only_surface) {
   // Every chunk of every pass in one parallel loop: one fork and one join per step, and a
   // thread that runs while the other waits for a core takes the remaining chunks.
   tasks_.clear();
   std::size_t entries = 0;
   for (std::size_t i = 0; i < model_.pairs.size(); ++i)
     for (std::size_t k = 0; k < model_.pairs[i].passes.size(); ++k) {
+      if (!inFilter(model_.pairs[i].passes[k], only_surface)) continue;
       const int chunks = beginEvaluation(passes_[i][k], evaluation);
       passes_[i][k].history_X_MS[static_cast<int>(evaluation.to)] = motion_[i][k].X_MS;
       for (int c = 0; c < chunks; ++c)
@@ -64,7 +82,9 @@ void ContactKernel::computeContactForces(const ContactEvaluation& evaluation) {
     Task& task = tasks_[t];
     const ContactPairModel& pair = model_.pairs[task.pair];
     const ContactPassModel& pass = pair.passes[task.pass];
-    const Iso3 X_WM = pass.slave_jaw == Jaw::kLower ? Iso3::Identity() : jaw_.X_WL;
+    const Iso3 X_WM = pass.slave_jaw == Jaw::kLower ? Iso3::Identity()
+                      : moved_[pass.master_surface] ? Iso3(jaw_.X_WL * X_LS_[pass.master_surface])
+                                                    : jaw_.X_WL;
     task.searches = evaluateChunk(model_.surfaces[pass.slave_surface].surface,
                                   model_.surfaces[pass.master_surface].surface, pass, pair.law,
                                   motion_[task.pair][task.pass], X_WM, evaluation,

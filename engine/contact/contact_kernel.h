@@ -20,11 +20,19 @@ class ContactKernel {
  public:
   explicit ContactKernel(const Model& model);
 
-  // Rebuilds the candidate lists of the passes whose skin the jaw has moved through.
-  void gatherCandidates(const JawKinematics& jaw);
+  // Rebuilds the candidate lists of the passes whose skin the jaw has moved through; with
+  // only_surface >= 0, of that surface's passes alone.
+  void gatherCandidates(const JawKinematics& jaw, int only_surface = -1);
   // Evaluates every due candidate at the pose given to gatherCandidates. The passes' per-node
-  // results describe this pose only after a kPerNode evaluation.
-  void computeContactForces(const ContactEvaluation& evaluation);
+  // results describe this pose only after a kPerNode evaluation. With only_surface >= 0 only
+  // that surface's passes are evaluated, and the wrench and tangent are theirs alone.
+  void computeContactForces(const ContactEvaluation& evaluation, int only_surface = -1);
+  // A lower surface's pose in L (a mobile tooth displaced on its PDL, mobile_tooth_model.h);
+  // identity unless set. Takes effect at the next gatherCandidates.
+  void setSurfacePose(int surface, const Iso3& X_LS) {
+    X_LS_[surface] = X_LS;
+    moved_[surface] = 1;
+  }
   void computeContactForces(ContactDetail detail = ContactDetail::kPerNode) {
     computeContactForces(ContactEvaluation{detail});
   }
@@ -52,6 +60,9 @@ class ContactKernel {
   JawKinematics jaw_;
   std::vector<std::vector<ContactPassState>> passes_;
   std::vector<std::vector<RelativeMotion>> motion_;
+  std::vector<Iso3> X_LS_;   // per surface: its pose in L (identity: fixed to the jaw)
+  std::vector<char> moved_;  // per surface: X_LS_ was set (else L's own expressions, bit for bit)
+  static bool inFilter(const ContactPassModel& pass, int only_surface);
   struct Task {
     int pair, pass, chunk;
     PassCounters searches;

@@ -8,9 +8,11 @@ namespace quern {
 
 Wrench ContactElement::evaluate(const JawState& s, WrenchJacobian* J) {
   kernel_.gatherCandidates(s);
+  if (teeth_) teeth_->solve(kernel_, s, base_);
   kernel_.computeContactForces(
       {ContactDetail::kSumsOnly, J != nullptr, base_, FrictionHistory::kTrial});
   if (J) *J = kernel_.jacobian();
+  if (J && teeth_) teeth_->condense(*J);
   return {kernel_.force_W(), kernel_.torque_W()};
 }
 
@@ -125,9 +127,9 @@ class GuideElement : public ForceElement {
 }  // namespace
 
 ForceSum modelForces(const Model& model, ContactKernel& kernel, double clench_ramp_end_s,
-                     ActivationTrack* activations) {
+                     ActivationTrack* activations, MobileTeeth* teeth) {
   ForceSum sum;
-  sum.add(std::make_unique<ContactElement>(kernel));
+  sum.add(std::make_unique<ContactElement>(kernel, teeth));
   for (const ClenchSpring& s : model.springs)
     sum.add(std::make_unique<SpringElement>(s, clench_ramp_end_s));
   for (const PointLoad& l : model.loads) sum.add(std::make_unique<PointLoadElement>(l));

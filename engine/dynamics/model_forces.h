@@ -18,6 +18,7 @@
 
 #include "engine/dynamics/activation_track.h"
 #include "engine/dynamics/force_element.h"
+#include "engine/dynamics/mobile_teeth.h"
 #include "engine/model/model.h"
 
 namespace quern {
@@ -26,7 +27,10 @@ namespace quern {
 // anchors, wrench sums only.
 class ContactElement : public ForceElement {
  public:
-  explicit ContactElement(ContactKernel& kernel) : kernel_(kernel) {}
+  // With teeth: each mobile tooth settled on its PDL before the kernel's evaluation, and the
+  // Jacobian with the teeth condensed out (mobile_teeth.h).
+  explicit ContactElement(ContactKernel& kernel, MobileTeeth* teeth = nullptr)
+      : kernel_(kernel), teeth_(teeth) {}
   Wrench evaluate(const JawState& s, WrenchJacobian* J) override;
   void keepStage() override;
   void accept() override;
@@ -34,6 +38,7 @@ class ContactElement : public ForceElement {
 
  private:
   ContactKernel& kernel_;
+  MobileTeeth* teeth_;
   FrictionHistory base_ = FrictionHistory::kAccepted;
 };
 
@@ -42,8 +47,9 @@ class ContactElement : public ForceElement {
 double clenchScale(double ramp_end_s, double t_s);
 
 // Every force element of the model; clench_ramp_end_s as for clenchScale; the muscles at the
-// activations of `activations` at each trial state's time, when the model has muscles.
+// activations of `activations` at each trial state's time, when the model has muscles; the
+// contact with `teeth` settled, when the model has mobile teeth.
 ForceSum modelForces(const Model& model, ContactKernel& kernel, double clench_ramp_end_s,
-                     ActivationTrack* activations = nullptr);
+                     ActivationTrack* activations = nullptr, MobileTeeth* teeth = nullptr);
 
 }  // namespace quern

@@ -29,7 +29,8 @@ Simulation::Simulation(const Model& model, StepObserver* observer)
                 model.motion.mode == MotionModel::Mode::kKinematic),
       body_(model.lower_body),
       observer_(observer),
-      contact_(model) {
+      contact_(model),
+      teeth_(model) {
   forces_.spring_F_W.resize(model.springs.size());
   forces_.load_F_W.resize(model.loads.size());
   if (model.musculature) {
@@ -63,7 +64,8 @@ Simulation::Simulation(const Model& model, StepObserver* observer)
     if (in.quasi_static.ramp_clench)
       clench_ramp_end_s_ = model.phases.empty() ? in.duration_s : model.phases.front().end_s;
   }
-  elements_ = modelForces(model, contact_, clench_ramp_end_s_, activation_track_.get());
+  elements_ = modelForces(model, contact_, clench_ramp_end_s_, activation_track_.get(),
+                          teeth_.empty() ? nullptr : &teeth_);
   stops_ = quern::stopTimes(model);
 }
 
@@ -89,6 +91,7 @@ double Simulation::clenchScale() const {
 void Simulation::step() {
   driveMotion();
   gatherCandidates();
+  settleTeeth();
   computeContactForces();
   updateBoluses();
   applySprings();
@@ -103,6 +106,7 @@ void Simulation::step() {
 void Simulation::finish() {
   driveMotion();
   gatherCandidates();
+  settleTeeth();
   computeContactForces();
   updateBoluses();
   applySprings();
@@ -118,10 +122,21 @@ void Simulation::driveMotion() {
   body_.setState(target.X_WL, target.v_W, target.w_W);
 }
 
+// The implicit integrators' last evaluation was at the accepted state: its sums stand unless the
+// observer wants this step's per-node records.
+bool Simulation::contactStands() const {
+  return contact_current_ && observer_ && !outputStep();
+}
+
 void Simulation::gatherCandidates() {
-  // The implicit integrators' last evaluation was at the accepted state: its sums stand.
-  if (contact_current_ && observer_ && !outputStep()) return;
+  if (contactStands()) return;
   contact_.gatherCandidates({X_WL(), linearVelocity_W(), angularVelocity_W()});
+}
+
+void Simulation::settleTeeth() {
+  if (teeth_.empty() || contactStands()) return;
+  teeth_.solve(contact_, {X_WL(), linearVelocity_W(), angularVelocity_W()},
+               FrictionHistory::kAccepted);
 }
 
 void Simulation::computeContactForces() {

@@ -4,6 +4,7 @@
 //   driveMotion()           kinematic mode: the jaw put at the motion's pose
 //                           (engine/model/motion_model.h)
 //   gatherCandidates()      rebuild the contact candidate lists if the jaw moved by the skin
+//   settleTeeth()           each mobile tooth in equilibrium on its PDL (mobile_teeth.h)
 //   computeContactForces()  exact node-to-facet penalty contact with offsets and friction
 //   updateBoluses()         latch each bolus' capture and crushing
 //   applySprings()          pre-strained clench springs
@@ -28,6 +29,7 @@
 #include "engine/contact/contact_kernel.h"
 #include "engine/dynamics/activation_track.h"
 #include "engine/dynamics/implicit_integrator.h"
+#include "engine/dynamics/mobile_teeth.h"
 #include "engine/dynamics/musculature.h"
 #include "engine/dynamics/quasi_static_solver.h"
 #include "engine/dynamics/rigid_body.h"
@@ -111,11 +113,15 @@ class Simulation {
   const std::vector<MuscleOutput>& muscleOutputs() const { return muscle_out_; }
   // Per bolus of model().boluses.
   const std::vector<BolusState>& boluses() const { return bolus_; }
+  // The deflections of model().mobile_teeth on their PDL.
+  const MobileTeeth& mobileTeeth() const { return teeth_; }
 
  private:
   void driveMotion();
   void gatherCandidates();
+  void settleTeeth();
   void computeContactForces();
+  bool contactStands() const;  // the last evaluation at the accepted state serves this step
   void updateBoluses();
   void applySprings();
   void applyMuscles();
@@ -135,6 +141,7 @@ class Simulation {
   RigidBody body_;
   StepObserver* observer_;
   ContactKernel contact_;
+  MobileTeeth teeth_;
   AppliedForces forces_;
   std::unique_ptr<ActivationTrack> activation_track_;
   std::vector<double> activation_;  // at time_s()

@@ -14,6 +14,11 @@ namespace quern {
 // occlusal direction of a lower tooth). Needs at least two distinct points.
 Vec3 longAxis(const std::vector<Vec3>& points, const Vec3& toward);
 
+// The principal axis of `points` nearest in direction to `toward`, signed along it. A molar crown
+// is wider mesiodistally than it is tall, so its first principal axis lies along the arch; the
+// principal axis nearest the occlusal direction is then its root's.
+Vec3 principalAxisNearest(const std::vector<Vec3>& points, const Vec3& toward);
+
 // The normalised mean of unit axes, each signed along `toward` first.
 Vec3 meanAxis(const std::vector<Vec3>& axes, const Vec3& toward);
 

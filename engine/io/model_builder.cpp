@@ -8,6 +8,7 @@
 #include "engine/core/error.h"
 #include "engine/io/geometry_edits.h"
 #include "engine/io/model_bite_plate.h"
+#include "engine/io/model_mobile_teeth.h"
 #include "engine/io/model_muscles.h"
 #include "engine/io/motion_builder.h"
 #include "engine/io/part_sources.h"
@@ -36,6 +37,7 @@ int labelId(Model& model, const std::string& label) {
 struct PairPlan {
   std::vector<PairSettings> pairs;
   std::vector<std::string> taken_by;  // parallel to the parts
+  std::vector<std::string> mobile;    // mobile teeth's labels: each a lower surface of its own
 };
 
 // Lower jaw mass properties and body frame (centre of mass, principal axes).
@@ -91,8 +93,12 @@ void assignLabels(const PartSet& parts, const PairPlan& plan, Model& model) {
 
 // One side of a pair: the union of the jaw's parts whose labels match (a part serves one pair),
 // with the regions' offsets, in W (upper) or L (lower). Returns its index in model.surfaces.
+// `only` (a mobile tooth's label) takes that lower part alone; otherwise the mobile teeth are left
+// out of a lower side (not of a bolus pair's, whose parts are shared). With allow_empty a side
+// without parts gives -1 instead of an error.
 int assembleSurface(const Scenario& s, const PairSettings& ps, Jaw jaw, const PartSet& parts,
-                    PairPlan& plan, Model& model) {
+                    PairPlan& plan, Model& model, const std::string& only = "",
+                    bool allow_empty = false) {
   TriMesh mesh;
   std::vector<int> node_label, triangle_label;
   std::vector<std::string> names;
@@ -101,6 +107,10 @@ int assembleSurface(const Scenario& s, const PairSettings& ps, Jaw jaw, const Pa
   for (std::size_t i = 0; i < parts.parts.size(); ++i) {
     const Part& p = parts.parts[i];
     if (p.jaw != jaw || !matches(jaw == Jaw::kUpper ? ps.upper : ps.lower, p.region)) continue;
+    if (jaw == Jaw::kLower && !ps.shares_parts &&
+        (only.empty() ? std::count(plan.mobile.begin(), plan.mobile.end(), p.region) > 0
+                      : p.region != only))
+      continue;
     if (!plan.taken_by[i].empty() && !ps.shares_parts)
       throw InputError(ps.written.file, "contact.pairs", ps.written.line,
                        "part '" + p.name + "' would serve both pairs '" + plan.taken_by[i] +
@@ -117,6 +127,7 @@ int assembleSurface(const Scenario& s, const PairSettings& ps, Jaw jaw, const Pa
     if (!p.closed) max_depth = std::min(max_depth, p.max_depth_m);
     names.push_back(p.name);
   }
+  if (mesh.triangles.empty() && allow_empty) return -1;
   if (mesh.triangles.empty())
     throw InputError(ps.written.file, "contact.pairs", ps.written.line,
                      "pair '" + ps.name + "' has no part on the " + jawName(jaw) + " jaw");
@@ -128,24 +139,44 @@ int assembleSurface(const Scenario& s, const PairSettings& ps, Jaw jaw, const Pa
   return static_cast<int>(model.surfaces.size()) - 1;
 }
 
-// Each pair's two surfaces, its law and its passes (two-way: both sides' nodes).
+// A pair's passes between its two surfaces (two-way: both sides' nodes), and the pair.
+void addPair(const PairSettings& ps, ContactPairModel pair, Model& model) {
+  const int index = static_cast<int>(model.pairs.size());
+  const double share = ps.mode == ContactMode::kTwoWay ? 0.5 : 1.0;
+  if (ps.mode != ContactMode::kUpperNodes)
+    pair.passes.push_back({pair.lower_surface, pair.upper_surface, Jaw::kLower, index, share});
+  if (ps.mode != ContactMode::kLowerNodes)
+    pair.passes.push_back({pair.upper_surface, pair.lower_surface, Jaw::kUpper, index, share});
+  model.pairs.push_back(pair);
+}
+
+// Each pair's two surfaces, its law and its passes; a mobile tooth the pair takes gets a pair of
+// its own against the same upper surface, named pair.tooth (teeth.T46).
 void assemblePairs(const Scenario& s, const PartSet& parts, PairPlan& plan, Model& model) {
   for (const PairSettings& ps : plan.pairs) {
     ContactPairModel pair;
     pair.name = ps.name;
     pair.law = ps.law;
     pair.upper_surface = assembleSurface(s, ps, Jaw::kUpper, parts, plan, model);
-    pair.lower_surface = assembleSurface(s, ps, Jaw::kLower, parts, plan, model);
-    const int index = static_cast<int>(model.pairs.size());
-    const double share = ps.mode == ContactMode::kTwoWay ? 0.5 : 1.0;
-    if (ps.mode != ContactMode::kUpperNodes)
-      pair.passes.push_back({pair.lower_surface, pair.upper_surface, Jaw::kLower, index, share});
-    if (ps.mode != ContactMode::kLowerNodes)
-      pair.passes.push_back({pair.upper_surface, pair.lower_surface, Jaw::kUpper, index, share});
+    std::vector<std::string> teeth;
+    if (!ps.shares_parts)
+      for (const std::string& label : plan.mobile)
+        if (matches(ps.lower, label)) teeth.push_back(label);
+    pair.lower_surface =
+        assembleSurface(s, ps, Jaw::kLower, parts, plan, model, "", !teeth.empty());
     if (ps.shares_parts)  // the bolus pair (model_muscles.h)
-      model.boluses.push_back(
-          {"bolus", index, ps.law.penalty.foundation, s.bolus.upper_tooth, s.bolus.lower_tooth});
-    model.pairs.push_back(pair);
+      model.boluses.push_back({"bolus", static_cast<int>(model.pairs.size()),
+                               ps.law.penalty.foundation, s.bolus.upper_tooth,
+                               s.bolus.lower_tooth});
+    if (pair.lower_surface >= 0) addPair(ps, pair, model);
+    for (const std::string& label : teeth) {
+      ContactPairModel own = pair;
+      own.name = ps.name + "." + label;
+      own.lower_surface = assembleSurface(s, ps, Jaw::kLower, parts, plan, model, label);
+      model.mobile_teeth.push_back(
+          mobileToothModel(s, parts, label, own.lower_surface, model.X_LW0));
+      addPair(ps, own, model);
+    }
   }
   for (const RegionSettings& r : s.regions)
     if (std::find(model.labels.begin(), model.labels.end(), r.name) == model.labels.end())
@@ -340,7 +371,8 @@ BuiltModel buildModel(const Scenario& s) {
   addBolusPart(s, out.parts, s.clench_axis_W);
   addBitePlatePart(s, out.parts);
   placeLowerBody(s, out);
-  PairPlan plan{effectivePairs(s, out.parts), std::vector<std::string>(out.parts.parts.size())};
+  PairPlan plan{effectivePairs(s, out.parts), std::vector<std::string>(out.parts.parts.size()),
+                mobileToothLabels(s, out.parts, out.warnings)};
   if (s.bite_plate.present) plan.pairs.push_back(bitePlatePair(s));
   assignLabels(out.parts, plan, out.model);
   assemblePairs(s, out.parts, plan, out.model);

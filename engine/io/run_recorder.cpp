@@ -210,10 +210,22 @@ RunRecorder::RunRecorder(const BuiltModel& built, const Scenario& scenario,
   bool has_teeth = false;
   for (const RegionModel& r : model.regions) has_teeth |= toothNumber(r.name).has_value();
   if (has_teeth) {
-    teeth_ = std::make_unique<CsvWriter>(
-        in_dir("teeth.csv"), std::vector<std::string>{"time_s", "tooth_fdi", "jaw", "Fx_N", "Fy_N",
-                                                      "Fz_N", "F_N", "share_pct", "contact_nodes",
-                                                      "contact_area_mm2", "peak_pressure_MPa"});
+    std::vector<std::string> columns{"time_s",
+                                     "tooth_fdi",
+                                     "jaw",
+                                     "Fx_N",
+                                     "Fy_N",
+                                     "Fz_N",
+                                     "F_N",
+                                     "share_pct",
+                                     "contact_nodes",
+                                     "contact_area_mm2",
+                                     "peak_pressure_MPa"};
+    // Mobile teeth (dynamics/mobile_teeth.h): the deflection on the PDL, empty for a rigid tooth.
+    if (!model.mobile_teeth.empty())
+      columns.insert(columns.end(),
+                     {"intrusion_um", "tipping_mrad", "tipping_a_mrad", "tipping_b_mrad"});
+    teeth_ = std::make_unique<CsvWriter>(in_dir("teeth.csv"), columns);
     occlusion_ = std::make_unique<CsvWriter>(
         in_dir("occlusion.csv"),
         std::vector<std::string>{"time_s", "jaw", "bite_N", "left_pct", "right_pct", "anterior_pct",
@@ -332,6 +344,22 @@ void RunRecorder::writeResultants(const Simulation& sim, const std::vector<Regio
   resultants_->flush();
 }
 
+namespace {
+
+// The tooth's deflection on its PDL (intrusion, |tipping| and its components), empty if rigid.
+void addToothDeflection(const Simulation& sim, int fdi, CsvWriter& w) {
+  const std::vector<MobileToothModel>& teeth = sim.model().mobile_teeth;
+  for (std::size_t i = 0; i < teeth.size(); ++i) {
+    if (teeth[i].fdi != fdi) continue;
+    const Vec3& q = sim.mobileTeeth().q(i);
+    w.add(q.x() * 1e6).add(q.tail<2>().norm() * 1e3).add(q.y() * 1e3).add(q.z() * 1e3);
+    return;
+  }
+  for (int k = 0; k < 4; ++k) w.add(std::optional<double>());
+}
+
+}  // namespace
+
 void RunRecorder::writeTeeth(const Simulation& sim, const OcclusionReport& occlusion,
                              const std::vector<RegionResult>& regions) {
   const double t = sim.time_s();
@@ -342,6 +370,7 @@ void RunRecorder::writeTeeth(const Simulation& sim, const OcclusionReport& occlu
     for (int k = 0; k < 3; ++k) teeth_->add(r.axis.F[k]);
     teeth_->add(r.axis.F.norm()).add(tooth.share_pct).add(r.contact_nodes);
     teeth_->add(r.area_m2 * kMm2PerM2).add(peak_Pa[std::size_t(&r - regions.data())] * kMPaPerPa);
+    if (!sim.model().mobile_teeth.empty()) addToothDeflection(sim, tooth.fdi, *teeth_);
     teeth_->endRow();
   }
   teeth_->flush();
@@ -510,6 +539,16 @@ void RunRecorder::writeSummary(const Simulation& sim, const RunStats& stats,
         guidanceChangesJson(findings_.guidanceChanges(), model.integrator.duration_s);
   }
   if (model.motion.active()) j["motion"] = motion_->json(model, left_W_);
+  if (!model.mobile_teeth.empty()) {
+    nlohmann::json teeth = nlohmann::json::object();
+    for (std::size_t i = 0; i < model.mobile_teeth.size(); ++i) {
+      const Vec3& q = sim.mobileTeeth().q(i);
+      teeth[model.mobile_teeth[i].region] = {{"intrusion_um", q.x() * 1e6},
+                                             {"tipping_mrad", q.tail<2>().norm() * 1e3}};
+    }
+    j["mobile_teeth"] = {{"at_end", teeth},
+                         {"unconverged_solves", sim.mobileTeeth().unconvergedSolves()}};
+  }
   j["warnings"] = warnings_;
   const std::string status = !failure.empty()            ? "failed"
                              : !stats.stopped_by.empty() ? "stopped"

@@ -63,6 +63,7 @@ void applyFile(YamlMap& root, Scenario& s, const std::string& dir) {
   readExcitation(root, s, dir);
   readBolus(root, s);
   readBitePlate(root, s);
+  readTeeth(root, s);
   readMotion(root, s, dir);
   root.rejectUnknown();
 }

@@ -27,6 +27,7 @@
 #include "engine/model/contact_law.h"
 #include "engine/model/integrator_settings.h"
 #include "engine/model/load_law.h"
+#include "engine/model/pdl_settings.h"
 
 namespace quern::io {
 
@@ -209,6 +210,15 @@ struct EditSettings {
   int line = -1;
 };
 
+// Lower teeth on their periodontal ligament (dynamics/mobile_tooth.h); none by default.
+struct TeethSettings {
+  std::vector<int> mobile;  // FDI numbers (31-38, 41-48)
+  bool all_mobile = false;  // every natural lower tooth present
+  PdlSettings pdl;          // material and thickness; each tooth's root by its type (tooth_roots.h)
+  WrittenAt at;             // the `teeth` key
+  bool any() const { return all_mobile || !mobile.empty(); }
+};
+
 struct TimeSettings {
   double duration_s = IntegratorSettings{}.duration_s;
   IntegratorKind integrator = IntegratorSettings{}.kind;  // io/read_integrator.h
@@ -262,6 +272,7 @@ struct Scenario {
   std::vector<ExcitationSettings> excitations;  // in order: a later one overrides an earlier
   BolusSettings bolus;
   BitePlateSettings bite_plate;          // an orthodontic bite plate (bite_plate_settings.h)
+  TeethSettings teeth;                   // mobile teeth
   std::optional<MotionSettings> motion;  // the jaw driven by a motion instead of forces
 };
 

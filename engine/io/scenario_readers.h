@@ -55,6 +55,9 @@ void readExcitation(YamlMap& root, Scenario& s, const std::string& dir);  // exc
 void readBolus(YamlMap& root, Scenario& s);      // bolus
 void readBitePlate(YamlMap& root, Scenario& s);  // bite_plate (scenario_bite_plate.cpp)
 
+// scenario_teeth.cpp: the lower teeth that move on their PDL, and the PDL's material.
+void readTeeth(YamlMap& root, Scenario& s);  // teeth
+
 // scenario_edits.cpp: the changes a derived case makes to its base's geometry.
 void readEdits(YamlMap& root, Scenario& s, const std::string& dir);  // edits
 

@@ -16,6 +16,7 @@
 #include "engine/model/clench_spring.h"
 #include "engine/model/contact_pair.h"
 #include "engine/model/integrator_settings.h"
+#include "engine/model/mobile_tooth_model.h"
 #include "engine/model/motion_model.h"
 #include "engine/model/named_node.h"
 #include "engine/model/phase.h"
@@ -42,6 +43,7 @@ struct Model {
   std::vector<NamedNode> nodes;  // auxiliary nodes on the lower jaw (NC, NR, NL, ...)
   std::shared_ptr<const Musculature> musculature;  // none: a run without muscles
   std::vector<BolusModel> boluses;
+  std::vector<MobileToothModel> mobile_teeth;  // lower teeth on their PDL (none: all rigid)
   IntegratorSettings integrator;
   std::vector<Phase> phases;
   Vec3 vertical_W = Vec3::UnitY();  // the direction of the "vertical" shares (clench axis)
