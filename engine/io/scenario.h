@@ -215,7 +215,7 @@ struct TeethSettings {
   std::vector<int> mobile;  // FDI numbers (31-38, 41-48)
   bool all_mobile = false;  // every natural lower tooth present
   PdlSettings pdl;          // material and thickness; each tooth's root by its type (tooth_roots.h)
-  WrittenAt at;             // the `teeth` key
+  WrittenAt at;             // teeth.mobile (where the listed teeth were written)
   bool any() const { return all_mobile || !mobile.empty(); }
 };
 

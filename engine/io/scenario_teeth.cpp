@@ -9,7 +9,8 @@ void readTeeth(YamlMap& root, Scenario& s) {
   auto t = root.map("teeth");
   if (!t) return;
   TeethSettings out = s.teeth;
-  out.at = {s.file, t->line()};
+  // Where teeth.mobile was written: the model builder's errors about the listed teeth name it.
+  out.at = {s.file, t->has("mobile") ? t->lineOf("mobile") : t->line()};
   if (auto node = t->node("mobile")) {
     out.mobile.clear();
     out.all_mobile = node->IsScalar() && node->as<std::string>() == "all";
