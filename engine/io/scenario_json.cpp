@@ -230,6 +230,13 @@ nlohmann::json toJson(const Scenario& s) {
   addMuscleJson(s, j);
   addMotionJson(s, j);
   addBitePlateJson(s, j);
+  if (s.teeth.any())  // mobile teeth, in the key's own form (scenario_teeth.cpp)
+    j["teeth"] = {
+        {"mobile", s.teeth.all_mobile ? nlohmann::json("all") : nlohmann::json(s.teeth.mobile)},
+        {"pdl",
+         {{"ogden_mu_Pa", s.teeth.pdl.ogden_mu_Pa},
+          {"ogden_alpha", s.teeth.pdl.ogden_alpha},
+          {"thickness_um", s.teeth.pdl.thickness_m * 1e6}}}};
   j["output"] = {{"vtk_frames", s.output.vtk_frames}};
   return j;
 }

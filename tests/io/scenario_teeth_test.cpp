@@ -2,7 +2,10 @@
 // that name the file, the key and the line.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include "engine/io/scenario.h"
+#include "engine/io/scenario_json.h"
 #include "tests/support/expect_error.h"
 #include "tests/support/temp_dir.h"
 
@@ -32,6 +35,23 @@ TEST(ScenarioTeeth, KeysAreReadInSi) {
   EXPECT_DOUBLE_EQ(t.pdl.thickness_m, 200e-6);
   EXPECT_EQ(t.at.line, 2);  // teeth.mobile's, for the model builder's errors
   EXPECT_TRUE(loadScenario(dir.write("b.yaml", "teeth: {mobile: all}\n")).teeth.all_mobile);
+}
+
+TEST(ScenarioTeeth, TheEffectiveScenarioReadsBackAsTheKey) {
+  // summary.json's scenario holds `teeth` in the key's own form: read back, the same settings.
+  TempDir dir;
+  const Scenario s = loadScenario(dir.write(
+      "a.yaml", "teeth: {mobile: [46, 35], pdl: {ogden_alpha: 200, thickness_um: 200}}\n"));
+  Scenario back = loadScenario(dir.write("b.yaml", "name: b\n"));
+  ASSERT_FALSE(back.teeth.any());
+  const nlohmann::json j = toJson(s);
+  applyScenarioKeys(back, YAML::Load(nlohmann::json{{"teeth", j.at("teeth")}}.dump()), "<json>",
+                    dir.file(""));
+  EXPECT_EQ(back.teeth.mobile, s.teeth.mobile);
+  EXPECT_DOUBLE_EQ(back.teeth.pdl.ogden_alpha, 200.0);
+  EXPECT_DOUBLE_EQ(back.teeth.pdl.thickness_m, s.teeth.pdl.thickness_m);
+  EXPECT_DOUBLE_EQ(back.teeth.pdl.ogden_mu_Pa, s.teeth.pdl.ogden_mu_Pa);
+  EXPECT_FALSE(toJson(loadScenario(dir.file("b.yaml"))).contains("teeth"));  // off: no key
 }
 
 TEST(ScenarioTeeth, ErrorsNameFileKeyAndLine) {
