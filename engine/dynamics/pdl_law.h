@@ -8,6 +8,7 @@
 // Geometry: the root as a cylinder of length L and radius r = A / (2 pi L) in its socket, A the
 // tooth's root surface area; the apex is neglected. Defaults: a lower first molar, A = 431 mm^2
 // (Jepsen 1963, Acta Odontol Scand 21:35), L = 14.4 mm (Dunlap & Gher 1985, J Periodontol 56:234).
+// Every lower tooth type's A and L: tooth_roots.h (Jepsen's areas, Wheeler's root lengths).
 //
 // Simple shear. A wall moved by u along the layer shears it by gamma = u / h. For the Ogden
 // material in simple shear (stretches lambda = e^b, 1/lambda, 1 with b = asinh(gamma / 2))
