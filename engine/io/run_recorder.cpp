@@ -550,6 +550,10 @@ void RunRecorder::writeSummary(const Simulation& sim, const RunStats& stats,
                          {"unconverged_solves", sim.mobileTeeth().unconvergedSolves()}};
   }
   j["warnings"] = warnings_;
+  if (!model.mobile_teeth.empty() && sim.mobileTeeth().unconvergedSolves() > 0)
+    j["warnings"].push_back(std::to_string(sim.mobileTeeth().unconvergedSolves()) +
+                            " mobile-tooth solves ended at the iteration limit, their deflection "
+                            "kept (mobile_teeth.unconverged_solves)");
   const std::string status = !failure.empty()            ? "failed"
                              : !stats.stopped_by.empty() ? "stopped"
                              : sim.done()                ? "completed"

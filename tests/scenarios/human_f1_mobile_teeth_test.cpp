@@ -7,6 +7,7 @@
 
 #include <fstream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 
@@ -77,6 +78,10 @@ TEST_F(HumanF1MobileTeeth, EachLoadedToothIntrudesAsItsPdlCarriesItsLoad) {
     RecordProperty("T" + std::to_string(fdi) + "_intrusion_um", std::to_string(delta * 1e6));
   }
   EXPECT_GE(loaded, 8);
+  // Every tooth solve of the run converged (to 1e-6 N and 1e-9 N m, mobile_tooth.h).
+  const nlohmann::json summary =
+      nlohmann::json::parse(bytes(run("mobile_1").dir + "/summary.json"));
+  EXPECT_EQ(summary.at("mobile_teeth").at("unconverged_solves").get<long>(), 0);
 }
 
 TEST_F(HumanF1MobileTeeth, IntrudingPosteriorTeethShiftTheBiteForward) {
