@@ -43,6 +43,9 @@ class HumanF1MobileTeeth : public ::testing::Test {
     runs_["rigid"] = testing::runScenarioFile(rigid, dir_->file("rigid"));
     runs_["mobile_1"] = testing::runScenarioFile(mobile, dir_->file("mobile_1"), 1);
     runs_["mobile_2"] = testing::runScenarioFile(mobile, dir_->file("mobile_2"), 2);
+    io::Scenario explicit_run = io::loadScenario(mobile);
+    explicit_run.time.integrator = IntegratorKind::kExplicit;  // the base's dt_s: 20 us
+    runs_["explicit"] = testing::runScenario(explicit_run, dir_->file("explicit"));
     // The key given with no tooth: mobility off.
     io::Scenario off = io::loadScenario(rigid);
     io::applyScenarioKeys(off, YAML::Load("teeth: {mobile: []}"), "<test>", sourcePath("."));
@@ -118,6 +121,23 @@ TEST_F(HumanF1MobileTeeth, ClenchingJawIsInEquilibriumOnceTheLoadIsHeld) {
     EXPECT_LE((F_m + F_c).norm(), 0.01 * F_m.norm()) << "t = " << row.at("time_s");
   }
   EXPECT_GT(held, 40);
+}
+
+double intrusionAtEnd_um(const RunResult& r, const std::string& tooth) {
+  const nlohmann::json summary = nlohmann::json::parse(bytes(r.dir + "/summary.json"));
+  return summary.at("mobile_teeth").at("at_end").at(tooth).at("intrusion_um").get<double>();
+}
+
+TEST_F(HumanF1MobileTeeth, ExplicitPathAgreesWithTheImplicit) {
+  // The teeth settled per step on Bullet's path against the implicit one with the teeth condensed
+  // out of its Jacobian: the bounds the rigid integrator cross-check holds (0.5 pp per region;
+  // measured under 0.1 pp), and the intrusion within 1 % (measured under 0.5 %).
+  const io::PhaseSnapshot& i = run("mobile_1").phase("clench");
+  const io::PhaseSnapshot& e = run("explicit").phase("clench");
+  for (const char* region : {"incisors", "premolars", "molars", "LJ", "RJ"})
+    EXPECT_NEAR(share(e, region), share(i, region), 0.5) << region;
+  EXPECT_NEAR(intrusionAtEnd_um(run("explicit"), "T46"), intrusionAtEnd_um(run("mobile_1"), "T46"),
+              0.01 * intrusionAtEnd_um(run("mobile_1"), "T46"));
 }
 
 TEST_F(HumanF1MobileTeeth, MobileRunIsTheSameOnOneAndTwoThreads) {
