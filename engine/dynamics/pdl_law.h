@@ -8,6 +8,7 @@
 // Geometry: the root as a cylinder of length L and radius r = A / (2 pi L) in its socket, A the
 // tooth's root surface area; the apex is neglected. Defaults: a lower first molar, A = 431 mm^2
 // (Jepsen 1963, Acta Odontol Scand 21:35), L = 14.4 mm (Dunlap & Gher 1985, J Periodontol 56:234).
+// Every lower tooth type's A and L: tooth_roots.h (Jepsen's areas, Wheeler's root lengths).
 //
 // Simple shear. A wall moved by u along the layer shears it by gamma = u / h. For the Ogden
 // material in simple shear (stretches lambda = e^b, 1/lambda, 1 with b = asinh(gamma / 2))
@@ -28,16 +29,9 @@
 #pragma once
 
 #include "engine/core/types.h"
+#include "engine/model/pdl_settings.h"
 
 namespace quern {
-
-struct PdlSettings {
-  double ogden_mu_Pa = 50.0;       // mu_1 (unit: Pa; the seed's 0.5e-4 MPa)
-  double ogden_alpha = 230.0;      // alpha_1 (unit: 1; the seed)
-  double thickness_m = 250e-6;     // h (unit: m; the seed)
-  double root_area_m2 = 431e-6;    // A (unit: m^2; lower first molar, Jepsen 1963)
-  double root_length_m = 14.4e-3;  // L (unit: m; lower first molar, Dunlap & Gher 1985)
-};
 
 struct PdlValue {
   double value = 0.0;  // stress (Pa), force (N) or moment (N m)
