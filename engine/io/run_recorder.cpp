@@ -152,6 +152,47 @@ void addOcclusionJson(const Model& model, const PhaseSnapshot& p, const Vec3& le
   pj["guidance"] = guidanceJson(guidanceAt(o, left_W, p.control_displacement_W));
 }
 
+// pose.csv: the control node, the rotation, every force on the jaw (docs/outputs.md).
+std::vector<std::string> poseColumns(const Model& model) {
+  std::vector<std::string> columns{"time_s",  "t_dimless", "NCx_mm",  "NCy_mm", "NCz_mm",
+                                   "dNCx_mm", "dNCy_mm",   "dNCz_mm", "qw",     "qx",
+                                   "qy",      "qz",        "rx_deg",  "ry_deg", "rz_deg"};
+  for (const ClenchSpring& s : model.springs)
+    for (const char* a : {"x", "y", "z"}) columns.push_back("spring_" + s.name + "_F" + a + "_N");
+  for (const PointLoad& l : model.loads)
+    for (const char* a : {"x", "y", "z"}) columns.push_back("load_" + l.node + "_F" + a + "_N");
+  for (const char* a : {"x", "y", "z"}) columns.push_back(std::string("contact_F") + a + "_N");
+  if (model.musculature) {
+    // The jaw's balance: the muscles' wrench against the contacts' (torques about the centre of
+    // mass).
+    for (const char* a : {"x", "y", "z"}) columns.push_back(std::string("contact_T") + a + "_Nm");
+    for (const char* a : {"x", "y", "z"}) columns.push_back(std::string("muscles_F") + a + "_N");
+    for (const char* a : {"x", "y", "z"}) columns.push_back(std::string("muscles_T") + a + "_Nm");
+  }
+  columns.push_back("kinetic_J");
+  return columns;
+}
+
+// teeth.csv: force, share and contact per tooth; a mobile tooth's deflection on its PDL.
+std::vector<std::string> toothColumns(const Model& model) {
+  std::vector<std::string> columns{"time_s",
+                                   "tooth_fdi",
+                                   "jaw",
+                                   "Fx_N",
+                                   "Fy_N",
+                                   "Fz_N",
+                                   "F_N",
+                                   "share_pct",
+                                   "contact_nodes",
+                                   "contact_area_mm2",
+                                   "peak_pressure_MPa"};
+  // Mobile teeth (dynamics/mobile_teeth.h): the deflection on the PDL, empty for a rigid tooth.
+  if (!model.mobile_teeth.empty())
+    columns.insert(columns.end(),
+                   {"intrusion_um", "tipping_mrad", "tipping_a_mrad", "tipping_b_mrad"});
+  return columns;
+}
+
 }  // namespace
 
 RunRecorder::RunRecorder(const BuiltModel& built, const Scenario& scenario,
@@ -184,48 +225,12 @@ RunRecorder::RunRecorder(const BuiltModel& built, const Scenario& scenario,
                                                          "contact_nodes", "area_mm2",
                                                          "max_pen_mm",    "vertical_share_pct",
                                                          "F_over_clench"});
-  std::vector<std::string> pose_columns{"time_s",  "t_dimless", "NCx_mm",  "NCy_mm", "NCz_mm",
-                                        "dNCx_mm", "dNCy_mm",   "dNCz_mm", "qw",     "qx",
-                                        "qy",      "qz",        "rx_deg",  "ry_deg", "rz_deg"};
-  for (const ClenchSpring& s : model.springs)
-    for (const char* a : {"x", "y", "z"})
-      pose_columns.push_back("spring_" + s.name + "_F" + a + "_N");
-  for (const PointLoad& l : model.loads)
-    for (const char* a : {"x", "y", "z"})
-      pose_columns.push_back("load_" + l.node + "_F" + a + "_N");
-  for (const char* a : {"x", "y", "z"}) pose_columns.push_back(std::string("contact_F") + a + "_N");
-  if (model.musculature) {
-    // The jaw's balance: the muscles' wrench against the contacts' (torques about the centre of
-    // mass).
-    for (const char* a : {"x", "y", "z"})
-      pose_columns.push_back(std::string("contact_T") + a + "_Nm");
-    for (const char* a : {"x", "y", "z"})
-      pose_columns.push_back(std::string("muscles_F") + a + "_N");
-    for (const char* a : {"x", "y", "z"})
-      pose_columns.push_back(std::string("muscles_T") + a + "_Nm");
-  }
-  pose_columns.push_back("kinetic_J");
-  pose_ = std::make_unique<CsvWriter>(in_dir("pose.csv"), pose_columns);
+  pose_ = std::make_unique<CsvWriter>(in_dir("pose.csv"), poseColumns(model));
 
   bool has_teeth = false;
   for (const RegionModel& r : model.regions) has_teeth |= toothNumber(r.name).has_value();
   if (has_teeth) {
-    std::vector<std::string> columns{"time_s",
-                                     "tooth_fdi",
-                                     "jaw",
-                                     "Fx_N",
-                                     "Fy_N",
-                                     "Fz_N",
-                                     "F_N",
-                                     "share_pct",
-                                     "contact_nodes",
-                                     "contact_area_mm2",
-                                     "peak_pressure_MPa"};
-    // Mobile teeth (dynamics/mobile_teeth.h): the deflection on the PDL, empty for a rigid tooth.
-    if (!model.mobile_teeth.empty())
-      columns.insert(columns.end(),
-                     {"intrusion_um", "tipping_mrad", "tipping_a_mrad", "tipping_b_mrad"});
-    teeth_ = std::make_unique<CsvWriter>(in_dir("teeth.csv"), columns);
+    teeth_ = std::make_unique<CsvWriter>(in_dir("teeth.csv"), toothColumns(model));
     occlusion_ = std::make_unique<CsvWriter>(
         in_dir("occlusion.csv"),
         std::vector<std::string>{"time_s", "jaw", "bite_N", "left_pct", "right_pct", "anterior_pct",
