@@ -6,6 +6,7 @@
 #include "engine/core/error.h"
 #include "engine/geometry/tooth_numbering.h"
 #include "engine/io/landmark_trajectory_file.h"
+#include "engine/io/pose_file.h"
 
 namespace quern::io {
 
@@ -93,6 +94,13 @@ void buildRecorded(const MotionSettings& ms, const Iso3& X_WL_scan, const Vec3& 
   for (RecordedPose& p : mm.recorded.samples) p.X_WL.translation() += shift_W;
 }
 
+// A run's poses move this jaw from its own start pose (io/pose_file.h).
+void buildPoses(const MotionSettings& ms, Model& model) {
+  MotionModel& mm = model.motion;
+  mm.source = MotionModel::Source::kRecorded;
+  mm.recorded = readPoseFile(ms.poses->file, model.lower_body.X_WL0);
+}
+
 }  // namespace
 
 void buildMotion(const Scenario& s, double opened_m, Model& model) {
@@ -109,6 +117,7 @@ void buildMotion(const Scenario& s, double opened_m, Model& model) {
   X_WL_scan.translation() -= shift_W;
   if (ms.curve) buildCurve(ms, shift_W, model);
   if (ms.recorded) buildRecorded(ms, X_WL_scan, shift_W, model);
+  if (ms.poses) buildPoses(ms, model);
   if (ms.incisor_point_W && ms.molar_point_W) {
     mm.p_incisor_L = X_WL_scan.inverse() * *ms.incisor_point_W;
     mm.p_molar_L = X_WL_scan.inverse() * *ms.molar_point_W;

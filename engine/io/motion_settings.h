@@ -29,6 +29,11 @@ struct RecordedMotionInput {
   RecordedMotionSettings fit;
 };
 
+// A run's pose.csv (io/pose_file.h): the motion another run computed.
+struct PoseFileInput {
+  std::string file;  // resolved
+};
+
 struct MotionSettings {
   enum class Mode { kKinematic, kGuided };
   static constexpr const char* kModeNames[] = {"kinematic", "guided"};  // as the scenario writes
@@ -42,7 +47,8 @@ struct MotionSettings {
   std::optional<StrokeType> stroke;  // the preset the lateral coefficients came from
   bool end_points = true;            // run the pre-processing pass and adapt the limits
   EndPointSettings end_point_settings;
-  std::optional<RecordedMotionInput> recorded;  // ... or a recording (exactly one of the two)
+  std::optional<RecordedMotionInput> recorded;  // ... or a recording ...
+  std::optional<PoseFileInput> poses;           // ... or a run's poses (exactly one of the three)
   GuideSettings guide;                          // guided mode only
   std::optional<Vec3> incisor_point_W, molar_point_W;  // for the per-cycle paths (unit: m)
   double interference_threshold_m = 0.0;  // a tooth interferes deeper than this (unit: m)

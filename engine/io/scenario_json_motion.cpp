@@ -86,6 +86,7 @@ void addMotionJson(const Scenario& s, nlohmann::json& out) {
   j["joint"] = jointJson(ms);
   if (ms.curve) j["curve"] = curveJson(ms);
   if (ms.recorded) j["recorded"] = recordedJson(*ms.recorded);
+  if (ms.poses) j["poses"] = {{"file", ms.poses->file}};
   if (ms.mode == MotionSettings::Mode::kGuided)
     j["guide"] = {{"stiffness_N_per_m", jsonVec(ms.guide.stiffness_N_per_m)},
                   {"damping_N_s_per_m", jsonVec(ms.guide.damping_N_s_per_m)},

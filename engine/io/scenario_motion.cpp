@@ -119,6 +119,7 @@ void readCurve(YamlMap& c, MotionSettings& ms) {
   c.rejectUnknown();
   ms.curve = curve;
   ms.recorded.reset();
+  ms.poses.reset();
 }
 
 void readRecorded(YamlMap& r, MotionSettings& ms, const std::string& dir) {
@@ -147,6 +148,16 @@ void readRecorded(YamlMap& r, MotionSettings& ms, const std::string& dir) {
   r.rejectUnknown();
   ms.recorded = rec;
   ms.curve.reset();
+  ms.poses.reset();
+}
+
+void readPoses(YamlMap& p, MotionSettings& ms, const std::string& dir) {
+  PoseFileInput poses = ms.poses.value_or(PoseFileInput{});
+  if (p.has("file") || poses.file.empty()) poses.file = readPath(p, "file", dir);
+  p.rejectUnknown();
+  ms.poses = poses;
+  ms.curve.reset();
+  ms.recorded.reset();
 }
 
 void readGuide(YamlMap& g, GuideSettings& guide) {
@@ -173,11 +184,17 @@ void readMotion(YamlMap& root, Scenario& s, const std::string& dir) {
   const std::string mode = m->choice("mode", {"kinematic", "guided"},
                                      MotionSettings::kModeNames[static_cast<int>(ms.mode)]);
   ms.mode = mode == "guided" ? MotionSettings::Mode::kGuided : MotionSettings::Mode::kKinematic;
-  if (m->has("curve") && m->has("recorded"))
-    throw m->error("recorded", "a motion is either a curve or a recording, not both");
+  const char* second = nullptr;  // the second input given, named at its line
+  int given = 0;
+  for (const char* key : {"curve", "recorded", "poses"})
+    if (m->has(key) && ++given == 2) second = key;
+  if (second)
+    throw m->error(second,
+                   "a motion has one input: a curve, a recording or a run's poses, not two");
   if (auto j = m->map("joint")) readJoint(*j, ms);
   if (auto c = m->map("curve")) readCurve(*c, ms);
   if (auto r = m->map("recorded")) readRecorded(*r, ms, dir);
+  if (auto p = m->map("poses")) readPoses(*p, ms, dir);
   if (auto g = m->map("guide")) {
     if (ms.mode != MotionSettings::Mode::kGuided)
       throw m->error("guide", "a guide acts in the guided mode only (mode: guided)");
@@ -191,8 +208,10 @@ void readMotion(YamlMap& root, Scenario& s, const std::string& dir) {
     r->rejectUnknown();
   }
   m->rejectUnknown();
-  if (!ms.curve && !ms.recorded)
-    throw m->error("", "a motion needs its input: a curve (curve:) or a recording (recorded:)");
+  if (!ms.curve && !ms.recorded && !ms.poses)
+    throw m->error("",
+                   "a motion needs its input: a curve (curve:), a recording (recorded:) or a "
+                   "run's poses (poses:)");
   s.motion = ms;
 }
 

@@ -54,6 +54,8 @@ TEST(ScenarioMotion, EachMistakeNamesTheFileTheKeyAndTheLine) {
   };
   const std::vector<Case> cases = {
       {"motion:\n  curve: {}\n  recorded: {file: a.csv}\n", "motion.recorded", 4},
+      {"motion:\n  poses: {file: pose.csv}\n  curve: {}\n", "motion.poses", 3},
+      {"motion:\n  poses: {file: pose.csv, columns: all}\n", "motion.poses.columns", 3},
       {"motion:\n  curve: {stroke: zigzag}\n", "motion.curve.stroke", 3},
       {"motion:\n  curve: {}\n  guide: {stiffness_N_per_m: [1, 1, 1]}\n", "motion.guide", 4},
       {"motion:\n  mode: kinematic\n", "motion", 3},

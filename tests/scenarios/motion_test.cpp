@@ -130,6 +130,25 @@ TEST_F(MotionF1, RecordedMotionDrivesTheJawEndToEnd) {
     EXPECT_NEAR(cj["incisor"]["width_mm"].get<double>(), (hi - lo).x() * 1e3, 0.3) << c;
   }
   EXPECT_GT(rowsOf(dir.file("run/pose.csv")), 1600u);
+
+  // The run's own pose.csv drives the jaw again (motion: {poses}, io/pose_file.h): at the same
+  // output times the jaw is where it was, within what 10 significant digits carry (1e-6 mm of a
+  // ~50 mm coordinate), and the recording splits into the same strokes.
+  const std::string derived = dir.write(
+      "poses.yaml", "base: " + sourcePath("scenarios/human_f1_recorded_motion.yaml") +
+                        "\nmotion: {mode: kinematic, poses: {file: " + dir.file("run/pose.csv") +
+                        "}}\n");
+  runScenarioFile(derived, dir.file("again"));
+  const auto first = readCsv(dir.file("run/pose.csv")), again = readCsv(dir.file("again/pose.csv"));
+  ASSERT_EQ(first.size(), again.size());
+  for (std::size_t k = 0; k < first.size(); ++k)
+    for (const char* c : {"NCx_mm", "NCy_mm", "NCz_mm", "qw", "qx", "qy", "qz"})
+      ASSERT_NEAR(std::stod(again[k].at(c)), std::stod(first[k].at(c)), 1e-6)
+          << c << " at t = " << first[k].at("time_s");
+  const nlohmann::json cycles = readSummary(dir.file("again"))["motion"]["cycles"];
+  ASSERT_EQ(cycles.size(), 4u);
+  for (std::size_t c = 0; c < 4; ++c)
+    EXPECT_NEAR(cycles[c]["begin_s"].get<double>(), j["cycles"][c]["begin_s"].get<double>(), 0.021);
 }
 
 // The guide pulling toward a pose inside the teeth, with the wrench the clench springs exert at the
