@@ -12,10 +12,14 @@ endif()
 option(QUERN_WERROR "Treat warnings as errors (on in CI)" OFF)
 option(QUERN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(QUERN_FUZZ "Build the fuzz targets with libFuzzer (clang) and fuzz each in a smoke test" OFF)
+option(QUERN_PCH "Precompile the heavy headers of the engine and of the tests" OFF)
 option(QUERN_BUILD_TESTS "Build the tests" ON)
 option(QUERN_BUILD_BENCH "Build the benchmarks" ON)
 
 include(cmake/QuernWarnings.cmake)
+# The standard headers most sources include, for the precompiled headers (QUERN_PCH).
+set(QUERN_PCH_STD_HEADERS <algorithm> <array> <cmath> <filesystem> <fstream> <functional> <limits> <map>
+                          <memory> <optional> <sstream> <stdexcept> <string> <vector>)
 
 find_package(PkgConfig REQUIRED)
 # Debian's BulletConfig.cmake is broken and FindBullet only finds the float libraries.

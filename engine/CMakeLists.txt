@@ -7,6 +7,10 @@ target_link_libraries(quern_engine
   PUBLIC Eigen3::Eigen PkgConfig::BULLET OpenMP::OpenMP_CXX
   PRIVATE assimp::assimp LibLZMA::LibLZMA yaml-cpp nlohmann_json::nlohmann_json quern_warnings quern_sanitize)
 target_compile_definitions(quern_engine PUBLIC QUERN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(QUERN_PCH)
+  target_precompile_headers(quern_engine PRIVATE <Eigen/Dense> <Eigen/Geometry> <Eigen/Eigenvalues>
+                            ${QUERN_PCH_STD_HEADERS})
+endif()
 # The Python module and the shared library link these static libraries.
 set_target_properties(quern_engine PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

@@ -1,6 +1,24 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+set(QUERN_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared folder with notes, anatomy and seeds")
+
+# Every test links and defines the same, so one precompiled header of the heavy headers they all
+# parse (gtest, gmock, Eigen, nlohmann json, std) serves them all (QUERN_PCH; README, Sanitizers
+# and fuzzing, has the time it saves).
+set(QUERN_TEST_LIBRARIES quern_api quern_engine quern_generators GTest::gtest GTest::gmock GTest::gtest_main
+                         quern_warnings quern_sanitize yaml-cpp nlohmann_json::nlohmann_json)
+set(QUERN_TEST_DEFINITIONS QUERN_SHARED_DIR="${QUERN_SHARED_DIR}" QUERN_PYTHON="${QUERN_PYTHON}"
+                           QUERN_BINARY_DIR="${PROJECT_BINARY_DIR}" QUERN_VERSION="${PROJECT_VERSION}")
+if(QUERN_PCH)
+  file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/test_pch.cpp CONTENT "")
+  add_library(quern_test_pch OBJECT ${CMAKE_CURRENT_BINARY_DIR}/test_pch.cpp)
+  target_link_libraries(quern_test_pch PRIVATE ${QUERN_TEST_LIBRARIES})
+  target_compile_definitions(quern_test_pch PRIVATE ${QUERN_TEST_DEFINITIONS})
+  target_precompile_headers(quern_test_pch PRIVATE <gtest/gtest.h> <gmock/gmock.h> <Eigen/Dense>
+                            <Eigen/Geometry> <nlohmann/json.hpp> ${QUERN_PCH_STD_HEADERS})
+endif()
+
 # Tier-1 unit tests and tier-2 closed-form benchmarks: one executable per test file, mirroring
 # the source tree (engine/contact/penalty.cpp <-> tests/contact/penalty_test.cpp).
 function(quern_add_test source)
@@ -9,18 +27,23 @@ function(quern_add_test source)
   string(REPLACE "/" "_" prefix "${dir}")
   set(target "${prefix}_${name}")
   add_executable(${target} ${source})
-  target_link_libraries(${target} PRIVATE quern_api quern_engine quern_generators GTest::gtest GTest::gmock GTest::gtest_main
-                        quern_warnings quern_sanitize yaml-cpp nlohmann_json::nlohmann_json)
-  target_compile_definitions(${target} PRIVATE QUERN_SHARED_DIR="${QUERN_SHARED_DIR}"
-                             QUERN_PYTHON="${QUERN_PYTHON}" QUERN_BINARY_DIR="${PROJECT_BINARY_DIR}"
-                             QUERN_VERSION="${PROJECT_VERSION}")
-  # Label: the folder. (gtest_discover_tests splits a list of labels into separate arguments, so
-  # a test carries one label; the sanitizer stage picks the unit tier by the folders mirroring
+  target_link_libraries(${target} PRIVATE ${QUERN_TEST_LIBRARIES})
+  target_compile_definitions(${target} PRIVATE ${QUERN_TEST_DEFINITIONS})
+  if(QUERN_PCH)
+    target_precompile_headers(${target} REUSE_FROM quern_test_pch)
+  endif()
+  # Label: the folder, or <folder>_slow for the tests the sanitizer stage leaves out
+  # (QUERN_SANITIZER_SLOW). (gtest_discover_tests splits a list of labels into separate arguments,
+  # so a test carries one label; the sanitizer stage picks the unit tier by the folders mirroring
   # engine/, see .ci/sanitize.)
   set(labels ${prefix})
   set(unit_tier OFF)
   if(IS_DIRECTORY ${PROJECT_SOURCE_DIR}/engine/${prefix} OR prefix STREQUAL "closed_form")
     set(unit_tier ON)
+  endif()
+  if(source IN_LIST QUERN_SANITIZER_SLOW)
+    set(labels ${prefix}_slow)
+    set(unit_tier OFF)
   endif()
   if(prefix STREQUAL "scenarios")
     # One process for the whole file: its tests share expensive runs set up once per suite.
@@ -29,16 +52,15 @@ function(quern_add_test source)
   else()
     gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${labels}")
   endif()
-  if(unit_tier AND NOT source IN_LIST QUERN_SANITIZER_SLOW)
+  if(unit_tier)
     set_property(GLOBAL APPEND PROPERTY QUERN_SANITIZER_SUBSET ${target})
   endif()
 endfunction()
 
-set(QUERN_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The shared folder with notes, anatomy and seeds")
-
 # Tests of the unit and closed-form tiers that the sanitizer stage leaves out (not in its
 # sanitizer_subset): sanitized they run about 15 times slower than in Release, and these alone would
-# take most of the stage's budget (concentric_spheres: 37 s in Release). The main suite runs them.
+# take most of the stage's budget (concentric_spheres: 37 to 44 s in Release, some 11 min
+# sanitized). They are labelled <folder>_slow (closed_form_slow); the main suite runs them.
 set(QUERN_SANITIZER_SLOW closed_form/concentric_spheres_test.cpp)
 
 file(GLOB_RECURSE QUERN_TEST_SOURCES CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} *_test.cpp)
