@@ -59,6 +59,8 @@ Columns readHeader(const std::string& file, const std::string& line, int line_no
   Columns c;
   c.csv = line.find(',') != std::string::npos;
   c.names = splitFields(line, c.csv);
+  // A line of other whitespace (a form feed, say) is not skipped as blank but splits to nothing.
+  if (c.names.empty()) throw InputError(file, "header", line_no, "the header line names no column");
   const std::string& t = c.names.front();
   if ((t.rfind("t_", 0) != 0 && t.rfind("time_", 0) != 0) || unitFactor(t, Dimension::kTime) == 0)
     throw InputError(

@@ -85,6 +85,7 @@ TEST(LandmarkTrajectoryFile, EachMistakeNamesFileColumnAndLine) {
       {std::string(kHeader) + "0,1,2,3,4,5,6,7,8\n", "c_z_mm", "expected 10 values, found 9", 2},
       {std::string(kHeader) + row + "# pause\n" + row, "t_s", "times must increase", 4},
       {"# only comments\n", "header", "no header line", 1},
+      {"\f\n", "header", "names no column", 1},  // found by fuzz_landmark_trajectory
       {kHeader, "", "no samples", 1},
   };
   testing::TempDir dir;
