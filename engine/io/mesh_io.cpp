@@ -6,6 +6,8 @@
 #include <assimp/Importer.hpp>
 
 #include <filesystem>
+#include <fstream>
+#include <string>
 
 #include "engine/core/error.h"
 #include "engine/core/tolerances.h"
@@ -63,6 +65,26 @@ double usedExtent_m(const TriMesh& mesh, const std::string& path) {
   return box.extent().norm();
 }
 
+// A PLY file (content starting "ply") must close its text header with end_header, and the header
+// must be text: Assimp 5.2.5 reads past its buffer on a binary PLY whose header runs on into the
+// data (found by tests/fuzz/mesh_ply_fuzz, regressions/mesh_ply/header_without_end_header.ply).
+void checkPlyHeader(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string head(65536, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  if (head.rfind("ply", 0) != 0) return;
+  const std::size_t end = head.find("end_header");
+  if (end == std::string::npos)
+    throw InputError(path, "", -1, "PLY header without end_header in its first 64 KiB");
+  for (std::size_t i = 0; i < end; ++i) {
+    const unsigned char c = static_cast<unsigned char>(head[i]);
+    if (c != '\n' && c != '\r' && c != '\t' && (c < 0x20 || c > 0x7e))
+      throw InputError(path, "", -1,
+                       "PLY header holds a byte that is not text at " + std::to_string(i));
+  }
+}
+
 }  // namespace
 
 GroupedMesh loadGroupedMesh(const std::string& path, double unit_m,
@@ -70,6 +92,7 @@ GroupedMesh loadGroupedMesh(const std::string& path, double unit_m,
   if (!std::filesystem::exists(path)) throw InputError(path, "", -1, "mesh file not found");
   if (std::filesystem::is_directory(path))
     throw InputError(path, "", -1, "is a folder: expected a mesh file (STL, OBJ, PLY, ...)");
+  checkPlyHeader(path);
   Assimp::Importer importer;
   // JoinIdenticalVertices: STL stores three separate vertices per triangle. ValidateDataStructure
   // runs first and refuses a scene with face indices past its vertices (a damaged binary PLY),

@@ -184,6 +184,20 @@ TEST(MeshIo, UnreadableFileNamesTheFile) {
   EXPECT_EQ(e.file(), path);
 }
 
+// Assimp 5.2.5 reads out of bounds on such a file (found by fuzz_mesh_ply): refused before it.
+TEST(MeshIo, PlyHeaderWithoutEndHeaderOrWithBinaryBytesIsRefused) {
+  TempDir dir;
+  const std::string header = "ply\nformat binary_little_endian 1.0\nelement vertex 8\n";
+  const std::string open = dir.write("open.ply", header + "property float x\n");
+  EXPECT_THAT(quern::testing::expectInputError([&] { loadMesh(open, units::kMillimetre); }).what(),
+              ::testing::HasSubstr("without end_header"));
+  const std::string binary =
+      dir.write("binary.ply", header + "comment \x8c\xdf\nproperty float x\nend_header\n");
+  EXPECT_THAT(
+      quern::testing::expectInputError([&] { loadMesh(binary, units::kMillimetre); }).what(),
+      ::testing::HasSubstr("not text"));
+}
+
 TEST(MeshIo, UnsupportedExtensionOnSave) {
   TempDir dir;
   const std::string path = dir.file("box.xyz");
