@@ -190,7 +190,7 @@ TEST(MeshIo, PlyHeaderWithoutEndHeaderOrWithBinaryBytesIsRefused) {
   const std::string header = "ply\nformat binary_little_endian 1.0\nelement vertex 8\n";
   const std::string open = dir.write("open.ply", header + "property float x\n");
   EXPECT_THAT(quern::testing::expectInputError([&] { loadMesh(open, units::kMillimetre); }).what(),
-              ::testing::HasSubstr("without end_header"));
+              ::testing::HasSubstr("without an end_header line"));
   const std::string binary =
       dir.write("binary.ply", header + "comment \x8c\xdf\nproperty float x\nend_header\n");
   EXPECT_THAT(
