@@ -49,7 +49,6 @@ class QuasiStaticSolver {
   double reach_m_;
   double alpha_per_s_;
   bool moving_ = false;  // the last step needed a stabilising force above the stall tolerance
-  double last_scale_N_ = 0;
 };
 
 }  // namespace quern

@@ -42,11 +42,13 @@ void appendMeshes(const aiScene& scene, double unit_m, GroupedMesh& out,
                                  unit_m);
     for (unsigned f = 0; f < am->mNumFaces; ++f) {
       const aiFace& face = am->mFaces[f];
-      if (face.mNumIndices != 3) continue;  // points and lines
-      mesh.triangles.emplace_back(base + static_cast<int>(face.mIndices[0]),
-                                  base + static_cast<int>(face.mIndices[1]),
-                                  base + static_cast<int>(face.mIndices[2]));
-      group.push_back(name);
+      // Polygons split as fans from their first corner; points and lines (fewer corners) skipped.
+      for (unsigned k = 2; k < face.mNumIndices; ++k) {
+        mesh.triangles.emplace_back(base + static_cast<int>(face.mIndices[0]),
+                                    base + static_cast<int>(face.mIndices[k - 1]),
+                                    base + static_cast<int>(face.mIndices[k]));
+        group.push_back(name);
+      }
     }
   }
 }
@@ -110,10 +112,13 @@ GroupedMesh loadGroupedMesh(const std::string& path, double unit_m,
   Assimp::Importer importer;
   // JoinIdenticalVertices: STL stores three separate vertices per triangle. ValidateDataStructure
   // runs first and refuses a scene with face indices past its vertices (a damaged binary PLY),
-  // which the other steps would read out of bounds (found by tests/fuzz/mesh_ply_fuzz).
+  // which the other steps would read out of bounds (found by tests/fuzz/mesh_ply_fuzz). Polygons
+  // are split here, not by Assimp's Triangulate: on a damaged PLY's face list it trips its own
+  // assertion and aborts (tests/fuzz/regressions/mesh_ply). A fan suits the convex polygons of
+  // a scanner's quads; CT-derived jaws are triangles already.
   const aiScene* scene =
-      importer.ReadFile(path, aiProcess_ValidateDataStructure | aiProcess_Triangulate |
-                                  aiProcess_JoinIdenticalVertices | aiProcess_DropNormals);
+      importer.ReadFile(path, aiProcess_ValidateDataStructure | aiProcess_JoinIdenticalVertices |
+                                  aiProcess_DropNormals);
   if (!scene || !scene->mRootNode)
     throw InputError(path, "", -1, std::string("cannot read mesh: ") + importer.GetErrorString());
   GroupedMesh out;

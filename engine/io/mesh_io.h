@@ -11,7 +11,8 @@
 
 namespace quern::io {
 
-// Loads every mesh in the file as one surface, triangulated, identical vertices joined.
+// Loads every mesh in the file as one surface, polygons split into fans from their first corner
+// (convex polygons), identical vertices joined.
 // Throws InputError naming the file when it cannot be read or holds no triangles.
 TriMesh loadMesh(const std::string& path, double unit_m);
 

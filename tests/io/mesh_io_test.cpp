@@ -115,6 +115,34 @@ TEST(MeshIo, ObjObjectsAndGroupsNameTheirTriangles) {
   EXPECT_EQ(loadMesh(path, units::kMillimetre).triangleCount(), 8u);
 }
 
+// A unit cube in mm written as six quads: each splits into two triangles from its first corner,
+// and the solid keeps its volume (1 mm^3) and outward orientation. A pentagon in the plane z = 0
+// splits into three triangles covering its area.
+TEST(MeshIo, PolygonsAreSplitIntoFans) {
+  TempDir dir;
+  const std::string cube =
+      dir.write("quads.obj",
+                "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
+                "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n");
+  const TriMesh m = loadMesh(cube, units::kMillimetre);
+  ASSERT_EQ(m.triangleCount(), 12u);
+  double volume_mm3 = 0;
+  for (std::size_t t = 0; t < m.triangleCount(); ++t)
+    volume_mm3 += m.corner(t, 0).dot(m.corner(t, 1).cross(m.corner(t, 2))) / 6 * 1e9;
+  EXPECT_NEAR(volume_mm3, 1.0, 1e-9);
+  const std::string pentagon =
+      dir.write("pentagon.obj", "v 0 0 0\nv 2 0 0\nv 3 1 0\nv 1 2 0\nv -1 1 0\nf 1 2 3 4 5\n");
+  const GroupedMesh g = loadGroupedMesh(pentagon, units::kMillimetre);
+  ASSERT_EQ(g.mesh.triangleCount(), 3u);
+  double area_mm2 = 0;  // shoelace: 5 mm^2
+  for (std::size_t t = 0; t < 3; ++t)
+    area_mm2 += (g.mesh.corner(t, 1) - g.mesh.corner(t, 0))
+                    .cross(g.mesh.corner(t, 2) - g.mesh.corner(t, 0))
+                    .z() /
+                2 * 1e6;
+  EXPECT_NEAR(area_mm2, 5.0, 1e-9);
+}
+
 // A unit cube in mm (two triangles a face, corners 1-8) and two degenerate triangles: one whose
 // corners 9 and 10 are 0.1 um apart (joined by the 1 um weld), one with three corners on the
 // cube's edge from corner 1 to 2 (11 is its midpoint).

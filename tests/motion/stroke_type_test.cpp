@@ -63,7 +63,6 @@ INSTANTIATE_TEST_SUITE_P(
                        ::testing::Values(ChewingSide::kLeft, ChewingSide::kRight)));
 
 TEST(StrokeType, PresetsKeepTheCurvesHeight) {
-  const MasticationCurveSettings base;
   for (StrokeType t : {StrokeType::kNormal, StrokeType::kGrinding, StrokeType::kCrossover}) {
     const StrokeClassification c = classify(incisorPath(strokePreset(t, ChewingSide::kRight)));
     // 13 degrees about the condyles drop F1's incisor point by 16-18 mm (87 mm away).
