@@ -5,7 +5,12 @@
 #include <assimp/Exporter.hpp>
 #include <assimp/Importer.hpp>
 
+#include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
 
 #include "engine/core/error.h"
 #include "engine/core/tolerances.h"
@@ -37,11 +42,13 @@ void appendMeshes(const aiScene& scene, double unit_m, GroupedMesh& out,
                                  unit_m);
     for (unsigned f = 0; f < am->mNumFaces; ++f) {
       const aiFace& face = am->mFaces[f];
-      if (face.mNumIndices != 3) continue;  // points and lines
-      mesh.triangles.emplace_back(base + static_cast<int>(face.mIndices[0]),
-                                  base + static_cast<int>(face.mIndices[1]),
-                                  base + static_cast<int>(face.mIndices[2]));
-      group.push_back(name);
+      // Polygons split as fans from their first corner; points and lines (fewer corners) skipped.
+      for (unsigned k = 2; k < face.mNumIndices; ++k) {
+        mesh.triangles.emplace_back(base + static_cast<int>(face.mIndices[0]),
+                                    base + static_cast<int>(face.mIndices[k - 1]),
+                                    base + static_cast<int>(face.mIndices[k]));
+        group.push_back(name);
+      }
     }
   }
 }
@@ -63,6 +70,37 @@ double usedExtent_m(const TriMesh& mesh, const std::string& path) {
   return box.extent().norm();
 }
 
+// A PLY file (content starting "ply") must close its text header with end_header, the header
+// must be text, and name each element once: Assimp 5.2.5 reads past its buffer on a binary PLY
+// whose header runs on into the data (found by tests/fuzz/mesh_ply_fuzz,
+// regressions/mesh_ply/header_without_end_header.ply).
+void checkPlyHeader(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string head(65536, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  if (head.rfind("ply", 0) != 0) return;
+  // end_header as a line of its own: Assimp hangs on one that runs on into the data.
+  const std::size_t end = std::min(head.find("\nend_header\n"), head.find("\nend_header\r\n"));
+  if (end == std::string::npos)
+    throw InputError(path, "", -1, "PLY header without an end_header line in its first 64 KiB");
+  // Two elements of one name (two vertex lists, say) trip an assertion in Assimp's triangulation.
+  std::istringstream lines(head.substr(0, end));
+  std::set<std::string> elements;
+  for (std::string line; std::getline(lines, line);) {
+    std::istringstream words(line);
+    std::string keyword, name;
+    if (words >> keyword >> name && keyword == "element" && !elements.insert(name).second)
+      throw InputError(path, "", -1, "PLY header declares the element '" + name + "' twice");
+  }
+  for (std::size_t i = 0; i < end; ++i) {
+    const unsigned char c = static_cast<unsigned char>(head[i]);
+    if (c != '\n' && c != '\r' && c != '\t' && (c < 0x20 || c > 0x7e))
+      throw InputError(path, "", -1,
+                       "PLY header holds a byte that is not text at " + std::to_string(i));
+  }
+}
+
 }  // namespace
 
 GroupedMesh loadGroupedMesh(const std::string& path, double unit_m,
@@ -70,13 +108,17 @@ GroupedMesh loadGroupedMesh(const std::string& path, double unit_m,
   if (!std::filesystem::exists(path)) throw InputError(path, "", -1, "mesh file not found");
   if (std::filesystem::is_directory(path))
     throw InputError(path, "", -1, "is a folder: expected a mesh file (STL, OBJ, PLY, ...)");
+  checkPlyHeader(path);
   Assimp::Importer importer;
   // JoinIdenticalVertices: STL stores three separate vertices per triangle. ValidateDataStructure
   // runs first and refuses a scene with face indices past its vertices (a damaged binary PLY),
-  // which the other steps would read out of bounds (found by tests/fuzz/mesh_ply_fuzz).
+  // which the other steps would read out of bounds (found by tests/fuzz/mesh_ply_fuzz). Polygons
+  // are split here, not by Assimp's Triangulate: on a damaged PLY's face list it trips its own
+  // assertion and aborts (tests/fuzz/regressions/mesh_ply). A fan suits the convex polygons of
+  // a scanner's quads; CT-derived jaws are triangles already.
   const aiScene* scene =
-      importer.ReadFile(path, aiProcess_ValidateDataStructure | aiProcess_Triangulate |
-                                  aiProcess_JoinIdenticalVertices | aiProcess_DropNormals);
+      importer.ReadFile(path, aiProcess_ValidateDataStructure | aiProcess_JoinIdenticalVertices |
+                                  aiProcess_DropNormals);
   if (!scene || !scene->mRootNode)
     throw InputError(path, "", -1, std::string("cannot read mesh: ") + importer.GetErrorString());
   GroupedMesh out;
