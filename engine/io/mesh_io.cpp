@@ -8,12 +8,12 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <set>
 #include <sstream>
 #include <string>
 
 #include "engine/core/error.h"
 #include "engine/core/tolerances.h"
+#include "engine/io/ply_header.h"
 
 namespace quern::io {
 
@@ -68,37 +68,6 @@ double usedExtent_m(const TriMesh& mesh, const std::string& path) {
       box.grow(p);
     }
   return box.extent().norm();
-}
-
-// A PLY file (content starting "ply") must close its text header with end_header, the header
-// must be text, and name each element once: Assimp 5.2.5 reads past its buffer on a binary PLY
-// whose header runs on into the data (found by tests/fuzz/mesh_ply_fuzz,
-// regressions/mesh_ply/header_without_end_header.ply).
-void checkPlyHeader(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::string head(65536, '\0');
-  in.read(head.data(), static_cast<std::streamsize>(head.size()));
-  head.resize(static_cast<std::size_t>(in.gcount()));
-  if (head.rfind("ply", 0) != 0) return;
-  // end_header as a line of its own: Assimp hangs on one that runs on into the data.
-  const std::size_t end = std::min(head.find("\nend_header\n"), head.find("\nend_header\r\n"));
-  if (end == std::string::npos)
-    throw InputError(path, "", -1, "PLY header without an end_header line in its first 64 KiB");
-  // Two elements of one name (two vertex lists, say) trip an assertion in Assimp's triangulation.
-  std::istringstream lines(head.substr(0, end));
-  std::set<std::string> elements;
-  for (std::string line; std::getline(lines, line);) {
-    std::istringstream words(line);
-    std::string keyword, name;
-    if (words >> keyword >> name && keyword == "element" && !elements.insert(name).second)
-      throw InputError(path, "", -1, "PLY header declares the element '" + name + "' twice");
-  }
-  for (std::size_t i = 0; i < end; ++i) {
-    const unsigned char c = static_cast<unsigned char>(head[i]);
-    if (c != '\n' && c != '\r' && c != '\t' && (c < 0x20 || c > 0x7e))
-      throw InputError(path, "", -1,
-                       "PLY header holds a byte that is not text at " + std::to_string(i));
-  }
 }
 
 }  // namespace

@@ -42,8 +42,11 @@ function(quern_add_fuzz_target name)
     # Fuzzing grows a working corpus of its own in the build tree, seeded from the seeds.
     set(work ${CMAKE_CURRENT_BINARY_DIR}/work/${name})
     file(MAKE_DIRECTORY ${work})
+    # -seed=1: CI runs the same mutations every time (a run that passed passes again on this
+    # machine; a faster one goes further), so the stage does not fail at random; finding new
+    # inputs is the long run's business (README, Sanitizers and fuzzing).
     add_test(NAME ${target}_smoke
-             COMMAND ${target} -max_total_time=${QUERN_FUZZ_SECONDS} -timeout=10 -rss_limit_mb=2048
+             COMMAND ${target} -max_total_time=${QUERN_FUZZ_SECONDS} -seed=1 -timeout=10 -rss_limit_mb=2048
                      -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/${name}- -print_final_stats=1
                      ${work} ${seeds} ${regressions})
     math(EXPR limit "${QUERN_FUZZ_SECONDS} + 240")

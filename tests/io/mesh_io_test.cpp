@@ -226,6 +226,36 @@ TEST(MeshIo, PlyHeaderWithoutEndHeaderOrWithBinaryBytesIsRefused) {
       ::testing::HasSubstr("not text"));
 }
 
+// The header's grammar, and counts that the data after it cannot hold: an ASCII vertex of three
+// floats takes at least 6 bytes ("0 0 0\n") and a face list at least 2 (its count), so 4 vertices
+// and 1 face need 26 of the 32 bytes given, and 7 vertices (42) do not fit.
+TEST(MeshIo, PlyHeaderGrammarAndCountsAreChecked) {
+  TempDir dir;
+  const std::string data = "0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n";  // 32 bytes
+  auto ply = [&](const std::string& vertices, const std::string& extra) {
+    return "ply\nformat ascii 1.0\nelement vertex " + vertices +
+           "\nproperty float x\nproperty float y\nproperty float z\n" + extra +
+           "element face 1\nproperty list uchar int vertex_indices\nend_header\n" + data;
+  };
+  EXPECT_EQ(loadMesh(dir.write("ok.ply", ply("4", "")), units::kMillimetre).triangleCount(), 1u);
+  struct Case {
+    std::string text, says;
+    int line;
+  } cases[] = {
+      {ply("7", ""), "7 'vertex' records, more than its 32 bytes", -1},
+      {ply("4", "element 44face 1\n"), "'element <name> <count>'", 7},
+      {ply("4", "property quad q\n"), "a property is", 7},
+      {ply("4", "vertex 4\n"), "unknown line 'vertex'", 7},
+      {ply("4", "element vertex 4\n"), "declared twice", 7},
+  };
+  for (const Case& c : cases) {
+    const InputError e = quern::testing::expectInputError(
+        [&] { loadMesh(dir.write("bad.ply", c.text), units::kMillimetre); });
+    EXPECT_THAT(e.what(), ::testing::HasSubstr(c.says)) << c.text;
+    EXPECT_EQ(e.line(), c.line) << c.text;
+  }
+}
+
 TEST(MeshIo, UnsupportedExtensionOnSave) {
   TempDir dir;
   const std::string path = dir.file("box.xyz");
