@@ -50,7 +50,7 @@ function(quern_add_fuzz_target name)
                      -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/${name}- -print_final_stats=1
                      ${work} ${seeds} ${regressions})
     math(EXPR limit "${QUERN_FUZZ_SECONDS} + 240")
-    set_tests_properties(${target}_smoke PROPERTIES LABELS "fuzz" FIXTURES_REQUIRED fuzz_corpus
+    set_tests_properties(${target}_smoke PROPERTIES LABELS "fuzz_smoke" FIXTURES_REQUIRED fuzz_corpus
                                                     TIMEOUT ${limit} ENVIRONMENT "${lsan}")
   endif()
   set_property(GLOBAL APPEND PROPERTY QUERN_SANITIZER_SUBSET ${target})
