@@ -5,10 +5,13 @@
 
 #include "engine/io/scenario.h"
 #include "tests/support/expect_error.h"
+#include "tests/support/scenario_errors.h"
 #include "tests/support/temp_dir.h"
 
 namespace quern::io {
 namespace {
+
+using testing::expectScenarioErrors;
 
 using quern::testing::expectErrorAt;
 using quern::testing::expectInputError;
@@ -49,25 +52,15 @@ TEST(ScenarioBitePlate, ADerivedFileChangesOneKey) {
 }
 
 TEST(ScenarioBitePlate, MistakesAreNamedAtTheirKeyAndLine) {
-  struct Case {
-    std::string yaml, key;
-    int line;
-    std::string says;
-  };
   const std::string hinge =
       "  left_condyle_mm: [50, 30, 80]\n  right_condyle_mm: [-50, 30, 80]\n"
       "  incisor_point_mm: [0, -47, 42]\n";
-  const std::vector<Case> cases{
+  expectScenarioErrors({
       {"bite_plate:\n  thickness_mm: 3\n", "bite_plate.left_condyle_mm", 2, "missing"},
       {"bite_plate:\n  orientation: sideways\n" + hinge, "bite_plate.orientation", 2, "vertical"},
       {"bite_plate:\n  teeth: [11, 21]\n" + hinge, "bite_plate.teeth", 2, "lower FDI"},
       {"bite_plate:\n  thickness_mm: -1\n" + hinge, "bite_plate.thickness_mm", 2, ""},
-  };
-  for (const Case& c : cases) {
-    TempDir dir;
-    const InputError e = expectInputError([&] { loadScenario(dir.write("bad.yaml", c.yaml)); });
-    expectErrorAt(e, dir.file("bad.yaml"), c.key, c.line, c.says, c.yaml);
-  }
+  });
 }
 
 }  // namespace

@@ -6,10 +6,13 @@
 
 #include "engine/io/scenario.h"
 #include "tests/support/expect_error.h"
+#include "tests/support/scenario_errors.h"
 #include "tests/support/temp_dir.h"
 
 namespace quern::io {
 namespace {
+
+using testing::expectScenarioErrors;
 
 using quern::testing::expectErrorAt;
 using quern::testing::expectInputError;
@@ -81,13 +84,7 @@ TEST(ScenarioMuscles, ADerivedFileChangesKeyByKey) {
 
 TEST(ScenarioMuscles, ErrorsNameFileKeyAndLine) {
   TempDir dir;
-  struct Case {
-    const char* yaml;
-    const char* key;
-    int line;
-    const char* says;
-  };
-  const Case cases[] = {
+  expectScenarioErrors({
       {"muscles:\n  law: spring\n  table: t.csv\n", "muscles.law", 2, "peck"},
       {"muscles:\n  law: peck\n", "muscles", 2,
        "a table or a list"},  // a block map is marked at its first key
@@ -98,11 +95,7 @@ TEST(ScenarioMuscles, ErrorsNameFileKeyAndLine) {
       {"bolus:\n  between: [16, 26]\n", "bolus.between", 2, "one upper and one lower"},
       {"bolus:\n  nu: 0.5\n", "bolus.nu", 2, "below 0.5"},
       {"bolus:\n  thickness_mm: -1\n", "bolus.thickness_mm", 2, ""},
-  };
-  for (const Case& c : cases) {
-    const InputError e = expectInputError([&] { loadScenario(dir.write("bad.yaml", c.yaml)); });
-    expectErrorAt(e, dir.file("bad.yaml"), c.key, c.line, c.says, c.yaml);
-  }
+  });
 }
 
 }  // namespace

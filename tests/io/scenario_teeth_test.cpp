@@ -7,10 +7,13 @@
 #include "engine/io/scenario.h"
 #include "engine/io/scenario_json.h"
 #include "tests/support/expect_error.h"
+#include "tests/support/scenario_errors.h"
 #include "tests/support/temp_dir.h"
 
 namespace quern::io {
 namespace {
+
+using testing::expectScenarioErrors;
 
 using quern::testing::expectErrorAt;
 using quern::testing::expectInputError;
@@ -55,25 +58,14 @@ TEST(ScenarioTeeth, TheEffectiveScenarioReadsBackAsTheKey) {
 }
 
 TEST(ScenarioTeeth, ErrorsNameFileKeyAndLine) {
-  struct Case {
-    const char* yaml;
-    const char* key;
-    int line;
-    const char* says;
-  };
-  const Case cases[] = {
+  expectScenarioErrors({
       {"name: x\nteeth: {mobile: [16]}\n", "teeth.mobile", 2, "not a lower tooth"},
       {"teeth:\n  mobile: [46, 49]\n", "teeth.mobile", 2, "not a lower tooth"},
       {"teeth: {mobile: some}\n", "teeth.mobile", 1, "or all"},
       {"teeth:\n  pdl: {thickness_um: -1}\n", "teeth.pdl.thickness_um", 2, ""},
       {"teeth:\n  pdl: {stiffness_N_per_m: 1}\n", "teeth.pdl.stiffness_N_per_m", 2, ""},
       {"teeth:\n  mobil: [46]\n", "teeth.mobil", 2, ""},
-  };
-  for (const Case& c : cases) {
-    TempDir dir;
-    const InputError e = expectInputError([&] { loadScenario(dir.write("bad.yaml", c.yaml)); });
-    expectErrorAt(e, dir.file("bad.yaml"), c.key, c.line, c.says, c.yaml);
-  }
+  });
 }
 
 }  // namespace
